@@ -1,0 +1,365 @@
+//! The whole product in one plain value: an arm, its loads, and the fatigue
+//! state of its shoulder and elbow flexors. The FMU and the C API are thin
+//! shells around [`ArmModel`].
+//!
+//! Per step: inverse dynamics (Sec. 4.4) gives the joint torques; the flexion
+//! loads Γ = max(0, −τ) of joints 1 (shoulder) and 4 (elbow) against the
+//! strengths Γmax of Sec. 4.5 drive Eq. 1–3 exactly over the step. What
+//! depends only on the inputs (torques, strengths, stress, discomfort, hand
+//! position) is computed once per change of the inputs and cached.
+
+use std::cell::Cell;
+
+use serde::{Deserialize, Serialize};
+
+use crate::discomfort::{stress_index, DiscomfortParameters};
+use crate::dynamics::{ArmDynamics, ExternalLoads};
+use crate::error::{finite, non_negative, positive, Error, Result};
+use crate::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
+use crate::segments::BodySegments;
+use crate::strength::{check_z, JointStrengths, StrengthModel};
+
+/// Index of the shoulder and the elbow in per-joint arrays.
+pub const SHOULDER: usize = 0;
+/// See [`SHOULDER`].
+pub const ELBOW: usize = 1;
+
+/// Everything fixed for a simulation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ArmParameters {
+    /// M [kg].
+    pub body_mass: f64,
+    /// H [m].
+    pub body_height: f64,
+    /// g [m/s²].
+    pub gravity: f64,
+    /// Tool's centre of mass beyond the wrist on the forearm axis [m].
+    pub tool_offset: f64,
+    /// k and R [1/s].
+    pub rates: Rates,
+    pub strength: StrengthModel,
+    /// Population position z: Γmax = mean + z·SD.
+    pub strength_z: f64,
+    pub recovery_mode: RecoveryMode,
+    pub discomfort: DiscomfortParameters,
+    /// Value reported as endurance when Γcem never falls to the load [s].
+    pub endurance_cap: f64,
+}
+
+/// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2 (NOTES.md).
+pub const PAPER_THRUST: f64 = 24.525;
+
+/// Default endurance cap: 24 hours.
+pub const DEFAULT_ENDURANCE_CAP: f64 = 86_400.0;
+
+impl Default for ArmParameters {
+    /// The paper's worker: 70 kg, 1.70 m, k = 1 min⁻¹, R = 2.4 min⁻¹,
+    /// Table 5's strengths, the mean of the population.
+    fn default() -> Self {
+        ArmParameters {
+            body_mass: 70.0,
+            body_height: 1.70,
+            gravity: 9.81,
+            tool_offset: 0.02,
+            rates: Rates::paper(),
+            strength: StrengthModel::default(),
+            strength_z: 0.0,
+            recovery_mode: RecoveryMode::Paper,
+            discomfort: DiscomfortParameters::default(),
+            endurance_cap: DEFAULT_ENDURANCE_CAP,
+        }
+    }
+}
+
+/// What the arm does now; held constant over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ArmInputs {
+    /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion negative).
+    pub q: [f64; 5],
+    /// Joint velocities [rad/s].
+    pub qd: [f64; 5],
+    /// Joint accelerations [rad/s²].
+    pub qdd: [f64; 5],
+    /// Tool mass held in the hand [kg].
+    pub load_mass: f64,
+    /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
+    pub thrust: f64,
+    /// Extra force on the hand, base frame (x forward, z up) [N].
+    pub hand_force: [f64; 3],
+    /// The arm rests: no fatigue, recovery by Eq. 3.
+    pub resting: bool,
+}
+
+impl Default for ArmInputs {
+    /// The paper's drilling case (Table 5): Δq1 = −30°, Δq4 = −90°, 2.5 kg,
+    /// 24.525 N thrust, static.
+    fn default() -> Self {
+        ArmInputs {
+            q: [(-30f64).to_radians(), 0.0, 0.0, (-90f64).to_radians(), 0.0],
+            qd: [0.0; 5],
+            qdd: [0.0; 5],
+            load_mass: 2.5,
+            thrust: PAPER_THRUST,
+            hand_force: [0.0; 3],
+            resting: false,
+        }
+    }
+}
+
+impl ArmInputs {
+    /// Every value finite; load mass ≥ 0.
+    pub fn checked(self) -> Result<Self> {
+        for v in self.q.iter().chain(&self.qd).chain(&self.qdd).chain(&self.hand_force) {
+            finite("joint or force input", *v)?;
+        }
+        non_negative("load mass", self.load_mass)?;
+        finite("thrust", self.thrust)?;
+        Ok(self)
+    }
+}
+
+/// What depends on the inputs alone.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Instant {
+    /// Actuator torques [N·m], robotics sign convention.
+    pub tau: [f64; 5],
+    /// Flexion loads Γ ≥ 0 of shoulder and elbow [N·m].
+    pub loads: [f64; 2],
+    /// Γmax of shoulder and elbow [N·m].
+    pub strengths: JointStrengths,
+    /// Eq. 11.
+    pub stress_index: f64,
+    /// Eq. 12, shoulder plus elbow.
+    pub discomfort: f64,
+    /// Wrist position, base frame [m].
+    pub hand: [f64; 3],
+}
+
+impl Instant {
+    /// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]).
+    pub fn strength(&self, j: usize) -> f64 {
+        if j == SHOULDER {
+            self.strengths.shoulder
+        } else {
+            self.strengths.elbow
+        }
+    }
+
+    /// Γ/Γmax of joint `j`.
+    pub fn load_ratio(&self, j: usize) -> f64 {
+        self.loads[j] / self.strength(j)
+    }
+}
+
+/// One joint's outputs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct JointOutputs {
+    /// Γ [N·m].
+    pub load: f64,
+    /// Γmax [N·m].
+    pub strength_max: f64,
+    /// Γcem [N·m].
+    pub strength: f64,
+    /// U, Eq. 1 [s].
+    pub fatigue_index: f64,
+    /// ln(Γmax/Γcem).
+    pub fatigue_level: f64,
+    /// Γ/Γmax.
+    pub load_ratio: f64,
+    /// Time left at this load until Γcem = Γ [s], capped.
+    pub endurance: f64,
+    /// Γcem ≤ Γ.
+    pub exhausted: bool,
+    /// dΓcem/dt [N·m/s].
+    pub strength_rate: f64,
+    /// dU/dt [1].
+    pub fatigue_index_rate: f64,
+}
+
+/// How a step ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepOutcome {
+    /// The whole step was taken.
+    Completed,
+    /// A joint reached exhaustion `elapsed` seconds into the step; the state
+    /// is that at the exhaustion time.
+    Exhausted { elapsed: f64, joint: usize },
+}
+
+/// The arm model: parameters, inputs, fatigue state.
+#[derive(Debug, Clone)]
+pub struct ArmModel {
+    params: ArmParameters,
+    dynamics: ArmDynamics,
+    inputs: ArmInputs,
+    state: [JointState; 2],
+    cache: Cell<Option<Instant>>,
+}
+
+impl ArmModel {
+    /// Validates the parameters and starts from rested joints with the default
+    /// inputs.
+    pub fn new(params: ArmParameters) -> Result<Self> {
+        let params = check_parameters(params)?;
+        let segments = BodySegments::from_body(params.body_mass, params.body_height)?;
+        let dynamics = ArmDynamics::new(segments, params.gravity)?;
+        let model = ArmModel {
+            params,
+            dynamics,
+            inputs: ArmInputs::default(),
+            state: [JointState::FRESH; 2],
+            cache: Cell::new(None),
+        };
+        model.instant()?;
+        Ok(model)
+    }
+
+    pub fn parameters(&self) -> &ArmParameters {
+        &self.params
+    }
+
+    pub fn dynamics(&self) -> &ArmDynamics {
+        &self.dynamics
+    }
+
+    pub fn inputs(&self) -> &ArmInputs {
+        &self.inputs
+    }
+
+    /// Replaces the inputs; on error nothing changes.
+    pub fn set_inputs(&mut self, inputs: ArmInputs) -> Result<()> {
+        let inputs = inputs.checked()?;
+        if inputs != self.inputs {
+            let instant = self.evaluate(&inputs)?;
+            self.inputs = inputs;
+            self.cache.set(Some(instant));
+        }
+        Ok(())
+    }
+
+    /// The joints' fatigue states (shoulder, elbow).
+    pub fn state(&self) -> [JointState; 2] {
+        self.state
+    }
+
+    /// Restores fatigue states; capacities must lie in (0, 1], U ≥ 0.
+    pub fn set_state(&mut self, state: [JointState; 2]) -> Result<()> {
+        for s in &state {
+            if !(s.capacity > 0.0 && s.capacity <= 1.0) {
+                return Err(Error::InvalidParameter { name: "capacity Γcem/Γmax", value: s.capacity, expected: "0 < x <= 1" });
+            }
+            non_negative("fatigue index U", s.fatigue_index)?;
+        }
+        self.state = state;
+        Ok(())
+    }
+
+    /// Torques, loads, strengths, stress, discomfort and hand position for the
+    /// current inputs (cached).
+    pub fn instant(&self) -> Result<Instant> {
+        if let Some(i) = self.cache.get() {
+            return Ok(i);
+        }
+        let i = self.evaluate(&self.inputs)?;
+        self.cache.set(Some(i));
+        Ok(i)
+    }
+
+    fn evaluate(&self, inputs: &ArmInputs) -> Result<Instant> {
+        let loads = ExternalLoads {
+            tool_mass: inputs.load_mass,
+            tool_offset: self.params.tool_offset,
+            thrust: inputs.thrust,
+            hand_force: inputs.hand_force.into(),
+        };
+        let tau = self.dynamics.joint_torques(&inputs.q, &inputs.qd, &inputs.qdd, &loads);
+        let flexion = [(-tau[0]).max(0.0), (-tau[3]).max(0.0)];
+        let strengths = self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?;
+        let hand = self.dynamics.chain().hand_position(&inputs.q);
+        let d = self.params.discomfort.evaluate(-inputs.q[0], -inputs.q[3]);
+        Ok(Instant {
+            tau,
+            loads: flexion,
+            strengths,
+            stress_index: stress_index(&[flexion[0] / strengths.shoulder, flexion[1] / strengths.elbow]),
+            discomfort: d.total,
+            hand: [hand.x, hand.y, hand.z],
+        })
+    }
+
+    fn exertion(&self, instant: &Instant, j: usize) -> Exertion {
+        Exertion { load_ratio: instant.load_ratio(j), resting: self.inputs.resting }
+    }
+
+    /// Advances both joints by `dt` seconds (> 0), exactly. With
+    /// `stop_at_exhaustion`, stops at the first instant a joint's Γcem reaches
+    /// its load, if that falls inside the step.
+    pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
+        positive("step size", dt)?;
+        let instant = self.instant()?;
+        let (rates, mode) = (self.params.rates, self.params.recovery_mode);
+        let exertions = [self.exertion(&instant, SHOULDER), self.exertion(&instant, ELBOW)];
+        let mut outcome = StepOutcome::Completed;
+        let mut h = dt;
+        if stop_at_exhaustion {
+            for j in [SHOULDER, ELBOW] {
+                if let Some(t) = fatigue::time_to_exhaustion(&self.state[j], &rates, mode, &exertions[j]) {
+                    if t > 0.0 && t < h {
+                        h = t;
+                        outcome = StepOutcome::Exhausted { elapsed: t, joint: j };
+                    }
+                }
+            }
+        }
+        for j in [SHOULDER, ELBOW] {
+            self.state[j] = fatigue::step(&self.state[j], &rates, mode, &exertions[j], h);
+        }
+        if let StepOutcome::Exhausted { joint, .. } = outcome {
+            // Land exactly on the load, free of rounding in the exponential.
+            self.state[joint].capacity = exertions[joint].load_ratio;
+        }
+        Ok(outcome)
+    }
+
+    /// All outputs of one joint.
+    pub fn joint_outputs(&self, j: usize) -> Result<JointOutputs> {
+        let instant = self.instant()?;
+        let s = self.state[j];
+        let gmax = instant.strength(j);
+        let e = self.exertion(&instant, j);
+        let f = e.load_ratio;
+        let law = fatigue::ExponentialLaw::new(&self.params.rates, self.params.recovery_mode, &e);
+        let endurance = if self.inputs.resting {
+            self.params.endurance_cap
+        } else {
+            match fatigue::time_to_exhaustion(&s, &self.params.rates, self.params.recovery_mode, &e) {
+                Some(t) => t.min(self.params.endurance_cap),
+                None => self.params.endurance_cap,
+            }
+        };
+        Ok(JointOutputs {
+            load: instant.loads[j],
+            strength_max: gmax,
+            strength: s.capacity * gmax,
+            fatigue_index: s.fatigue_index,
+            fatigue_level: s.fatigue_level(),
+            load_ratio: f,
+            endurance,
+            exhausted: s.capacity <= f && f > 0.0 && !self.inputs.resting,
+            strength_rate: gmax * law.rate * (law.target - s.capacity),
+            fatigue_index_rate: e.effective_ratio() / (s.capacity * s.capacity),
+        })
+    }
+}
+
+fn check_parameters(p: ArmParameters) -> Result<ArmParameters> {
+    positive("body mass", p.body_mass)?;
+    positive("body height", p.body_height)?;
+    positive("gravity", p.gravity)?;
+    non_negative("tool offset", p.tool_offset)?;
+    Rates::new(p.rates.fatigue, p.rates.recovery)?;
+    check_z(p.strength_z)?;
+    p.discomfort.checked()?;
+    positive("endurance cap", p.endurance_cap)?;
+    Ok(p)
+}

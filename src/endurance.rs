@@ -1,0 +1,86 @@
+//! Closed forms for continuous work and rest (Sec. 3.2, Sec. 5.1.1, Table 6).
+//!
+//! All times in seconds, rates per second, ratios dimensionless.
+
+/// Endurance time under a constant load ratio f = Γ/Γmax from a rested joint:
+/// Eq. 2 integrated, Γmax e^{−k f t} = Γ, so `t = −ln f / (k f)`.
+/// Zero for f ≥ 1, infinite for f = 0.
+pub fn endurance_time(load_ratio: f64, fatigue_rate: f64) -> f64 {
+    endurance_time_from(1.0, load_ratio, fatigue_rate)
+}
+
+/// Endurance time from capacity fraction `capacity` (Γcem/Γmax):
+/// `t = ln(x/f) / (k f)`.
+pub fn endurance_time_from(capacity: f64, load_ratio: f64, fatigue_rate: f64) -> f64 {
+    if load_ratio <= 0.0 {
+        f64::INFINITY
+    } else if capacity <= load_ratio {
+        0.0
+    } else {
+        (capacity / load_ratio).ln() / (fatigue_rate * load_ratio)
+    }
+}
+
+/// Holes completed in continuous work: `floor(ET / hole_time)`.
+/// (Table 6 prints counts that mix rounding and truncation; NOTES.md.)
+pub fn holes(endurance: f64, hole_time: f64) -> u64 {
+    if endurance.is_finite() {
+        (endurance / hole_time).floor() as u64
+    } else {
+        u64::MAX
+    }
+}
+
+/// Fatigue level ln(Γmax/Γcem) after `t` seconds of constant load from rest:
+/// `k f t` — Table 6's "U of 30 s" (with t = 30 s, k = 1 min⁻¹).
+pub fn fatigue_level_after(load_ratio: f64, fatigue_rate: f64, t: f64) -> f64 {
+    fatigue_rate * load_ratio * t
+}
+
+/// Eq. 1 integrated over `t` seconds of constant load from rest:
+/// `U = (e^{2 k f t} − 1) / (2 k)` [s].
+pub fn fatigue_index_after(load_ratio: f64, fatigue_rate: f64, t: f64) -> f64 {
+    if load_ratio == 0.0 {
+        0.0
+    } else {
+        (2.0 * fatigue_rate * load_ratio * t).exp_m1() / (2.0 * fatigue_rate)
+    }
+}
+
+/// Eq. 4: capacity fraction after resting `t` seconds from `capacity`:
+/// `x = 1 + (x₀ − 1) e^{−R t}`.
+pub fn capacity_after_rest(capacity: f64, recovery_rate: f64, t: f64) -> f64 {
+    1.0 + (capacity - 1.0) * (-recovery_rate * t).exp()
+}
+
+/// Eq. 5, with the `ln` the printed equation lacks: the rest needed to go
+/// from capacity fraction `capacity` to `p`·Γmax,
+/// `t = −(1/R) ln((1 − p) / (1 − x₀))`. Zero when already there.
+pub fn recovery_time(capacity: f64, p: f64, recovery_rate: f64) -> f64 {
+    if capacity >= p {
+        0.0
+    } else {
+        -((1.0 - p) / (1.0 - capacity)).ln() / recovery_rate
+    }
+}
+
+/// Capacity fraction after `t` seconds of constant load from rest, by
+/// explicit Euler with step `h` (the paper's integration for Table 6's
+/// recovery rows, h = 1 s): `(1 − k f h)^{t/h}`.
+pub fn capacity_after_work_euler(load_ratio: f64, fatigue_rate: f64, t: f64, h: f64) -> f64 {
+    let n = (t / h).round() as i32;
+    (1.0 - fatigue_rate * load_ratio * h).powi(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits() {
+        assert_eq!(endurance_time(0.0, 1.0), f64::INFINITY);
+        assert_eq!(endurance_time(1.0, 1.0), 0.0);
+        assert_eq!(recovery_time(1.0, 0.99, 1.0), 0.0);
+        assert_eq!(holes(f64::INFINITY, 30.0), u64::MAX);
+    }
+}

@@ -1,0 +1,272 @@
+//! Fatigue and recovery at joint level (Sec. 3 of the paper).
+//!
+//! The paper's muscle model, extended to a joint (Sec. 3.3) by reading MVC as
+//! the joint strength Γmax, F_cem as the current strength Γcem and F_load as
+//! the joint load Γ:
+//!
+//! * Eq. 2, fatigue:   dΓcem/dt = −k Γcem Γ/Γmax
+//! * Eq. 3, recovery:  dΓcem/dt = R (Γmax − Γcem)
+//! * Eq. 1, index:     dU/dt = (Γmax/Γcem)(Γ/Γcem)
+//!
+//! The state is carried as the *capacity fraction* x = Γcem/Γmax (and U).
+//! Written in x the equations no longer contain Γmax — dx/dt = −k f x and
+//! dx/dt = R (1 − x) with f = Γ/Γmax, dU/dt = f/x² — so a change of Γmax with
+//! posture rescales Γcem with it and Γcem can never exceed Γmax (x ≤ 1).
+//!
+//! With the loads held constant over a step every law above is
+//! `x(t) = a + (x₀ − a) e^{−b t}` (an [`ExponentialLaw`]); [`step`] advances
+//! the state by that exact solution, so the result does not depend on how a
+//! time span is cut into steps.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{positive, Error, Result};
+use crate::units::per_minute;
+
+/// Fatigue rate k and recovery rate R, both per second.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Rates {
+    /// k [1/s] (the paper: 1 min⁻¹).
+    pub fatigue: f64,
+    /// R [1/s] (the paper: 2.4 min⁻¹).
+    pub recovery: f64,
+}
+
+impl Rates {
+    /// Rates per second; both must be finite and > 0.
+    pub fn new(fatigue: f64, recovery: f64) -> Result<Self> {
+        Ok(Rates {
+            fatigue: positive("fatigue rate k", fatigue)?,
+            recovery: positive("recovery rate R", recovery)?,
+        })
+    }
+
+    /// Rates as the paper states them, per minute (Table 1).
+    pub fn per_minute(fatigue: f64, recovery: f64) -> Result<Self> {
+        Rates::new(per_minute(fatigue), per_minute(recovery))
+    }
+
+    /// The paper's k = 1 min⁻¹ and R = 2.4 min⁻¹.
+    pub fn paper() -> Self {
+        Rates { fatigue: per_minute(1.0), recovery: per_minute(2.4) }
+    }
+}
+
+impl Default for Rates {
+    fn default() -> Self {
+        Rates::paper()
+    }
+}
+
+/// When recovery acts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum RecoveryMode {
+    /// The paper's rule (Sec. 5.1.2): Eq. 2 while working, Eq. 3 only while
+    /// the arm rests. Working with zero load neither fatigues nor recovers.
+    #[default]
+    Paper,
+    /// Fatigue and recovery at once: dx/dt = −k f x + R (1 − x).
+    /// Resting means f = 0.
+    Simultaneous,
+}
+
+/// What a joint experiences during a step; held constant over the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Exertion {
+    /// Load ratio f = Γ/Γmax ≥ 0.
+    pub load_ratio: f64,
+    /// The arm is at rest: no fatigue, recovery by Eq. 3.
+    pub resting: bool,
+}
+
+impl Exertion {
+    /// A load Γ against a strength Γmax (both N·m); Γmax must be > 0.
+    pub fn new(load: f64, strength_max: f64, resting: bool) -> Result<Self> {
+        let strength_max = positive("joint strength Γmax", strength_max)?;
+        if !(load.is_finite() && load >= 0.0) {
+            return Err(Error::InvalidParameter {
+                name: "joint load Γ",
+                value: load,
+                expected: "a finite number >= 0",
+            });
+        }
+        Ok(Exertion { load_ratio: load / strength_max, resting })
+    }
+
+    /// The load ratio that drives fatigue (zero while resting).
+    pub fn effective_ratio(&self) -> f64 {
+        if self.resting {
+            0.0
+        } else {
+            self.load_ratio
+        }
+    }
+}
+
+/// The state of one joint.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct JointState {
+    /// x = Γcem/Γmax, in (0, 1].
+    pub capacity: f64,
+    /// U of Eq. 1 [s].
+    pub fatigue_index: f64,
+}
+
+impl JointState {
+    /// A rested joint: Γcem = Γmax, U = 0.
+    pub const FRESH: JointState = JointState { capacity: 1.0, fatigue_index: 0.0 };
+
+    /// Fatigue level ln(Γmax/Γcem) — what Table 6 prints as "U of 30 s".
+    pub fn fatigue_level(&self) -> f64 {
+        -self.capacity.ln()
+    }
+}
+
+impl Default for JointState {
+    fn default() -> Self {
+        JointState::FRESH
+    }
+}
+
+/// `x(t) = target + (x₀ − target) e^{−rate·t}`, the solution of every law of
+/// Sec. 3 under constant conditions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExponentialLaw {
+    /// Value approached, as a fraction of Γmax.
+    pub target: f64,
+    /// Rate [1/s]; zero means x stays constant.
+    pub rate: f64,
+}
+
+impl ExponentialLaw {
+    /// The law that holds under `exertion` with `rates` and `mode`.
+    pub fn new(rates: &Rates, mode: RecoveryMode, exertion: &Exertion) -> Self {
+        let f = exertion.effective_ratio();
+        match (mode, exertion.resting) {
+            // Eq. 3: recovery towards Γmax.
+            (RecoveryMode::Paper, true) => ExponentialLaw { target: 1.0, rate: rates.recovery },
+            // Eq. 2: exponential decay towards zero.
+            (RecoveryMode::Paper, false) => ExponentialLaw { target: 0.0, rate: rates.fatigue * f },
+            (RecoveryMode::Simultaneous, _) => {
+                let rate = rates.fatigue * f + rates.recovery;
+                ExponentialLaw { target: rates.recovery / rate, rate }
+            }
+        }
+    }
+
+    /// x after `dt` seconds from `x0`.
+    pub fn value(&self, x0: f64, dt: f64) -> f64 {
+        self.target + (x0 - self.target) * (-self.rate * dt).exp()
+    }
+
+    /// Time for x to go from `x0` down to `level`; `Some(0)` if already there,
+    /// `None` if never.
+    pub fn time_to_fall_to(&self, x0: f64, level: f64) -> Option<f64> {
+        if x0 <= level {
+            return Some(0.0);
+        }
+        if self.rate <= 0.0 || self.target >= level {
+            return None;
+        }
+        Some(((x0 - self.target) / (level - self.target)).ln() / self.rate)
+    }
+
+    /// Time for x to rise from `x0` to `level`; `Some(0)` if already there,
+    /// `None` if never.
+    pub fn time_to_rise_to(&self, x0: f64, level: f64) -> Option<f64> {
+        if x0 >= level {
+            return Some(0.0);
+        }
+        if self.rate <= 0.0 || self.target <= level {
+            return None;
+        }
+        Some(((self.target - x0) / (self.target - level)).ln() / self.rate)
+    }
+
+    /// ∫₀^dt f / x(t)² dt — the growth of U (Eq. 1) over the step, exact.
+    pub fn fatigue_index_increment(&self, x0: f64, f: f64, dt: f64) -> f64 {
+        if f == 0.0 || dt == 0.0 {
+            return 0.0;
+        }
+        let (a, b) = (self.target, self.rate);
+        if b == 0.0 {
+            return f * dt / (x0 * x0);
+        }
+        let e = (b * dt).exp_m1();
+        if a == 0.0 {
+            // x = x0 e^{−bt}: ∫ e^{2bt}/x0² dt = expm1(2bt)/(2b x0²).
+            return f * (2.0 * b * dt).exp_m1() / (2.0 * b * x0 * x0);
+        }
+        // x = a + d e^{−bt}, d = x0 − a. With u = e^{bt}:
+        // ∫ dt/x² = [ln(a u + d) + d/(a u + d)] / (b a²) between u = 1 and e^{b dt}.
+        let d = x0 - a;
+        let end = x0 + a * e; // a e^{b dt} + d
+        let ratio = a * e / x0;
+        f * (ratio.ln_1p() - d * ratio / end) / (b * a * a)
+    }
+}
+
+/// Advances a joint over `dt` seconds under constant `exertion`, exactly.
+pub fn step(
+    state: &JointState,
+    rates: &Rates,
+    mode: RecoveryMode,
+    exertion: &Exertion,
+    dt: f64,
+) -> JointState {
+    let law = ExponentialLaw::new(rates, mode, exertion);
+    let f = exertion.effective_ratio();
+    JointState {
+        capacity: law.value(state.capacity, dt).min(1.0),
+        fatigue_index: state.fatigue_index
+            + law.fatigue_index_increment(state.capacity, f, dt),
+    }
+}
+
+/// Time from `state` until Γcem falls to the load Γ (x = f) under constant
+/// `exertion`: `Some(0)` when already exhausted, `None` when it never does
+/// (resting, unloaded, or — simultaneous mode — when recovery balances the load
+/// above Γ).
+pub fn time_to_exhaustion(
+    state: &JointState,
+    rates: &Rates,
+    mode: RecoveryMode,
+    exertion: &Exertion,
+) -> Option<f64> {
+    if exertion.resting || exertion.load_ratio == 0.0 {
+        return None;
+    }
+    ExponentialLaw::new(rates, mode, exertion).time_to_fall_to(state.capacity, exertion.load_ratio)
+}
+
+/// Explicit Euler for the same equations with step `h` — what the paper used
+/// for its recovery rows of Table 6 (h = 1 s). For comparison only.
+pub fn step_euler(
+    state: &JointState,
+    rates: &Rates,
+    mode: RecoveryMode,
+    exertion: &Exertion,
+    h: f64,
+) -> JointState {
+    let law = ExponentialLaw::new(rates, mode, exertion);
+    let f = exertion.effective_ratio();
+    let x = state.capacity;
+    JointState {
+        capacity: (x + h * law.rate * (law.target - x)).min(1.0),
+        fatigue_index: state.fatigue_index + h * f / (x * x),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exertion_rejects_bad_values() {
+        assert!(Exertion::new(f64::NAN, 10.0, false).is_err());
+        assert!(Exertion::new(-1.0, 10.0, false).is_err());
+        assert!(Exertion::new(1.0, 0.0, false).is_err());
+        assert!(Rates::new(0.0, 1.0).is_err());
+        assert!(Rates::per_minute(1.0, f64::INFINITY).is_err());
+    }
+}

@@ -1,0 +1,179 @@
+//! Forward kinematics of the 5-joint right arm (paper Sec. 4.2, Table 3, Eq. 6).
+//!
+//! Khalil–Kleinfinger modified Denavit–Hartenberg convention:
+//! `T_{j-1,j} = Rx(α_j) Tx(d_j) Rz(θ_j) Tz(r_j)`, with `θ_j = q_j + θ_ini,j`.
+//! Eq. (6) is used with its position column corrected to
+//! `(d, −r sin α, r cos α)` (see `paper/NOTES.md`).
+//!
+//! The base frame has x forward and z up (gravity is `(0, 0, −g)`). Frames 1
+//! and 2 sit at the shoulder; frames 3, 4 and 5 at the elbow. At `q = 0` the
+//! arm hangs straight down; the upper arm runs along −z3 from the shoulder
+//! to the elbow and the forearm along −z5 from the elbow to the hand.
+//! Flexion is negative `q1` (shoulder) and negative `q4` (elbow).
+
+use crate::error::{positive, Result};
+use crate::segments::BodySegments;
+use nalgebra::{Matrix3, SMatrix, Vector3};
+use std::f64::consts::FRAC_PI_2;
+
+/// Number of joints of the arm.
+pub const N_JOINTS: usize = 5;
+
+/// `(sin α_j, cos α_j)` of Table 3 (α = −π/2 four times, then +π/2), exact,
+/// so the hot path evaluates only the joint angles' trigonometry.
+const SIN_COS_ALPHA: [(f64, f64); N_JOINTS] = [
+    (-1.0, 0.0),
+    (-1.0, 0.0),
+    (-1.0, 0.0),
+    (-1.0, 0.0),
+    (1.0, 0.0),
+];
+
+/// One row of Table 3 (all `σ = 0`: every joint is revolute).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DhRow {
+    /// `α_j`, rad.
+    pub alpha: f64,
+    /// `d_j`, m.
+    pub d: f64,
+    /// `r_j`, m.
+    pub r: f64,
+    /// `θ_ini,j`, rad: `θ_j = q_j + θ_ini,j`.
+    pub theta_ini: f64,
+}
+
+/// A rigid transform: frame `j` seen from another frame (rotation, origin).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinkTransform {
+    /// Axes of frame `j` as columns.
+    pub rot: Matrix3<f64>,
+    /// Origin of frame `j`, m.
+    pub pos: Vector3<f64>,
+}
+
+impl LinkTransform {
+    /// Eq. (6), corrected: the modified-DH transform of one row at joint angle `q`.
+    pub fn dh(row: &DhRow, q: f64) -> LinkTransform {
+        Self::dh_with(row.alpha.sin_cos(), row, q)
+    }
+
+    /// Eq. (6) with `(sin α, cos α)` given, so that only `θ`'s trigonometry is evaluated.
+    fn dh_with((sa, ca): (f64, f64), row: &DhRow, q: f64) -> LinkTransform {
+        let (st, ct) = (q + row.theta_ini).sin_cos();
+        LinkTransform {
+            #[rustfmt::skip]
+            rot: Matrix3::new(
+                ct,      -st,      0.0,
+                ca * st, ca * ct, -sa,
+                sa * st, sa * ct,  ca,
+            ),
+            pos: Vector3::new(row.d, -row.r * sa, row.r * ca),
+        }
+    }
+}
+
+/// Every joint frame in base coordinates (index `j − 1` for frame `j`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frames {
+    /// Axes of frame `j` in the base frame.
+    pub rot: [Matrix3<f64>; N_JOINTS],
+    /// Origin of frame `j` in the base frame, m.
+    pub pos: [Vector3<f64>; N_JOINTS],
+}
+
+/// The geometry of the arm: the two lengths that Table 3 needs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmChain {
+    /// `RL3`, shoulder to elbow, m (`h_u = 0.186 H`).
+    pub upper_arm_length: f64,
+    /// Elbow to the hand end of the forearm, m (`h_f = 0.146 H`).
+    pub forearm_length: f64,
+}
+
+impl ArmChain {
+    /// A chain with the given positive, finite lengths (m).
+    pub fn new(upper_arm_length: f64, forearm_length: f64) -> Result<ArmChain> {
+        Ok(ArmChain {
+            upper_arm_length: positive("upper arm length", upper_arm_length)?,
+            forearm_length: positive("forearm length", forearm_length)?,
+        })
+    }
+
+    /// The chain of the segments' lengths.
+    pub fn from_segments(segments: &BodySegments) -> ArmChain {
+        ArmChain {
+            upper_arm_length: segments.upper_arm.length,
+            forearm_length: segments.forearm.length,
+        }
+    }
+
+    /// Table 3 with `RL3` = the upper arm length.
+    pub fn dh_table(&self) -> [DhRow; N_JOINTS] {
+        let row = |alpha, r, theta_ini| DhRow {
+            alpha,
+            d: 0.0,
+            r,
+            theta_ini,
+        };
+        [
+            row(-FRAC_PI_2, 0.0, -FRAC_PI_2),
+            row(-FRAC_PI_2, 0.0, -FRAC_PI_2),
+            row(-FRAC_PI_2, -self.upper_arm_length, -FRAC_PI_2),
+            row(-FRAC_PI_2, 0.0, 0.0),
+            row(FRAC_PI_2, 0.0, 0.0),
+        ]
+    }
+
+    /// The link-relative transforms `T_{j-1,j}(q_j)`, j = 1…5 (Eq. 6).
+    pub fn local_transforms(&self, q: &[f64; N_JOINTS]) -> [LinkTransform; N_JOINTS] {
+        let table = self.dh_table();
+        std::array::from_fn(|j| LinkTransform::dh_with(SIN_COS_ALPHA[j], &table[j], q[j]))
+    }
+
+    /// All frames in base coordinates: `T_{0,j} = T_{0,1} ⋯ T_{j-1,j}`.
+    pub fn frames(&self, q: &[f64; N_JOINTS]) -> Frames {
+        let local = self.local_transforms(q);
+        let mut rot = [Matrix3::identity(); N_JOINTS];
+        let mut pos = [Vector3::zeros(); N_JOINTS];
+        let (mut r, mut p) = (Matrix3::identity(), Vector3::zeros());
+        for (j, t) in local.iter().enumerate() {
+            p += r * t.pos;
+            r *= t.rot;
+            rot[j] = r;
+            pos[j] = p;
+        }
+        Frames { rot, pos }
+    }
+
+    /// The elbow (origin of frames 3, 4 and 5), m.
+    pub fn elbow_position(&self, q: &[f64; N_JOINTS]) -> Vector3<f64> {
+        self.frames(q).pos[4]
+    }
+
+    /// Unit vector along the forearm, elbow → hand (`−z5`).
+    pub fn forearm_axis(&self, q: &[f64; N_JOINTS]) -> Vector3<f64> {
+        -self.frames(q).rot[4].column(2).into_owned()
+    }
+
+    /// The hand end of the forearm (wrist/hand point): `o5 − h_f z5`, m.
+    pub fn hand_position(&self, q: &[f64; N_JOINTS]) -> Vector3<f64> {
+        let f = self.frames(q);
+        f.pos[4] - self.forearm_length * f.rot[4].column(2)
+    }
+
+    /// Geometric Jacobian of the point at `distance` (m) beyond the elbow on
+    /// the forearm axis: rows 0–2 linear velocity, rows 3–5 angular velocity;
+    /// column i is `(z_i × (p − o_i), z_i)`.
+    pub fn jacobian(&self, q: &[f64; N_JOINTS], distance: f64) -> SMatrix<f64, 6, N_JOINTS> {
+        let f = self.frames(q);
+        let p = f.pos[4] - distance * f.rot[4].column(2);
+        let mut jac = SMatrix::<f64, 6, N_JOINTS>::zeros();
+        for i in 0..N_JOINTS {
+            let z = f.rot[i].column(2).into_owned();
+            jac.fixed_view_mut::<3, 1>(0, i)
+                .copy_from(&z.cross(&(p - f.pos[i])));
+            jac.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
+        }
+        jac
+    }
+}

@@ -1,0 +1,27 @@
+//! ArmFatigue — the muscle fatigue and recovery model of Ma, Chablat, Bennis,
+//! Zhang and Guillaume (*Virtual and Physical Prototyping* 5(3), 2010) with its
+//! 5-joint arm.
+//!
+//! This crate knows muscles and arms; it knows nothing of FMI. The FMI 2.0
+//! wrapper lives in the `fmi2` crate (`fmi/`), and `fmu` is the one small file
+//! where the two meet (the counterpart of a Reference FMU's `model.c`).
+//!
+//! Units are SI throughout: seconds, metres, kilograms, newtons, N·m, radians.
+//! The paper's per-minute rates are converted once, by [`units::per_minute`].
+
+pub mod error;
+pub mod units;
+
+pub mod fatigue;
+pub mod segments;
+pub mod kinematics;
+pub mod dynamics;
+pub mod strength;
+pub mod endurance;
+pub mod schedule;
+pub mod discomfort;
+pub mod posture;
+
+pub mod arm_model;
+
+pub use error::{Error, Result};

@@ -1,0 +1,54 @@
+//! The paper's printed numbers (Tables 5 and 6), shared by the tests.
+#![allow(dead_code)]
+
+
+/// Population positions of Table 6's columns (header misprint fixed, NOTES.md).
+pub const Z: [f64; 5] = [-2.0, -1.0, 0.0, 1.0, 2.0];
+
+/// Table 5 joint loads |τ1|, |τ4| [N·m] for the 2.5 kg and 3.5 kg tools.
+pub const TABLE5_LOADS: [(f64, f64, f64); 2] = [(2.5, 23.043, 7.394), (3.5, 26.873, 9.672)];
+
+/// A row group of Table 6 for one tool mass.
+pub struct Table6 {
+    pub mass: f64,
+    /// Shoulder load Γ1 and elbow load Γ4 of Table 5 [N·m].
+    pub loads: (f64, f64),
+    pub shoulder_endurance: [f64; 5],
+    pub shoulder_u30: [f64; 5],
+    pub elbow_endurance: [f64; 5],
+    pub elbow_u30: [f64; 5],
+    pub holes: [u64; 5],
+    /// Recovery rows, with the labels corrected as in NOTES.md.
+    pub shoulder_recovery: [f64; 5],
+    pub elbow_recovery: [f64; 5],
+}
+
+pub const TABLE6: [Table6; 2] = [
+    Table6 {
+        mass: 2.5,
+        loads: (23.043, 7.394),
+        shoulder_endurance: [60.155, 140.125, 233.984, 338.456, 451.520],
+        shoulder_u30: [0.283, 0.198, 0.152, 0.124, 0.104],
+        elbow_endurance: [509.083, 936.582, 1413.831, 1928.300, 2472.535],
+        elbow_u30: [0.097, 0.065, 0.049, 0.039, 0.033],
+        holes: [2, 5, 8, 11, 15],
+        shoulder_recovery: [80.243, 72.301, 66.270, 61.412, 57.343],
+        elbow_recovery: [55.584, 46.101, 39.240, 33.863, 29.439],
+    },
+    Table6 {
+        mass: 3.5,
+        loads: (26.873, 9.672),
+        shoulder_endurance: [37.623, 100.198, 174.683, 258.268, 349.221],
+        shoulder_u30: [0.330, 0.231, 0.178, 0.144, 0.122],
+        elbow_endurance: [325.501, 621.517, 955.564, 1318.062, 1703.315],
+        elbow_u30: [0.127, 0.085, 0.064, 0.052, 0.043],
+        holes: [1, 3, 6, 9, 11],
+        shoulder_recovery: [83.542, 75.758, 69.815, 65.011, 60.981],
+        elbow_recovery: [61.945, 52.576, 45.774, 40.432, 36.033],
+    },
+];
+
+/// Relative difference.
+pub fn rel(a: f64, b: f64) -> f64 {
+    ((a - b) / b).abs()
+}
