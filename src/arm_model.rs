@@ -131,6 +131,8 @@ pub struct Instant {
     pub stress_index: f64,
     /// Eq. 12, shoulder plus elbow.
     pub discomfort: f64,
+    /// Eq. 12 of shoulder and elbow.
+    pub joint_discomfort: [f64; 2],
     /// Wrist position, base frame [m].
     pub hand: [f64; 3],
 }
@@ -170,6 +172,8 @@ pub struct JointOutputs {
     pub endurance: f64,
     /// Γcem ≤ Γ.
     pub exhausted: bool,
+    /// Eq. 12 of this joint.
+    pub discomfort: f64,
     /// dΓcem/dt [N·m/s].
     pub strength_rate: f64,
     /// dU/dt [1].
@@ -237,6 +241,18 @@ impl ArmModel {
         Ok(())
     }
 
+    /// Changes some inputs in place; the cached evaluation is dropped only if
+    /// they changed. The caller keeps them valid (see [`ArmInputs::checked`]):
+    /// this is the hot path of an importer setting one input at a time.
+    pub fn update_inputs(&mut self, update: impl FnOnce(&mut ArmInputs)) {
+        let mut inputs = self.inputs;
+        update(&mut inputs);
+        if inputs != self.inputs {
+            self.inputs = inputs;
+            self.cache.set(None);
+        }
+    }
+
     /// The joints' fatigue states (shoulder, elbow).
     pub fn state(&self) -> [JointState; 2] {
         self.state
@@ -283,6 +299,7 @@ impl ArmModel {
             strengths,
             stress_index: stress_index(&[flexion[0] / strengths.shoulder, flexion[1] / strengths.elbow]),
             discomfort: d.total,
+            joint_discomfort: [d.shoulder, d.elbow],
             hand: [hand.x, hand.y, hand.z],
         })
     }
@@ -346,6 +363,7 @@ impl ArmModel {
             load_ratio: f,
             endurance,
             exhausted: s.capacity <= f && f > 0.0 && !self.inputs.resting,
+            discomfort: instant.joint_discomfort[j],
             strength_rate: gmax * law.rate * (law.target - s.capacity),
             fatigue_index_rate: e.effective_ratio() / (s.capacity * s.capacity),
         })

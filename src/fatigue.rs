@@ -118,7 +118,7 @@ impl JointState {
 
     /// Fatigue level ln(Γmax/Γcem) — what Table 6 prints as "U of 30 s".
     pub fn fatigue_level(&self) -> f64 {
-        -self.capacity.ln()
+        0.0 - self.capacity.ln()
     }
 }
 

@@ -23,5 +23,7 @@ pub mod discomfort;
 pub mod posture;
 
 pub mod arm_model;
+pub mod fmu;
+pub mod capi;
 
 pub use error::{Error, Result};

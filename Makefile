@@ -1,0 +1,82 @@
+# ArmFatigue — build, package and test the FMI 2.0 co-simulation FMU.
+#
+#   make venv               Python 3.11 virtual environment in .venv (python/requirements.txt)
+#   make build              cargo build --release  -> target/release/libarmfatigue.so
+#   make model-description  regenerate the top-level modelDescription.xml from the model
+#   make fmu                target/fmu/ArmFatigue.fmu
+#   make test               every test: Rust (cargo test --workspace), C (test-c), Python (pytest)
+#   make demo               python/drilling_study.py against the packaged FMU
+#   make bench              cargo bench
+#   make clean              remove build outputs and caches (make distclean also removes .venv)
+#
+# On a fresh machine only the Rust toolchain, Python 3.11 and pip are needed:
+# `make test` and `make demo` install what they need themselves.
+
+SHELL       := /bin/bash
+.SHELLFLAGS := -euo pipefail -c
+
+PYTHON      ?= python3.11
+CARGO       ?= cargo
+VENV        := .venv
+VENV_PY     := $(VENV)/bin/python
+VENV_STAMP  := $(VENV)/.installed
+REQUIREMENTS := python/requirements.txt
+
+LIBRARY     := target/release/libarmfatigue.so
+FMU         := target/fmu/ArmFatigue.fmu
+MODEL_DESCRIPTION := modelDescription.xml
+
+.PHONY: all venv build model-description fmu test test-rust test-c test-python demo bench clean distclean
+
+all: fmu
+
+# --- Python environment -------------------------------------------------------
+# The stamp is rebuilt when the requirements change; an existing .venv is reused.
+venv: $(VENV_STAMP)
+
+$(VENV_STAMP): $(REQUIREMENTS)
+	test -x $(VENV_PY) || $(PYTHON) -m venv $(VENV)
+	$(VENV_PY) -m pip install --disable-pip-version-check --no-input -q -r $(REQUIREMENTS)
+	touch $@
+
+# --- Rust ---------------------------------------------------------------------
+build:
+	$(CARGO) build --release
+
+model-description:
+	$(CARGO) run --release --example write_model_description > $(MODEL_DESCRIPTION)
+
+# --- FMU ----------------------------------------------------------------------
+# package_fmu.py uses the standard library only; it copies the committed
+# top-level modelDescription.xml (a Rust test keeps it equal to the model's own).
+fmu: build
+	$(PYTHON) python/package_fmu.py --root . --library $(LIBRARY) --output $(FMU)
+
+# --- Tests --------------------------------------------------------------------
+# Every test the project has. test-c is filled in by the C-side tests.
+test: venv fmu test-c test-rust test-python
+
+test-rust:
+	$(CARGO) test --workspace --release
+
+test-c:
+	@true
+
+test-python: venv fmu
+	$(VENV_PY) -m pytest tests/python -q
+
+# --- Demo and benchmarks -------------------------------------------------------
+demo: venv fmu
+	$(VENV_PY) python/drilling_study.py
+
+bench:
+	$(CARGO) bench --workspace
+
+# --- Cleaning -----------------------------------------------------------------
+clean:
+	$(CARGO) clean
+	rm -rf .pytest_cache tests/python/.pytest_cache
+	find python tests -name __pycache__ -type d -prune -exec rm -rf {} +
+
+distclean: clean
+	rm -rf $(VENV)

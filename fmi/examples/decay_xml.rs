@@ -1,0 +1,15 @@
+//! Prints the `modelDescription.xml` of the `decay` example FMU (after validating it).
+
+#[path = "decay/model.rs"]
+mod model;
+
+use fmi2::CoSimModel;
+
+fn main() {
+    let d = model::Decay::description();
+    if let Err(problems) = d.validate() {
+        eprintln!("invalid description:\n  {}", problems.join("\n  "));
+        std::process::exit(1);
+    }
+    print!("{}", d.to_xml());
+}

@@ -1,0 +1,193 @@
+//! Logging through the importer's `fmi2CallbackLogger`, with log categories.
+//!
+//! Every message is passed as `logger(env, instanceName, status, category, "%s", text)`,
+//! so a `%` in a text never reaches printf as a directive. Messages with status
+//! `fmi2Error` or `fmi2Fatal` are always delivered (when a logger exists); all
+//! others only if their category is enabled (`fmi2Instantiate(loggingOn)`,
+//! `fmi2SetDebugLogging`). A NULL logger or a NULL component environment is fine.
+
+use crate::description::ModelDescription;
+use crate::types::{CallbackFunctions, CallbackLogger, ComponentEnvironment, Status};
+use std::ffi::{CStr, CString};
+use std::fmt;
+use std::os::raw::c_char;
+
+/// Category of the wrapper's warnings.
+pub const LOG_STATUS_WARNING: &str = "logStatusWarning";
+/// Category of the wrapper's `fmi2Discard` messages.
+pub const LOG_STATUS_DISCARD: &str = "logStatusDiscard";
+/// Category of every `fmi2Error` message (always delivered).
+pub const LOG_STATUS_ERROR: &str = "logStatusError";
+/// Category of `fmi2Fatal` messages (always delivered).
+pub const LOG_STATUS_FATAL: &str = "logStatusFatal";
+/// Pseudo-category: `fmi2SetDebugLogging` with it switches every category.
+pub const LOG_ALL: &str = "logAll";
+
+/// The wrapper's categories (names from the FMI 2.0 standard's recommended list),
+/// listed in `modelDescription.xml` before the model's own.
+pub const BUILTIN_CATEGORIES: &[(&str, &str)] = &[
+    (LOG_STATUS_WARNING, "Messages with status fmi2Warning"),
+    (LOG_STATUS_DISCARD, "Messages with status fmi2Discard"),
+    (LOG_STATUS_ERROR, "Messages with status fmi2Error (always logged)"),
+    (LOG_STATUS_FATAL, "Messages with status fmi2Fatal (always logged)"),
+    (LOG_ALL, "Switches all categories at once"),
+];
+
+/// All categories of a model: the built-in ones, then the model's (duplicates dropped).
+pub fn all_categories(desc: &ModelDescription) -> Vec<(&str, &str)> {
+    let mut all: Vec<(&str, &str)> = BUILTIN_CATEGORIES.to_vec();
+    for c in &desc.log_categories {
+        if !all.iter().any(|(n, _)| *n == c.name) {
+            all.push((&c.name, &c.description));
+        }
+    }
+    all
+}
+
+/// Calls `f` with a NUL-terminated copy of `text` (interior NULs become `?`),
+/// on the stack for short texts.
+fn with_c_str<R>(text: &str, f: impl FnOnce(*const c_char) -> R) -> R {
+    let bytes = text.as_bytes();
+    let mut stack = [0u8; 384];
+    let mut heap;
+    let buf: &mut [u8] = if bytes.len() < stack.len() {
+        &mut stack[..bytes.len() + 1]
+    } else {
+        heap = vec![0u8; bytes.len() + 1];
+        &mut heap
+    };
+    for (d, &s) in buf.iter_mut().zip(bytes) {
+        *d = if s == 0 { b'?' } else { s };
+    }
+    buf[bytes.len()] = 0;
+    f(buf.as_ptr() as *const c_char)
+}
+
+/// An instance's logger: the importer's callback plus the enabled categories.
+/// Models receive `&Log` in [`crate::CoSimModel::do_step`] and
+/// [`crate::CoSimModel::exit_initialization`].
+pub struct Log {
+    logger: Option<CallbackLogger>,
+    env: ComponentEnvironment,
+    instance_name: CString,
+    categories: Vec<(CString, bool)>,
+}
+
+impl fmt::Debug for Log {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Log")
+            .field("has_logger", &self.logger.is_some())
+            .field("instance_name", &self.instance_name)
+            .field("categories", &self.categories)
+            .finish()
+    }
+}
+
+impl Log {
+    /// A logger for the model `desc`, all categories on if `logging_on`.
+    pub fn new(callbacks: &CallbackFunctions, instance_name: CString, desc: &ModelDescription, logging_on: bool) -> Log {
+        let categories = all_categories(desc)
+            .into_iter()
+            .map(|(n, _)| (CString::new(n.replace('\0', "?")).unwrap_or_default(), logging_on))
+            .collect();
+        Log { logger: callbacks.logger, env: callbacks.component_environment, instance_name, categories }
+    }
+
+    /// A logger that knows no categories (used before an instance exists).
+    pub(crate) fn bare(callbacks: &CallbackFunctions, instance_name: CString) -> Log {
+        Log {
+            logger: callbacks.logger,
+            env: callbacks.component_environment,
+            instance_name,
+            categories: Vec::new(),
+        }
+    }
+
+    pub fn instance_name(&self) -> &CStr {
+        &self.instance_name
+    }
+
+    fn find(&self, category: &str) -> Option<usize> {
+        self.categories.iter().position(|(n, _)| n.as_bytes() == category.as_bytes())
+    }
+
+    /// Whether a message of `status` in `category` would reach the importer
+    /// (check this before formatting an expensive message).
+    pub fn is_enabled(&self, status: Status, category: &str) -> bool {
+        self.logger.is_some()
+            && (status >= Status::Error || self.find(category).is_some_and(|i| self.categories[i].1))
+    }
+
+    /// Logs `message` if [`Log::is_enabled`].
+    pub fn log(&self, status: Status, category: &str, message: &str) {
+        let Some(logger) = self.logger else { return };
+        match self.find(category) {
+            Some(i) if status >= Status::Error || self.categories[i].1 => {
+                self.emit(logger, status, self.categories[i].0.as_ptr(), message)
+            }
+            Some(_) => {}
+            None if status >= Status::Error => {
+                with_c_str(category, |c| self.emit(logger, status, c, message))
+            }
+            None => {}
+        }
+    }
+
+    /// Formats and logs, formatting only if the message will be delivered.
+    pub fn log_fmt(&self, status: Status, category: &str, args: fmt::Arguments<'_>) {
+        if self.is_enabled(status, category) {
+            match args.as_str() {
+                Some(s) => self.log(status, category, s),
+                None => self.log(status, category, &args.to_string()),
+            }
+        }
+    }
+
+    fn emit(&self, logger: CallbackLogger, status: Status, category: *const c_char, message: &str) {
+        with_c_str(message, |m| unsafe {
+            logger(self.env, self.instance_name.as_ptr(), status, category, c"%s".as_ptr(), m)
+        })
+    }
+
+    pub(crate) fn error(&self, args: fmt::Arguments<'_>) {
+        self.log_fmt(Status::Error, LOG_STATUS_ERROR, args)
+    }
+
+    pub(crate) fn warning(&self, args: fmt::Arguments<'_>) {
+        self.log_fmt(Status::Warning, LOG_STATUS_WARNING, args)
+    }
+
+    pub(crate) fn discard(&self, args: fmt::Arguments<'_>) {
+        self.log_fmt(Status::Discard, LOG_STATUS_DISCARD, args)
+    }
+
+    /// `fmi2SetDebugLogging`: with no categories, `on` applies to all; else to the
+    /// named ones (`logAll` = all). An unknown name fails and changes nothing.
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&[u8]]) -> Result<(), String> {
+        let mut picked = Vec::with_capacity(categories.len());
+        for name in categories {
+            if *name == LOG_ALL.as_bytes() {
+                picked.extend(0..self.categories.len());
+            } else {
+                match self.categories.iter().position(|(n, _)| n.as_bytes() == *name) {
+                    Some(i) => picked.push(i),
+                    None => {
+                        let known: Vec<_> = self.categories.iter().map(|(n, _)| n.to_string_lossy()).collect();
+                        return Err(format!(
+                            "unknown log category '{}' (known: {})",
+                            String::from_utf8_lossy(name),
+                            known.join(", ")
+                        ));
+                    }
+                }
+            }
+        }
+        if categories.is_empty() {
+            picked.extend(0..self.categories.len());
+        }
+        for i in picked {
+            self.categories[i].1 = on;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,277 @@
+//! `modelDescription.xml` writer (FMI 2.0, co-simulation only).
+
+use crate::description::*;
+use crate::logging::all_categories;
+use std::fmt::Write;
+
+/// Escapes text for an XML attribute value (also `\t`, `\n`, `\r` as character
+/// references, so that attribute-value normalization keeps them).
+pub(crate) fn escape(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&apos;"),
+            '\t' => out.push_str("&#9;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// An `xs:double` that reads back bit-identically (`{:?}` is the shortest
+/// round-trip form, e.g. `1.0`, `1e-7`).
+pub(crate) fn double(v: f64) -> String {
+    if v.is_nan() {
+        "NaN".into()
+    } else if v == f64::INFINITY {
+        "INF".into()
+    } else if v == f64::NEG_INFINITY {
+        "-INF".into()
+    } else {
+        format!("{v:?}")
+    }
+}
+
+struct Attrs<'a>(&'a mut String);
+
+impl Attrs<'_> {
+    fn s(&mut self, name: &str, value: &str) -> &mut Self {
+        let _ = write!(self.0, " {name}=\"{}\"", escape(value));
+        self
+    }
+    fn opt_s(&mut self, name: &str, value: &str) -> &mut Self {
+        if !value.is_empty() {
+            self.s(name, value);
+        }
+        self
+    }
+    fn opt(&mut self, name: &str, value: Option<&String>) -> &mut Self {
+        if let Some(v) = value {
+            self.s(name, v);
+        }
+        self
+    }
+    fn f(&mut self, name: &str, value: Option<f64>) -> &mut Self {
+        if let Some(v) = value {
+            let _ = write!(self.0, " {name}=\"{}\"", double(v));
+        }
+        self
+    }
+    fn i(&mut self, name: &str, value: Option<i64>) -> &mut Self {
+        if let Some(v) = value {
+            let _ = write!(self.0, " {name}=\"{v}\"");
+        }
+        self
+    }
+}
+
+impl ModelDescription {
+    /// The `modelDescription.xml` of this model, for co-simulation.
+    ///
+    /// Call [`ModelDescription::validate`] first: this function writes what it is
+    /// given. The wrapper's built-in log categories are listed before the model's
+    /// own; the `ModelStructure` is derived ([`ModelDescription::outputs`],
+    /// [`ModelDescription::derivatives`], [`ModelDescription::initial_unknowns`]).
+    pub fn to_xml(&self) -> String {
+        let mut x = String::with_capacity(4096 + 256 * self.variables.len());
+        x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription");
+        Attrs(&mut x)
+            .s("fmiVersion", "2.0")
+            .s("modelName", &self.model_name)
+            .s("guid", &self.guid)
+            .opt_s("description", &self.description)
+            .opt_s("author", &self.author)
+            .opt_s("version", &self.version)
+            .opt_s("copyright", &self.copyright)
+            .opt_s("license", &self.license)
+            .opt_s("generationTool", &self.generation_tool)
+            .s(
+                "variableNamingConvention",
+                match self.variable_naming_convention {
+                    NamingConvention::Flat => "flat",
+                    NamingConvention::Structured => "structured",
+                },
+            );
+        x.push_str(">\n  <CoSimulation");
+        Attrs(&mut x)
+            .s("modelIdentifier", &self.model_identifier)
+            .s("needsExecutionTool", "false")
+            .s("canHandleVariableCommunicationStepSize", "true")
+            .s("canInterpolateInputs", "false")
+            .s("maxOutputDerivativeOrder", "0")
+            .s("canRunAsynchronuously", "false")
+            .s("canBeInstantiatedOnlyOncePerProcess", "false")
+            .s("canNotUseMemoryManagementFunctions", "true")
+            .s("canGetAndSetFMUstate", "true")
+            .s("canSerializeFMUstate", "true")
+            .s("providesDirectionalDerivative", "false");
+        x.push_str("/>\n");
+
+        if !self.unit_definitions.is_empty() {
+            x.push_str("  <UnitDefinitions>\n");
+            for u in &self.unit_definitions {
+                x.push_str("    <Unit");
+                Attrs(&mut x).s("name", &u.name);
+                x.push_str(">\n");
+                if let Some(b) = &u.base_unit {
+                    x.push_str("      <BaseUnit");
+                    let nz = |e: i32| if e != 0 { Some(e as i64) } else { None };
+                    Attrs(&mut x)
+                        .i("kg", nz(b.kg))
+                        .i("m", nz(b.m))
+                        .i("s", nz(b.s))
+                        .i("A", nz(b.a))
+                        .i("K", nz(b.k))
+                        .i("mol", nz(b.mol))
+                        .i("cd", nz(b.cd))
+                        .i("rad", nz(b.rad))
+                        .f("factor", if b.factor != 1.0 { Some(b.factor) } else { None })
+                        .f("offset", if b.offset != 0.0 { Some(b.offset) } else { None });
+                    x.push_str("/>\n");
+                }
+                for d in &u.display_units {
+                    x.push_str("      <DisplayUnit");
+                    Attrs(&mut x).s("name", &d.name).f("factor", Some(d.factor)).f("offset", Some(d.offset));
+                    x.push_str("/>\n");
+                }
+                x.push_str("    </Unit>\n");
+            }
+            x.push_str("  </UnitDefinitions>\n");
+        }
+
+        if !self.type_definitions.is_empty() {
+            x.push_str("  <TypeDefinitions>\n");
+            for t in &self.type_definitions {
+                x.push_str("    <SimpleType");
+                Attrs(&mut x).s("name", &t.name).opt_s("description", &t.description);
+                x.push_str(">\n      <Enumeration>\n");
+                for it in &t.items {
+                    x.push_str("        <Item");
+                    Attrs(&mut x)
+                        .s("name", &it.name)
+                        .i("value", Some(it.value as i64))
+                        .opt_s("description", &it.description);
+                    x.push_str("/>\n");
+                }
+                x.push_str("      </Enumeration>\n    </SimpleType>\n");
+            }
+            x.push_str("  </TypeDefinitions>\n");
+        }
+
+        x.push_str("  <LogCategories>\n");
+        for (name, description) in all_categories(self) {
+            x.push_str("    <Category");
+            Attrs(&mut x).s("name", name).opt_s("description", description);
+            x.push_str("/>\n");
+        }
+        x.push_str("  </LogCategories>\n");
+
+        if let Some(e) = &self.default_experiment {
+            x.push_str("  <DefaultExperiment");
+            Attrs(&mut x)
+                .f("startTime", e.start_time)
+                .f("stopTime", e.stop_time)
+                .f("tolerance", e.tolerance)
+                .f("stepSize", e.step_size);
+            x.push_str("/>\n");
+        }
+
+        x.push_str("  <ModelVariables>\n");
+        for (i, v) in self.variables.iter().enumerate() {
+            let _ = writeln!(x, "    <!-- Index {} -->", i + 1);
+            x.push_str("    <ScalarVariable");
+            let mut a = Attrs(&mut x);
+            a.s("name", &v.name)
+                .i("valueReference", Some(v.value_reference as i64))
+                .opt_s("description", &v.description)
+                .s("causality", v.causality.as_str())
+                .s("variability", v.variability.as_str());
+            if allowed_initials(v.causality, v.variability).is_some_and(|list| !list.is_empty()) {
+                if let Some(init) = v.effective_initial() {
+                    a.s("initial", init.as_str());
+                }
+            }
+            x.push_str(">\n      ");
+            match &v.kind {
+                Kind::Real(r) => {
+                    x.push_str("<Real");
+                    let derivative = r
+                        .derivative
+                        .and_then(|vr| self.real_position(vr))
+                        .map(|p| p as i64 + 1);
+                    Attrs(&mut x)
+                        .opt("quantity", r.quantity.as_ref())
+                        .opt("unit", r.unit.as_ref())
+                        .opt("displayUnit", r.display_unit.as_ref())
+                        .f("start", r.start)
+                        .f("min", r.min)
+                        .f("max", r.max)
+                        .f("nominal", r.nominal)
+                        .i("derivative", derivative);
+                }
+                Kind::Integer(n) => {
+                    x.push_str("<Integer");
+                    Attrs(&mut x)
+                        .opt("quantity", n.quantity.as_ref())
+                        .i("start", n.start.map(i64::from))
+                        .i("min", n.min.map(i64::from))
+                        .i("max", n.max.map(i64::from));
+                }
+                Kind::Boolean(b) => {
+                    x.push_str("<Boolean");
+                    if let Some(s) = b.start {
+                        Attrs(&mut x).s("start", if s { "true" } else { "false" });
+                    }
+                }
+                Kind::Enumeration(e) => {
+                    x.push_str("<Enumeration");
+                    Attrs(&mut x).s("declaredType", &e.type_name).i("start", e.start.map(i64::from));
+                }
+            }
+            x.push_str("/>\n    </ScalarVariable>\n");
+        }
+        x.push_str("  </ModelVariables>\n");
+
+        x.push_str("  <ModelStructure>\n");
+        for (element, list) in [
+            ("Outputs", self.outputs()),
+            ("Derivatives", self.derivatives()),
+            ("InitialUnknowns", self.initial_unknowns()),
+        ] {
+            if list.is_empty() {
+                continue;
+            }
+            let _ = writeln!(x, "    <{element}>");
+            for index in list {
+                let _ = writeln!(x, "      <Unknown index=\"{index}\"/>");
+            }
+            let _ = writeln!(x, "    </{element}>");
+        }
+        x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn escapes_markup_and_whitespace() {
+        assert_eq!(escape("a<b>&\"c'\n"), "a&lt;b&gt;&amp;&quot;c&apos;&#10;");
+    }
+
+    #[test]
+    fn doubles_round_trip() {
+        for v in [0.0, -0.0, 1.0, 0.1, 1e-7, 1e300, f64::MAX, f64::MIN_POSITIVE, 123456.789] {
+            assert_eq!(double(v).parse::<f64>().unwrap().to_bits(), v.to_bits());
+        }
+        assert_eq!(double(f64::INFINITY), "INF");
+    }
+}

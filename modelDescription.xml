@@ -1,0 +1,460 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ArmFatigue" guid="{6d0c7e9e-4b1f-4a8e-9f3c-2a1b5e7d9c41}" description="Muscle fatigue and recovery of shoulder and elbow flexion with a 5-joint arm (Ma, Chablat, Bennis, Zhang, Guillaume 2010)" author="ArmFatigue developers" version="0.1.0" license="MIT" generationTool="fmi2 (Rust) 0.1.0" variableNamingConvention="flat">
+  <CoSimulation modelIdentifier="ArmFatigue" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232" offset="0.0"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+      <DisplayUnit name="1/min" factor="60.0" offset="0.0"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="StrengthMode" description="where the maximum strength comes from">
+      <Enumeration>
+        <Item name="posture_regression" value="1" description="Chaffin-form regression in the elbow and shoulder angles"/>
+        <Item name="fixed" value="2" description="mean and SD given (Table 5)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RecoveryMode" description="when recovery acts">
+      <Enumeration>
+        <Item name="paper" value="1" description="fatigue while working, recovery (Eq. 3) only while resting"/>
+        <Item name="simultaneous" value="2" description="fatigue and recovery at once"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="PenaltyForm" description="limit penalty of Eq. 14-15">
+      <Enumeration>
+        <Item name="vanishing_inside" value="1" description="(sin/2 + 1/2)^100: 1 at a limit, ~0 inside"/>
+        <Item name="as_printed" value="2" description="(sin/2 + 1)^100 as printed in the paper"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Switches all categories at once"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="600.0" stepSize="1.0"/>
+  <ModelVariables>
+    <!-- Index 1 -->
+    <ScalarVariable name="q1" valueReference="0" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+    </ScalarVariable>
+    <!-- Index 2 -->
+    <ScalarVariable name="q2" valueReference="1" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 3 -->
+    <ScalarVariable name="q3" valueReference="2" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 4 -->
+    <ScalarVariable name="q4" valueReference="3" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+    </ScalarVariable>
+    <!-- Index 5 -->
+    <ScalarVariable name="q5" valueReference="4" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 6 -->
+    <ScalarVariable name="qd1" valueReference="5" description="joint velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 7 -->
+    <ScalarVariable name="qd2" valueReference="6" description="joint velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 8 -->
+    <ScalarVariable name="qd3" valueReference="7" description="joint velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 9 -->
+    <ScalarVariable name="qd4" valueReference="8" description="joint velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 10 -->
+    <ScalarVariable name="qd5" valueReference="9" description="joint velocity" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 11 -->
+    <ScalarVariable name="qdd1" valueReference="10" description="joint acceleration" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 12 -->
+    <ScalarVariable name="qdd2" valueReference="11" description="joint acceleration" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 13 -->
+    <ScalarVariable name="qdd3" valueReference="12" description="joint acceleration" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 14 -->
+    <ScalarVariable name="qdd4" valueReference="13" description="joint acceleration" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 15 -->
+    <ScalarVariable name="qdd5" valueReference="14" description="joint acceleration" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 16 -->
+    <ScalarVariable name="load_mass" valueReference="15" description="tool mass held in the hand" causality="input" variability="continuous">
+      <Real unit="kg" start="2.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 17 -->
+    <ScalarVariable name="thrust" valueReference="16" description="drilling thrust along the forearm axis, pushing the hand toward the elbow" causality="input" variability="continuous">
+      <Real unit="N" start="24.525"/>
+    </ScalarVariable>
+    <!-- Index 18 -->
+    <ScalarVariable name="force_x" valueReference="17" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 19 -->
+    <ScalarVariable name="force_y" valueReference="18" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 20 -->
+    <ScalarVariable name="force_z" valueReference="19" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 21 -->
+    <ScalarVariable name="body_mass" valueReference="20" description="body mass M (Eq. 7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="70.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 22 -->
+    <ScalarVariable name="body_height" valueReference="21" description="body height H (Eq. 8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.7" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 23 -->
+    <ScalarVariable name="gravity" valueReference="22" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" start="9.81" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 24 -->
+    <ScalarVariable name="tool_offset" valueReference="23" description="tool centre of mass beyond the wrist on the forearm axis" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 25 -->
+    <ScalarVariable name="fatigue_rate" valueReference="24" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" displayUnit="1/min" start="0.016666666666666666" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 26 -->
+    <ScalarVariable name="recovery_rate" valueReference="25" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" displayUnit="1/min" start="0.04" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 27 -->
+    <ScalarVariable name="strength_z" valueReference="26" description="population position z: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="-4.0" max="4.0"/>
+    </ScalarVariable>
+    <!-- Index 28 -->
+    <ScalarVariable name="shoulder.strength_mean" valueReference="27" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="75.62" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 29 -->
+    <ScalarVariable name="shoulder.strength_sd" valueReference="28" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="17.476" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 30 -->
+    <ScalarVariable name="elbow.strength_mean" valueReference="29" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="75.141" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 31 -->
+    <ScalarVariable name="elbow.strength_sd" valueReference="30" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="18.47" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 32 -->
+    <ScalarVariable name="strength.shoulder_angle_offset" valueReference="31" description="posture mode: Chaffin&apos;s shoulder angle at q1 = 0 (assumption, docs/model.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+    </ScalarVariable>
+    <!-- Index 33 -->
+    <ScalarVariable name="endurance_cap" valueReference="32" description="endurance reported when the joint never exhausts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="86400.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 34 -->
+    <ScalarVariable name="discomfort.shoulder.lower" valueReference="33" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="-1.0471975511965976"/>
+    </ScalarVariable>
+    <!-- Index 35 -->
+    <ScalarVariable name="discomfort.shoulder.upper" valueReference="34" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+    </ScalarVariable>
+    <!-- Index 36 -->
+    <ScalarVariable name="discomfort.shoulder.neutral" valueReference="35" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 37 -->
+    <ScalarVariable name="discomfort.shoulder.weight" valueReference="36" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 38 -->
+    <ScalarVariable name="discomfort.elbow.lower" valueReference="37" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- Index 39 -->
+    <ScalarVariable name="discomfort.elbow.upper" valueReference="38" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+    </ScalarVariable>
+    <!-- Index 40 -->
+    <ScalarVariable name="discomfort.elbow.neutral" valueReference="39" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="1.2217304763960306"/>
+    </ScalarVariable>
+    <!-- Index 41 -->
+    <ScalarVariable name="discomfort.elbow.weight" valueReference="40" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- Index 42 -->
+    <ScalarVariable name="tau1" valueReference="41" description="actuator torque, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 43 -->
+    <ScalarVariable name="tau2" valueReference="42" description="actuator torque, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 44 -->
+    <ScalarVariable name="tau3" valueReference="43" description="actuator torque, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 45 -->
+    <ScalarVariable name="tau4" valueReference="44" description="actuator torque, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 46 -->
+    <ScalarVariable name="tau5" valueReference="45" description="actuator torque, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 47 -->
+    <ScalarVariable name="shoulder.load" valueReference="46" description="flexion load (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 48 -->
+    <ScalarVariable name="shoulder.strength_max" valueReference="47" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 49 -->
+    <ScalarVariable name="shoulder.strength" valueReference="48" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 50 -->
+    <ScalarVariable name="shoulder.U" valueReference="49" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- Index 51 -->
+    <ScalarVariable name="shoulder.fatigue_level" valueReference="50" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 52 -->
+    <ScalarVariable name="shoulder.load_ratio" valueReference="51" description="load / strength_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 53 -->
+    <ScalarVariable name="shoulder.endurance" valueReference="52" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- Index 54 -->
+    <ScalarVariable name="shoulder.discomfort" valueReference="53" description="discomfort (Eq. 12) of this joint" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 55 -->
+    <ScalarVariable name="der(shoulder.strength)" valueReference="54" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="49"/>
+    </ScalarVariable>
+    <!-- Index 56 -->
+    <ScalarVariable name="der(shoulder.U)" valueReference="55" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" derivative="50"/>
+    </ScalarVariable>
+    <!-- Index 57 -->
+    <ScalarVariable name="elbow.load" valueReference="56" description="flexion load (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 58 -->
+    <ScalarVariable name="elbow.strength_max" valueReference="57" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 59 -->
+    <ScalarVariable name="elbow.strength" valueReference="58" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- Index 60 -->
+    <ScalarVariable name="elbow.U" valueReference="59" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- Index 61 -->
+    <ScalarVariable name="elbow.fatigue_level" valueReference="60" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 62 -->
+    <ScalarVariable name="elbow.load_ratio" valueReference="61" description="load / strength_max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 63 -->
+    <ScalarVariable name="elbow.endurance" valueReference="62" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- Index 64 -->
+    <ScalarVariable name="elbow.discomfort" valueReference="63" description="discomfort (Eq. 12) of this joint" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 65 -->
+    <ScalarVariable name="der(elbow.strength)" valueReference="64" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m/s" derivative="59"/>
+    </ScalarVariable>
+    <!-- Index 66 -->
+    <ScalarVariable name="der(elbow.U)" valueReference="65" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="1" derivative="60"/>
+    </ScalarVariable>
+    <!-- Index 67 -->
+    <ScalarVariable name="stress_index" valueReference="66" description="stress index (Eq. 11)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 68 -->
+    <ScalarVariable name="discomfort" valueReference="67" description="discomfort of shoulder plus elbow (Eq. 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- Index 69 -->
+    <ScalarVariable name="hand_x" valueReference="68" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 70 -->
+    <ScalarVariable name="hand_y" valueReference="69" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 71 -->
+    <ScalarVariable name="hand_z" valueReference="70" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- Index 72 -->
+    <ScalarVariable name="strength_mode" valueReference="0" description="strength model" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="StrengthMode" start="2"/>
+    </ScalarVariable>
+    <!-- Index 73 -->
+    <ScalarVariable name="recovery_mode" valueReference="1" description="recovery rule" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RecoveryMode" start="1"/>
+    </ScalarVariable>
+    <!-- Index 74 -->
+    <ScalarVariable name="discomfort.penalty_form" valueReference="2" description="limit penalty form (docs/model.md)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="PenaltyForm" start="1"/>
+    </ScalarVariable>
+    <!-- Index 75 -->
+    <ScalarVariable name="resting" valueReference="0" description="the arm rests: no fatigue, recovery by Eq. 3" causality="input" variability="discrete">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- Index 76 -->
+    <ScalarVariable name="stop_at_exhaustion" valueReference="1" description="end a step at the exact exhaustion time with fmi2Discard" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- Index 77 -->
+    <ScalarVariable name="shoulder.exhausted" valueReference="2" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- Index 78 -->
+    <ScalarVariable name="elbow.exhausted" valueReference="3" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

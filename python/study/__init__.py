@@ -1,0 +1,26 @@
+"""The paper's drilling study (Ma et al. 2010, Sec. 4-5) run on the ArmFatigue FMU.
+
+Modules:
+
+* ``fmu``       -- a small driver of the FMI 2.0 co-simulation FMU over fmpy.fmi2
+* ``paper``     -- the paper's printed numbers and the study's fixed settings
+* ``tables``    -- Tables 5 and 6 recomputed on the FMU
+* ``holding``   -- Γcem over time while holding the drill (Fig. 6-9)
+* ``cycles``    -- work-rest schedules and the shortest safe rest (Fig. 10-11)
+* ``posture``   -- working distance, stress, discomfort, Eq. 10 (Fig. 12-14)
+* ``strength``  -- flexion strength over the joint range (Fig. 5)
+* ``report``    -- Markdown and CSV output
+* ``figures``   -- the PNG figures (matplotlib, Agg)
+* ``progress``  -- a tiny progress bar on stderr
+* ``cli``       -- the command line (python/drilling_study.py)
+"""
+
+__all__ = ["StudyError"]
+
+
+class StudyError(Exception):
+    """An error the study reports as a message (no traceback)."""
+
+    def __init__(self, message: str, exit_code: int = 1):
+        super().__init__(message)
+        self.exit_code = exit_code

@@ -1,0 +1,323 @@
+//! The FMU: where the model meets the generic FMI 2.0 wrapper (`fmi2`,
+//! in `fmi/`) — the counterpart of a Reference FMU's `model.c`. The wrapper
+//! owns the state machine, time, checks, logging and state serialization;
+//! this file only maps value references to [`ArmModel`] and steps it.
+
+pub mod variables;
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use fmi2::{CoSimModel, Log, ModelDescription, StepOutcome};
+use serde::{Deserialize, Serialize};
+
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome as ArmStep};
+use crate::discomfort::PenaltyForm;
+use crate::fatigue::{JointState, RecoveryMode};
+use crate::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
+use variables::*;
+
+/// File in the FMU's `resources/` holding the posture-regression coefficients.
+pub const COEFFICIENTS_FILE: &str = "strength_coefficients.json";
+
+/// The parameters as the importer set them (the strength data of both modes
+/// are kept, so switching `strength_mode` loses nothing).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Settings {
+    params: ArmParameters,
+    fixed: [Population; 2],
+    coefficients: StrengthCoefficients,
+    strength_mode: i32,
+    stop_at_exhaustion: bool,
+}
+
+impl Settings {
+    fn parameters(&self) -> ArmParameters {
+        let strength = if self.strength_mode == STRENGTH_POSTURE {
+            StrengthModel::Posture(self.coefficients)
+        } else {
+            StrengthModel::Fixed { shoulder: self.fixed[0], elbow: self.fixed[1] }
+        };
+        ArmParameters { strength, ..self.params }
+    }
+}
+
+/// Everything an FMU state holds.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Snapshot {
+    settings: Settings,
+    inputs: ArmInputs,
+    state: [JointState; 2],
+}
+
+/// One FMU instance's model.
+#[derive(Debug, Clone)]
+pub struct ArmFmu {
+    settings: Settings,
+    initial: Settings,
+    model: ArmModel,
+    reals: &'static [RealVar],
+}
+
+fn real_table() -> &'static [RealVar] {
+    static TABLE: OnceLock<Vec<RealVar>> = OnceLock::new();
+    TABLE.get_or_init(reals)
+}
+
+impl ArmFmu {
+    fn new(coefficients: StrengthCoefficients) -> Result<Self, String> {
+        let settings = Settings {
+            params: ArmParameters::default(),
+            fixed: [TABLE5_SHOULDER, TABLE5_ELBOW],
+            coefficients,
+            strength_mode: STRENGTH_FIXED,
+            stop_at_exhaustion: false,
+        };
+        let model = ArmModel::new(settings.parameters()).map_err(|e| e.to_string())?;
+        Ok(ArmFmu { settings, initial: settings, model, reals: real_table() })
+    }
+
+    /// Rebuilds the model after a parameter change, keeping inputs and state;
+    /// an invalid combination keeps the previous model (checked again when
+    /// initialization ends).
+    fn rebuild(&mut self) -> Result<(), String> {
+        let mut model = ArmModel::new(self.settings.parameters()).map_err(|e| e.to_string())?;
+        model.update_inputs(|i| *i = *self.model.inputs());
+        model.set_state(self.model.state()).map_err(|e| e.to_string())?;
+        self.model = model;
+        Ok(())
+    }
+
+    fn real(&self, var: RealVar) -> f64 {
+        use RealVar::*;
+        let p = &self.settings.params;
+        let i = self.model.inputs();
+        let ranges = [p.discomfort.shoulder, p.discomfort.elbow];
+        match var {
+            Q(k) => i.q[k],
+            Qd(k) => i.qd[k],
+            Qdd(k) => i.qdd[k],
+            LoadMass => i.load_mass,
+            Thrust => i.thrust,
+            Force(k) => i.hand_force[k],
+            BodyMass => p.body_mass,
+            BodyHeight => p.body_height,
+            Gravity => p.gravity,
+            ToolOffset => p.tool_offset,
+            FatigueRate => p.rates.fatigue,
+            RecoveryRate => p.rates.recovery,
+            StrengthZ => p.strength_z,
+            StrengthMean(j) => self.settings.fixed[j].mean,
+            StrengthSd(j) => self.settings.fixed[j].sd,
+            ShoulderAngleOffset => self.settings.coefficients.angles.shoulder_offset_deg.to_radians(),
+            EnduranceCap => p.endurance_cap,
+            Range(j, r) => match r {
+                RangeVar::Lower => ranges[j].lower,
+                RangeVar::Upper => ranges[j].upper,
+                RangeVar::Neutral => ranges[j].neutral,
+                RangeVar::Weight => ranges[j].weight,
+            },
+            Tau(k) => self.model.instant().map_or(f64::NAN, |x| x.tau[k]),
+            StressIndex => self.model.instant().map_or(f64::NAN, |x| x.stress_index),
+            Discomfort => self.model.instant().map_or(f64::NAN, |x| x.discomfort),
+            Hand(k) => self.model.instant().map_or(f64::NAN, |x| x.hand[k]),
+            Joint(j, x) => {
+                let Ok(o) = self.model.joint_outputs(j) else { return f64::NAN };
+                match x {
+                    JointVar::Load => o.load,
+                    JointVar::StrengthMax => o.strength_max,
+                    JointVar::Strength => o.strength,
+                    JointVar::U => o.fatigue_index,
+                    JointVar::FatigueLevel => o.fatigue_level,
+                    JointVar::LoadRatio => o.load_ratio,
+                    JointVar::Endurance => o.endurance,
+                    JointVar::Discomfort => o.discomfort,
+                    JointVar::DerStrength => o.strength_rate,
+                    JointVar::DerU => o.fatigue_index_rate,
+                }
+            }
+        }
+    }
+
+    /// Stores a parameter value into `settings` (no validation).
+    fn store_parameter(&mut self, var: RealVar, value: f64) {
+        use RealVar::*;
+        let s = &mut self.settings;
+        let p = &mut s.params;
+        match var {
+            BodyMass => p.body_mass = value,
+            BodyHeight => p.body_height = value,
+            Gravity => p.gravity = value,
+            ToolOffset => p.tool_offset = value,
+            FatigueRate => p.rates.fatigue = value,
+            RecoveryRate => p.rates.recovery = value,
+            StrengthZ => p.strength_z = value,
+            StrengthMean(j) => s.fixed[j].mean = value,
+            StrengthSd(j) => s.fixed[j].sd = value,
+            ShoulderAngleOffset => s.coefficients.angles.shoulder_offset_deg = value.to_degrees(),
+            EnduranceCap => p.endurance_cap = value,
+            Range(j, r) => {
+                let range = if j == 0 { &mut p.discomfort.shoulder } else { &mut p.discomfort.elbow };
+                match r {
+                    RangeVar::Lower => range.lower = value,
+                    RangeVar::Upper => range.upper = value,
+                    RangeVar::Neutral => range.neutral = value,
+                    RangeVar::Weight => range.weight = value,
+                }
+            }
+            _ => {}
+        }
+    }
+
+    fn is_input(var: RealVar) -> bool {
+        use RealVar::*;
+        matches!(var, Q(_) | Qd(_) | Qdd(_) | LoadMass | Thrust | Force(_))
+    }
+}
+
+/// Single-value checks the wrapper cannot know (combinations are checked when
+/// initialization ends).
+fn check_parameter(var: RealVar, value: f64) -> Result<(), String> {
+    use RealVar::*;
+    let positive = |what: &str| if value > 0.0 { Ok(()) } else { Err(format!("{what} must be > 0, got {value}")) };
+    match var {
+        BodyMass => positive("body_mass"),
+        BodyHeight => positive("body_height"),
+        Gravity => positive("gravity"),
+        FatigueRate => positive("fatigue_rate"),
+        RecoveryRate => positive("recovery_rate"),
+        EnduranceCap => positive("endurance_cap"),
+        StrengthMean(_) => positive("strength_mean"),
+        LoadMass | ToolOffset | StrengthSd(_) if value < 0.0 => Err(format!("value must be >= 0, got {value}")),
+        _ => Ok(()),
+    }
+}
+
+impl CoSimModel for ArmFmu {
+    type Snapshot = Snapshot;
+
+    fn description() -> &'static ModelDescription {
+        static DESCRIPTION: OnceLock<ModelDescription> = OnceLock::new();
+        DESCRIPTION.get_or_init(description)
+    }
+
+    fn instantiate(resource_dir: Option<&Path>) -> Result<Self, String> {
+        let coefficients = match resource_dir.map(|d| d.join(COEFFICIENTS_FILE)) {
+            Some(path) if path.exists() => StrengthCoefficients::from_file(&path).map_err(|e| e.to_string())?,
+            _ => StrengthCoefficients::stobbe_scaled_to_table5(),
+        };
+        ArmFmu::new(coefficients)
+    }
+
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        self.reals.get(vr as usize).map(|&v| self.real(v))
+    }
+
+    fn get_integer(&self, vr: u32) -> Option<i32> {
+        let p = &self.settings.params;
+        Some(match INTEGERS.get(vr as usize)? {
+            IntVar::StrengthMode => self.settings.strength_mode,
+            IntVar::RecoveryMode => match p.recovery_mode {
+                RecoveryMode::Paper => RECOVERY_PAPER,
+                RecoveryMode::Simultaneous => RECOVERY_SIMULTANEOUS,
+            },
+            IntVar::PenaltyForm => match p.discomfort.penalty {
+                PenaltyForm::VanishingInside => PENALTY_VANISHING,
+                PenaltyForm::AsPrinted => PENALTY_AS_PRINTED,
+            },
+        })
+    }
+
+    fn get_boolean(&self, vr: u32) -> Option<bool> {
+        Some(match BOOLEANS.get(vr as usize)? {
+            BoolVar::Resting => self.model.inputs().resting,
+            BoolVar::StopAtExhaustion => self.settings.stop_at_exhaustion,
+            BoolVar::Exhausted(j) => self.model.joint_outputs(*j).map(|o| o.exhausted).unwrap_or(false),
+        })
+    }
+
+    fn check_real(&self, vr: u32, value: f64) -> Result<(), String> {
+        match self.reals.get(vr as usize) {
+            Some(&v) => check_parameter(v, value),
+            None => Err(format!("no Real variable with value reference {vr}")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) {
+        let Some(&var) = self.reals.get(vr as usize) else { return };
+        if ArmFmu::is_input(var) {
+            use RealVar::*;
+            self.model.update_inputs(|i| match var {
+                Q(k) => i.q[k] = value,
+                Qd(k) => i.qd[k] = value,
+                Qdd(k) => i.qdd[k] = value,
+                LoadMass => i.load_mass = value,
+                Thrust => i.thrust = value,
+                Force(k) => i.hand_force[k] = value,
+                _ => {}
+            });
+        } else {
+            self.store_parameter(var, value);
+            let _ = self.rebuild();
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) {
+        let p = &mut self.settings.params;
+        match INTEGERS.get(vr as usize) {
+            Some(IntVar::StrengthMode) => self.settings.strength_mode = value,
+            Some(IntVar::RecoveryMode) => {
+                p.recovery_mode = if value == RECOVERY_SIMULTANEOUS { RecoveryMode::Simultaneous } else { RecoveryMode::Paper }
+            }
+            Some(IntVar::PenaltyForm) => {
+                p.discomfort.penalty = if value == PENALTY_AS_PRINTED { PenaltyForm::AsPrinted } else { PenaltyForm::VanishingInside }
+            }
+            None => return,
+        }
+        let _ = self.rebuild();
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) {
+        match BOOLEANS.get(vr as usize) {
+            Some(BoolVar::Resting) => self.model.update_inputs(|i| i.resting = value),
+            Some(BoolVar::StopAtExhaustion) => self.settings.stop_at_exhaustion = value,
+            _ => {}
+        }
+    }
+
+    fn exit_initialization(&mut self, _start_time: f64, _log: &Log) -> Result<(), String> {
+        self.rebuild()?;
+        self.model.instant().map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    fn do_step(&mut self, current_time: f64, step: f64, _log: &Log) -> StepOutcome {
+        match self.model.step(step, self.settings.stop_at_exhaustion) {
+            Ok(ArmStep::Completed) => StepOutcome::Ok,
+            Ok(ArmStep::Exhausted { elapsed, .. }) => StepOutcome::Discard { end_time: current_time + elapsed },
+            Err(e) => StepOutcome::Error(format!("step from t = {current_time} s failed: {e}")),
+        }
+    }
+
+    fn reset(&mut self) {
+        if let Ok(fresh) = ArmFmu::new(self.initial.coefficients) {
+            *self = fresh;
+        }
+    }
+
+    fn snapshot(&self) -> Snapshot {
+        Snapshot { settings: self.settings, inputs: *self.model.inputs(), state: self.model.state() }
+    }
+
+    fn restore(&mut self, snapshot: &Snapshot) {
+        self.settings = snapshot.settings;
+        if let Ok(mut model) = ArmModel::new(self.settings.parameters()) {
+            model.update_inputs(|i| *i = snapshot.inputs);
+            if model.set_state(snapshot.state).is_ok() {
+                self.model = model;
+            }
+        }
+    }
+}
+
+fmi2::export_fmi2!(ArmFmu);

@@ -1,0 +1,305 @@
+//! The FMU's variable table — the one place where names, value references,
+//! units and start values are written down. `modelDescription.xml` is
+//! generated from it (`examples/write_model_description.rs`) and a test checks
+//! that the committed file agrees.
+
+use fmi2::{BaseUnit, EnumType, ModelDescription, Unit, Variability, Variable};
+
+use crate::arm_model::{ArmInputs, ArmParameters, DEFAULT_ENDURANCE_CAP};
+use crate::discomfort::DiscomfortParameters;
+use crate::strength::{AngleMap, MAX_ABS_Z, TABLE5_ELBOW, TABLE5_SHOULDER};
+
+/// The model's GUID, checked by `fmi2Instantiate`.
+pub const GUID: &str = "{6d0c7e9e-4b1f-4a8e-9f3c-2a1b5e7d9c41}";
+
+/// Per-joint outputs, for J in shoulder, elbow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointVar {
+    Load,
+    StrengthMax,
+    Strength,
+    U,
+    FatigueLevel,
+    LoadRatio,
+    Endurance,
+    Discomfort,
+    DerStrength,
+    DerU,
+}
+
+const JOINT_VARS: [JointVar; 10] = [
+    JointVar::Load,
+    JointVar::StrengthMax,
+    JointVar::Strength,
+    JointVar::U,
+    JointVar::FatigueLevel,
+    JointVar::LoadRatio,
+    JointVar::Endurance,
+    JointVar::Discomfort,
+    JointVar::DerStrength,
+    JointVar::DerU,
+];
+
+/// What a range parameter of the discomfort index sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RangeVar {
+    Lower,
+    Upper,
+    Neutral,
+    Weight,
+}
+
+/// Every Real variable; its value reference is its position in [`reals`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RealVar {
+    Q(usize),
+    Qd(usize),
+    Qdd(usize),
+    LoadMass,
+    Thrust,
+    Force(usize),
+    BodyMass,
+    BodyHeight,
+    Gravity,
+    ToolOffset,
+    FatigueRate,
+    RecoveryRate,
+    StrengthZ,
+    StrengthMean(usize),
+    StrengthSd(usize),
+    ShoulderAngleOffset,
+    EnduranceCap,
+    Range(usize, RangeVar),
+    Tau(usize),
+    Joint(usize, JointVar),
+    StressIndex,
+    Discomfort,
+    Hand(usize),
+}
+
+/// Integer-valued (enumeration) variables; value reference = position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntVar {
+    StrengthMode,
+    RecoveryMode,
+    PenaltyForm,
+}
+
+/// Boolean variables; value reference = position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BoolVar {
+    Resting,
+    StopAtExhaustion,
+    Exhausted(usize),
+}
+
+/// Joint names in variable names, indexed by `arm_model::SHOULDER`/`ELBOW`.
+pub const JOINTS: [&str; 2] = ["shoulder", "elbow"];
+
+/// All Real variables in value-reference order.
+pub fn reals() -> Vec<RealVar> {
+    use RealVar::*;
+    let mut v: Vec<RealVar> = Vec::new();
+    v.extend((0..5).map(Q));
+    v.extend((0..5).map(Qd));
+    v.extend((0..5).map(Qdd));
+    v.extend([LoadMass, Thrust]);
+    v.extend((0..3).map(Force));
+    v.extend([BodyMass, BodyHeight, Gravity, ToolOffset, FatigueRate, RecoveryRate, StrengthZ]);
+    v.extend([StrengthMean(0), StrengthSd(0), StrengthMean(1), StrengthSd(1), ShoulderAngleOffset, EnduranceCap]);
+    for j in 0..2 {
+        v.extend([RangeVar::Lower, RangeVar::Upper, RangeVar::Neutral, RangeVar::Weight].map(|r| Range(j, r)));
+    }
+    v.extend((0..5).map(Tau));
+    for j in 0..2 {
+        v.extend(JOINT_VARS.map(|x| Joint(j, x)));
+    }
+    v.extend([StressIndex, Discomfort]);
+    v.extend((0..3).map(Hand));
+    v
+}
+
+/// All Integer (enumeration) variables in value-reference order.
+pub const INTEGERS: [IntVar; 3] = [IntVar::StrengthMode, IntVar::RecoveryMode, IntVar::PenaltyForm];
+
+/// All Boolean variables in value-reference order.
+pub const BOOLEANS: [BoolVar; 4] =
+    [BoolVar::Resting, BoolVar::StopAtExhaustion, BoolVar::Exhausted(0), BoolVar::Exhausted(1)];
+
+/// Enumeration values of `strength_mode`.
+pub const STRENGTH_POSTURE: i32 = 1;
+/// See [`STRENGTH_POSTURE`].
+pub const STRENGTH_FIXED: i32 = 2;
+/// Enumeration values of `recovery_mode`.
+pub const RECOVERY_PAPER: i32 = 1;
+/// See [`RECOVERY_PAPER`].
+pub const RECOVERY_SIMULTANEOUS: i32 = 2;
+/// Enumeration values of `discomfort.penalty_form`.
+pub const PENALTY_VANISHING: i32 = 1;
+/// See [`PENALTY_VANISHING`].
+pub const PENALTY_AS_PRINTED: i32 = 2;
+
+fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
+    use RealVar::*;
+    let p = ArmParameters::default();
+    let i = ArmInputs::default();
+    let d = DiscomfortParameters::default();
+    let input = |name: String, unit: &str, start: f64, what: &str| {
+        Variable::real(name, vr).input(start).unit(unit).description(what)
+    };
+    let param = |name: &str, unit: &str, start: f64, what: &str| {
+        Variable::real(name, vr).parameter(Variability::Fixed, start).unit(unit).description(what)
+    };
+    let output = |name: String, unit: &str, what: &str| Variable::real(name, vr).output().unit(unit).description(what);
+    let vr_of = |x: RealVar| all.iter().position(|&y| y == x).expect("state in the table") as u32;
+    match var {
+        Q(k) => input(format!("q{}", k + 1), "rad", i.q[k], "joint variable (modified DH; 0 = arm hanging, flexion negative)")
+            .display_unit("deg"),
+        Qd(k) => input(format!("qd{}", k + 1), "rad/s", 0.0, "joint velocity").display_unit("deg/s"),
+        Qdd(k) => input(format!("qdd{}", k + 1), "rad/s2", 0.0, "joint acceleration").display_unit("deg/s2"),
+        LoadMass => input("load_mass".into(), "kg", i.load_mass, "tool mass held in the hand").min(0.0),
+        Thrust => input("thrust".into(), "N", i.thrust, "drilling thrust along the forearm axis, pushing the hand toward the elbow"),
+        Force(k) => input(format!("force_{}", ["x", "y", "z"][k]), "N", 0.0, "extra force on the hand, base frame (x forward, z up)"),
+        BodyMass => param("body_mass", "kg", p.body_mass, "body mass M (Eq. 7)").min(0.0),
+        BodyHeight => param("body_height", "m", p.body_height, "body height H (Eq. 8)").min(0.0),
+        Gravity => param("gravity", "m/s2", p.gravity, "gravitational acceleration").min(0.0),
+        ToolOffset => param("tool_offset", "m", p.tool_offset, "tool centre of mass beyond the wrist on the forearm axis").min(0.0),
+        FatigueRate => param("fatigue_rate", "1/s", p.rates.fatigue, "fatigue rate k (Eq. 2); the paper: 1 per minute")
+            .display_unit("1/min")
+            .min(0.0),
+        RecoveryRate => param("recovery_rate", "1/s", p.rates.recovery, "recovery rate R (Eq. 3); the paper: 2.4 per minute")
+            .display_unit("1/min")
+            .min(0.0),
+        StrengthZ => param("strength_z", "1", p.strength_z, "population position z: strength = mean + z SD")
+            .min(-MAX_ABS_Z)
+            .max(MAX_ABS_Z),
+        StrengthMean(j) => {
+            let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j];
+            param(&format!("{}.strength_mean", JOINTS[j]), "N.m", pop.mean, "mean flexion strength (fixed mode; Table 5)").min(0.0)
+        }
+        StrengthSd(j) => {
+            let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j];
+            param(&format!("{}.strength_sd", JOINTS[j]), "N.m", pop.sd, "SD of flexion strength (fixed mode; Table 5)").min(0.0)
+        }
+        ShoulderAngleOffset => param(
+            "strength.shoulder_angle_offset",
+            "rad",
+            AngleMap::default().shoulder_offset_deg.to_radians(),
+            "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)",
+        )
+        .display_unit("deg"),
+        EnduranceCap => param("endurance_cap", "s", DEFAULT_ENDURANCE_CAP, "endurance reported when the joint never exhausts").min(0.0),
+        Range(j, r) => {
+            let range = [d.shoulder, d.elbow][j];
+            let (what, start, unit) = match r {
+                RangeVar::Lower => ("lower", range.lower, "rad"),
+                RangeVar::Upper => ("upper", range.upper, "rad"),
+                RangeVar::Neutral => ("neutral", range.neutral, "rad"),
+                RangeVar::Weight => ("weight", range.weight, "1"),
+            };
+            let v = param(&format!("discomfort.{}.{what}", JOINTS[j]), unit, start, "discomfort (Eq. 12-15), flexion angle, flexion positive");
+            if unit == "rad" {
+                v.display_unit("deg")
+            } else {
+                v.min(0.0)
+            }
+        }
+        Tau(k) => output(format!("tau{}", k + 1), "N.m", "actuator torque, robotics sign convention (inverse dynamics)"),
+        Joint(j, x) => {
+            let n = JOINTS[j];
+            match x {
+                JointVar::Load => output(format!("{n}.load"), "N.m", "flexion load (>= 0)"),
+                JointVar::StrengthMax => output(format!("{n}.strength_max"), "N.m", "maximum strength now (mean + z SD)"),
+                JointVar::Strength => output(format!("{n}.strength"), "N.m", "current strength (continuous state)"),
+                JointVar::U => output(format!("{n}.U"), "s", "fatigue index U (Eq. 1, continuous state)"),
+                JointVar::FatigueLevel => output(format!("{n}.fatigue_level"), "1", "ln(strength_max/strength), Table 6 'U of 30 s'"),
+                JointVar::LoadRatio => output(format!("{n}.load_ratio"), "1", "load / strength_max"),
+                JointVar::Endurance => output(format!("{n}.endurance"), "s", "time left at this load until strength = load (capped)"),
+                JointVar::Discomfort => output(format!("{n}.discomfort"), "1", "discomfort (Eq. 12) of this joint"),
+                JointVar::DerStrength => Variable::real(format!("der({n}.strength)"), vr)
+                    .unit("N.m/s")
+                    .derivative_of(vr_of(Joint(j, JointVar::Strength)))
+                    .description("rate of change of the strength"),
+                JointVar::DerU => Variable::real(format!("der({n}.U)"), vr)
+                    .unit("1")
+                    .derivative_of(vr_of(Joint(j, JointVar::U)))
+                    .description("rate of change of U (Eq. 1)"),
+            }
+        }
+        StressIndex => output("stress_index".into(), "1", "stress index (Eq. 11)"),
+        Discomfort => output("discomfort".into(), "1", "discomfort of shoulder plus elbow (Eq. 12)"),
+        Hand(k) => output(format!("hand_{}", ["x", "y", "z"][k]), "m", "wrist position, base frame"),
+    }
+}
+
+fn unit(name: &str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -> Unit {
+    Unit::new(name, BaseUnit { kg, m, s, rad, factor, ..BaseUnit::default() })
+}
+
+/// The model description, built from the tables above.
+pub fn description() -> ModelDescription {
+    let mut d = ModelDescription::new("ArmFatigue", "ArmFatigue", GUID);
+    d.description = "Muscle fatigue and recovery of shoulder and elbow flexion with a 5-joint arm \
+                     (Ma, Chablat, Bennis, Zhang, Guillaume 2010)"
+        .into();
+    d.author = "ArmFatigue developers".into();
+    d.version = env!("CARGO_PKG_VERSION").into();
+    d.license = "MIT".into();
+    d.unit_definitions = vec![
+        unit("rad", 0, 0, 0, 1, 1.0).display("deg", 180.0 / std::f64::consts::PI, 0.0),
+        unit("rad/s", 0, 0, -1, 1, 1.0).display("deg/s", 180.0 / std::f64::consts::PI, 0.0),
+        unit("rad/s2", 0, 0, -2, 1, 1.0).display("deg/s2", 180.0 / std::f64::consts::PI, 0.0),
+        unit("kg", 1, 0, 0, 0, 1.0),
+        unit("m", 0, 1, 0, 0, 1.0),
+        unit("m/s2", 0, 1, -2, 0, 1.0),
+        unit("s", 0, 0, 1, 0, 1.0),
+        unit("1/s", 0, 0, -1, 0, 1.0).display("1/min", 60.0, 0.0),
+        unit("N", 1, 1, -2, 0, 1.0),
+        unit("N.m", 1, 2, -2, 0, 1.0),
+        unit("N.m/s", 1, 2, -3, 0, 1.0),
+        unit("1", 0, 0, 0, 0, 1.0),
+    ];
+    d.type_definitions = vec![
+        EnumType::new("StrengthMode", "where the maximum strength comes from")
+            .item("posture_regression", STRENGTH_POSTURE, "Chaffin-form regression in the elbow and shoulder angles")
+            .item("fixed", STRENGTH_FIXED, "mean and SD given (Table 5)"),
+        EnumType::new("RecoveryMode", "when recovery acts")
+            .item("paper", RECOVERY_PAPER, "fatigue while working, recovery (Eq. 3) only while resting")
+            .item("simultaneous", RECOVERY_SIMULTANEOUS, "fatigue and recovery at once"),
+        EnumType::new("PenaltyForm", "limit penalty of Eq. 14-15")
+            .item("vanishing_inside", PENALTY_VANISHING, "(sin/2 + 1/2)^100: 1 at a limit, ~0 inside")
+            .item("as_printed", PENALTY_AS_PRINTED, "(sin/2 + 1)^100 as printed in the paper"),
+    ];
+    let all = reals();
+    let mut vars: Vec<Variable> = Vec::new();
+    vars.extend(all.iter().enumerate().map(|(vr, &v)| real_variable(vr as u32, v, &all)));
+    for (vr, v) in INTEGERS.iter().enumerate() {
+        let vr = vr as u32;
+        vars.push(match v {
+            IntVar::StrengthMode => Variable::enumeration("strength_mode", vr, "StrengthMode")
+                .parameter(Variability::Fixed, STRENGTH_FIXED)
+                .description("strength model"),
+            IntVar::RecoveryMode => Variable::enumeration("recovery_mode", vr, "RecoveryMode")
+                .parameter(Variability::Fixed, RECOVERY_PAPER)
+                .description("recovery rule"),
+            IntVar::PenaltyForm => Variable::enumeration("discomfort.penalty_form", vr, "PenaltyForm")
+                .parameter(Variability::Fixed, PENALTY_VANISHING)
+                .description("limit penalty form (docs/model.md)"),
+        });
+    }
+    for (vr, v) in BOOLEANS.iter().enumerate() {
+        let vr = vr as u32;
+        vars.push(match v {
+            BoolVar::Resting => Variable::boolean("resting", vr).input(false).description("the arm rests: no fatigue, recovery by Eq. 3"),
+            BoolVar::StopAtExhaustion => Variable::boolean("stop_at_exhaustion", vr)
+                .parameter(Variability::Tunable, false)
+                .description("end a step at the exact exhaustion time with fmi2Discard"),
+            BoolVar::Exhausted(j) => Variable::boolean(format!("{}.exhausted", JOINTS[*j]), vr)
+                .output()
+                .description("strength has fallen to the load"),
+        });
+    }
+    d.variables = vars;
+    d.default_experiment = Some(fmi2::DefaultExperiment::new(0.0, 600.0, 1.0));
+    d
+}

@@ -1,0 +1,260 @@
+"""The FMU archive, its model description and the exported FMI 2.0 API."""
+
+from __future__ import annotations
+
+import ctypes
+import shutil
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from armfmu import REPO
+
+# ---- the FMI 2.0 C API: 25 common, 9 co-simulation, 10 model-exchange functions
+COMMON_FUNCTIONS = """
+fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
+""".split()
+CS_FUNCTIONS = """
+fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
+fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
+""".split()
+ME_FUNCTIONS = """
+fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep
+fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
+fmi2GetNominalsOfContinuousStates
+""".split()
+ALL_FUNCTIONS = COMMON_FUNCTIONS + CS_FUNCTIONS + ME_FUNCTIONS
+
+JOINTS = ("shoulder", "elbow")
+
+# ---- the contract: name -> (type, causality, unit or None for "any/none")
+EXPECTED = {}
+for i in range(1, 6):
+    EXPECTED[f"q{i}"] = ("Real", "input", "rad")
+    EXPECTED[f"qd{i}"] = ("Real", "input", "rad/s")
+    EXPECTED[f"qdd{i}"] = ("Real", "input", "rad/s2")
+    EXPECTED[f"tau{i}"] = ("Real", "output", "N.m")
+EXPECTED.update(
+    load_mass=("Real", "input", "kg"),
+    thrust=("Real", "input", "N"),
+    force_x=("Real", "input", "N"),
+    force_y=("Real", "input", "N"),
+    force_z=("Real", "input", "N"),
+    resting=("Boolean", "input", None),
+    body_mass=("Real", "parameter", "kg"),
+    body_height=("Real", "parameter", "m"),
+    gravity=("Real", "parameter", "m/s2"),
+    tool_offset=("Real", "parameter", "m"),
+    fatigue_rate=("Real", "parameter", "1/min"),
+    recovery_rate=("Real", "parameter", "1/min"),
+    strength_z=("Real", "parameter", None),
+    strength_mode=("Enumeration", "parameter", None),
+    recovery_mode=("Enumeration", "parameter", None),
+    stop_at_exhaustion=("Boolean", "parameter", None),
+    stress_index=("Real", "output", None),
+    discomfort=("Real", "output", None),
+    hand_x=("Real", "output", "m"),
+    hand_y=("Real", "output", "m"),
+    hand_z=("Real", "output", "m"),
+)
+for j in JOINTS:
+    EXPECTED.update(
+        {
+            f"{j}.strength_mean": ("Real", "parameter", "N.m"),
+            f"{j}.strength_sd": ("Real", "parameter", "N.m"),
+            f"{j}.load": ("Real", "output", "N.m"),
+            f"{j}.strength_max": ("Real", "output", "N.m"),
+            f"{j}.strength": ("Real", "output", "N.m"),
+            f"{j}.U": ("Real", "output", "s"),
+            f"{j}.fatigue_level": ("Real", "output", None),
+            f"{j}.load_ratio": ("Real", "output", None),
+            f"{j}.endurance": ("Real", "output", "s"),
+            f"{j}.exhausted": ("Boolean", "output", None),
+        }
+    )
+
+# default start values stated by the contract (Table 5 / Table 1 of the paper)
+DEFAULT_STARTS = {
+    "body_mass": 70.0,
+    "body_height": 1.70,
+    "gravity": 9.81,
+    "tool_offset": 0.02,
+    "fatigue_rate": 1.0,
+    "recovery_rate": 2.4,
+    "strength_z": 0.0,
+    "shoulder.strength_mean": 75.620,
+    "shoulder.strength_sd": 17.476,
+    "elbow.strength_mean": 75.141,
+    "elbow.strength_sd": 18.470,
+}
+
+
+def unit_of(v):
+    if v.unit is not None:
+        return v.unit
+    if v.declaredType is not None:
+        return getattr(v.declaredType, "unit", None)
+    return None
+
+
+# --------------------------------------------------------------------------
+# the archive
+# --------------------------------------------------------------------------
+
+def test_archive_layout(fmu_path):
+    with zipfile.ZipFile(fmu_path) as zf:
+        names = zf.namelist()
+        assert "modelDescription.xml" in names
+        assert "binaries/linux64/ArmFatigue.so" in names
+        assert "documentation/index.html" in names
+        assert names == sorted(names), "entries are not sorted"
+        assert len(set(names)) == len(names)
+        for info in zf.infolist():
+            assert info.date_time == (1980, 1, 1, 0, 0, 0), info.filename
+            assert "\\" not in info.filename
+        # the model description in the FMU is the repository's, byte for byte
+        assert zf.read("modelDescription.xml") == (REPO / "modelDescription.xml").read_bytes()
+        # the binary is the one cargo built
+        assert zf.read("binaries/linux64/ArmFatigue.so") == (REPO / "target/release/libArmFatigue.so").read_bytes()
+        html = zf.read("documentation/index.html").decode("utf-8")
+        assert html.lstrip().lower().startswith("<!doctype html>")
+        assert "ArmFatigue" in html
+        for name in ("shoulder.strength", "elbow.endurance", "load_mass"):
+            assert name in html, f"variable {name} missing from the documentation"
+        # resources/ of the repository, if it exists, is shipped whole
+        resources = REPO / "resources"
+        if resources.is_dir():
+            for path in resources.rglob("*"):
+                if path.is_file() and not any(p.startswith(".") for p in path.relative_to(resources).parts):
+                    arc = "resources/" + path.relative_to(resources).as_posix()
+                    assert arc in names, arc
+                    assert zf.read(arc) == path.read_bytes(), arc
+        else:
+            assert not any(n.startswith("resources/") for n in names)
+
+
+def test_packaging_is_deterministic(fmu_path, tmp_path):
+    out = []
+    for i in range(2):
+        target = tmp_path / f"copy{i}" / "ArmFatigue.fmu"
+        subprocess.run(
+            [sys.executable, str(REPO / "python" / "package_fmu.py"), "--root", str(REPO), "--output", str(target)],
+            check=True,
+            capture_output=True,
+        )
+        out.append(target.read_bytes())
+    assert out[0] == out[1]
+    assert out[0] == Path(fmu_path).read_bytes(), "target/fmu/ArmFatigue.fmu is stale or not reproducible"
+
+
+def test_validate_fmu_reports_no_problems(fmu_path):
+    from fmpy.validation import validate_fmu
+
+    problems = validate_fmu(str(fmu_path))
+    assert problems == []
+
+
+# --------------------------------------------------------------------------
+# the model description
+# --------------------------------------------------------------------------
+
+def test_model_description_header(model):
+    md = model.md
+    assert md.fmiVersion == "2.0"
+    assert md.modelName
+    assert md.guid
+    cs = md.coSimulation
+    assert cs is not None and cs.modelIdentifier == "ArmFatigue"
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate
+    if md.modelExchange is not None:
+        assert md.modelExchange.modelIdentifier == "ArmFatigue"
+
+
+@pytest.mark.parametrize("name", sorted(EXPECTED))
+def test_contract_variable(model, name):
+    assert name in model.variables, f"{name} missing from modelDescription.xml"
+    v = model.variables[name]
+    type_, causality, unit = EXPECTED[name]
+    assert v.type == type_
+    assert v.causality == causality
+    if unit is not None:
+        assert unit_of(v) == unit
+    if type_ == "Real" and causality == "input":
+        assert v.variability == "continuous"
+    if causality == "parameter":
+        assert v.variability in ("fixed", "tunable")
+    if name in DEFAULT_STARTS:
+        assert v.start is not None
+        assert float(v.start) == pytest.approx(DEFAULT_STARTS[name], rel=1e-12, abs=0)
+    if name == "stop_at_exhaustion":
+        assert v.start in ("false", "0", False)
+
+
+@pytest.mark.parametrize("mode", ["strength_mode", "recovery_mode"])
+def test_enumerations(model, mode):
+    v = model.variables[mode]
+    items = {item.value: item.name for item in v.declaredType.items}
+    assert set(items) >= {1, 2} or set(map(int, items)) >= {1, 2}
+
+
+def test_states_and_derivatives(model):
+    md = model.md
+    derivative_of = {u.variable.derivative.name for u in md.derivatives if u.variable.derivative is not None}
+    for j in JOINTS:
+        for state in (f"{j}.strength", f"{j}.U"):
+            assert state in derivative_of, f"der({state}) missing from ModelStructure/Derivatives"
+            der = model.variables.get(f"der({state})")
+            assert der is not None, f"der({state}) is not a model variable"
+            assert der.derivative is not None and der.derivative.name == state
+
+
+def test_outputs_in_model_structure(model):
+    outputs = {u.variable.name for u in model.md.outputs}
+    declared = {v.name for v in model.md.modelVariables if v.causality == "output"}
+    assert outputs == declared
+
+
+def test_value_references_unique_per_type(model):
+    seen = {}
+    for v in model.md.modelVariables:
+        key = ("Integer" if v.type in ("Integer", "Enumeration") else v.type, v.valueReference)
+        assert key not in seen, f"{v.name} and {seen[key]} share value reference {key}"
+        seen[key] = v.name
+
+
+# --------------------------------------------------------------------------
+# the shared library
+# --------------------------------------------------------------------------
+
+def test_exports_all_fmi2_functions_ctypes(model):
+    assert len(ALL_FUNCTIONS) == 44
+    lib = ctypes.CDLL(model.library_path)
+    missing = [name for name in ALL_FUNCTIONS if not hasattr(lib, name)]
+    assert missing == []
+
+
+@pytest.mark.skipif(shutil.which("nm") is None, reason="nm (binutils) not installed")
+def test_exports_all_fmi2_functions_nm(model):
+    out = subprocess.run(
+        ["nm", "-D", "--defined-only", model.library_path], check=True, capture_output=True, text=True
+    ).stdout
+    exported = {line.split()[-1] for line in out.splitlines() if line.split() and line.split()[-2] in ("T", "t", "W")}
+    missing = [name for name in ALL_FUNCTIONS if name not in exported]
+    assert missing == []
+
+
+def test_types_platform_and_version(model):
+    lib = ctypes.CDLL(model.library_path)
+    lib.fmi2GetTypesPlatform.restype = ctypes.c_char_p
+    lib.fmi2GetVersion.restype = ctypes.c_char_p
+    assert lib.fmi2GetTypesPlatform() == b"default"
+    assert lib.fmi2GetVersion() == b"2.0"
