@@ -59,8 +59,8 @@ test: venv fmu test-c test-rust test-python
 test-rust:
 	$(CARGO) test --workspace --release
 
-test-c:
-	@true
+test-c: build
+	CARGO='$(CARGO)' tests/c/run.sh
 
 test-python: venv fmu
 	$(VENV_PY) -m pytest tests/python -q

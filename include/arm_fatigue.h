@@ -18,8 +18,8 @@
  *   thread.
  * - An AfArm is created by af_arm_new(), owned by the caller and released by
  *   af_arm_free(). Distinct arms may be used from distinct threads at once; one
- *   arm must not be used from two threads at once. All other functions are
- *   pure and thread-safe.
+ *   arm must not be used from two threads at once. The functions that take no
+ *   AfArm are pure and thread-safe.
  * - Pointers must be valid and aligned for their type; array parameters hold
  *   the number of elements their documentation states.
  */

@@ -8,7 +8,7 @@
 //! depends only on the inputs (torques, strengths, stress, discomfort, hand
 //! position) is computed once per change of the inputs and cached.
 
-use std::cell::Cell;
+use std::cell::OnceCell;
 
 use serde::{Deserialize, Serialize};
 
@@ -197,7 +197,11 @@ pub struct ArmModel {
     dynamics: ArmDynamics,
     inputs: ArmInputs,
     state: [JointState; 2],
-    cache: Cell<Option<Instant>>,
+    /// [`Instant`] of the current inputs; emptied when they change.
+    cache: OnceCell<Instant>,
+    /// Both joints' outputs for the current inputs and state; emptied when
+    /// either changes.
+    outputs: OnceCell<[JointOutputs; 2]>,
 }
 
 impl ArmModel {
@@ -212,7 +216,8 @@ impl ArmModel {
             dynamics,
             inputs: ArmInputs::default(),
             state: [JointState::FRESH; 2],
-            cache: Cell::new(None),
+            cache: OnceCell::new(),
+            outputs: OnceCell::new(),
         };
         model.instant()?;
         Ok(model)
@@ -236,7 +241,8 @@ impl ArmModel {
         if inputs != self.inputs {
             let instant = self.evaluate(&inputs)?;
             self.inputs = inputs;
-            self.cache.set(Some(instant));
+            self.cache = OnceCell::from(instant);
+            self.outputs.take();
         }
         Ok(())
     }
@@ -247,9 +253,36 @@ impl ArmModel {
     pub fn update_inputs(&mut self, update: impl FnOnce(&mut ArmInputs)) {
         let mut inputs = self.inputs;
         update(&mut inputs);
-        if inputs != self.inputs {
-            self.inputs = inputs;
-            self.cache.set(None);
+        // `resting` changes the fatigue law, not the cached evaluation.
+        let mechanics_changed = ArmInputs { resting: self.inputs.resting, ..inputs } != self.inputs;
+        self.inputs = inputs;
+        if mechanics_changed {
+            self.cache.take();
+        }
+        self.outputs.take();
+    }
+
+    /// Sets one Real input in place: the hot path of an importer setting the
+    /// inputs one value at a time ([`ArmModel::update_inputs`] copies and
+    /// compares all of them). The cached evaluation is dropped only if the
+    /// value changed. The caller keeps it valid (see [`ArmInputs::checked`]).
+    #[inline]
+    pub fn set_input(&mut self, input: impl FnOnce(&mut ArmInputs) -> &mut f64, value: f64) {
+        let slot = input(&mut self.inputs);
+        let changed = *slot != value;
+        *slot = value;
+        if changed {
+            self.cache.take();
+            self.outputs.take();
+        }
+    }
+
+    /// Sets `resting`, which changes the fatigue law, not the cached evaluation.
+    #[inline]
+    pub fn set_resting(&mut self, resting: bool) {
+        if self.inputs.resting != resting {
+            self.inputs.resting = resting;
+            self.outputs.take();
         }
     }
 
@@ -267,18 +300,23 @@ impl ArmModel {
             non_negative("fatigue index U", s.fatigue_index)?;
         }
         self.state = state;
+        self.outputs.take();
         Ok(())
     }
 
     /// Torques, loads, strengths, stress, discomfort and hand position for the
     /// current inputs (cached).
     pub fn instant(&self) -> Result<Instant> {
+        self.instant_ref().copied()
+    }
+
+    /// As [`ArmModel::instant`], by reference (no copy on the hot path).
+    pub fn instant_ref(&self) -> Result<&Instant> {
         if let Some(i) = self.cache.get() {
             return Ok(i);
         }
         let i = self.evaluate(&self.inputs)?;
-        self.cache.set(Some(i));
-        Ok(i)
+        Ok(self.cache.get_or_init(|| i))
     }
 
     fn evaluate(&self, inputs: &ArmInputs) -> Result<Instant> {
@@ -313,9 +351,11 @@ impl ArmModel {
     /// its load, if that falls inside the step.
     pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
         positive("step size", dt)?;
-        let instant = self.instant()?;
+        let exertions = {
+            let instant = self.instant_ref()?;
+            [self.exertion(instant, SHOULDER), self.exertion(instant, ELBOW)]
+        };
         let (rates, mode) = (self.params.rates, self.params.recovery_mode);
-        let exertions = [self.exertion(&instant, SHOULDER), self.exertion(&instant, ELBOW)];
         let mut outcome = StepOutcome::Completed;
         let mut h = dt;
         if stop_at_exhaustion {
@@ -331,6 +371,7 @@ impl ArmModel {
         for j in [SHOULDER, ELBOW] {
             self.state[j] = fatigue::step(&self.state[j], &rates, mode, &exertions[j], h);
         }
+        self.outputs.take();
         if let StepOutcome::Exhausted { joint, .. } = outcome {
             // Land exactly on the load, free of rounding in the exponential.
             self.state[joint].capacity = exertions[joint].load_ratio;
@@ -340,10 +381,24 @@ impl ArmModel {
 
     /// All outputs of one joint.
     pub fn joint_outputs(&self, j: usize) -> Result<JointOutputs> {
-        let instant = self.instant()?;
+        self.outputs().map(|o| o[j])
+    }
+
+    /// All outputs of both joints ([`SHOULDER`], [`ELBOW`]), computed once per
+    /// change of the inputs or the state.
+    pub fn outputs(&self) -> Result<&[JointOutputs; 2]> {
+        if let Some(o) = self.outputs.get() {
+            return Ok(o);
+        }
+        let instant = self.instant_ref()?;
+        let o = [self.evaluate_joint(instant, SHOULDER), self.evaluate_joint(instant, ELBOW)];
+        Ok(self.outputs.get_or_init(|| o))
+    }
+
+    fn evaluate_joint(&self, instant: &Instant, j: usize) -> JointOutputs {
         let s = self.state[j];
         let gmax = instant.strength(j);
-        let e = self.exertion(&instant, j);
+        let e = self.exertion(instant, j);
         let f = e.load_ratio;
         let law = fatigue::ExponentialLaw::new(&self.params.rates, self.params.recovery_mode, &e);
         let endurance = if self.inputs.resting {
@@ -354,7 +409,7 @@ impl ArmModel {
                 None => self.params.endurance_cap,
             }
         };
-        Ok(JointOutputs {
+        JointOutputs {
             load: instant.loads[j],
             strength_max: gmax,
             strength: s.capacity * gmax,
@@ -366,7 +421,7 @@ impl ArmModel {
             discomfort: instant.joint_discomfort[j],
             strength_rate: gmax * law.rate * (law.target - s.capacity),
             fatigue_index_rate: e.effective_ratio() / (s.capacity * s.capacity),
-        })
+        }
     }
 }
 

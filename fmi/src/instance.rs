@@ -10,7 +10,7 @@
 
 use crate::description::{BaseType, ModelDescription};
 use crate::logging::Log;
-use crate::lookup::{Lookup, VarInfo};
+use crate::lookup::{Lookup, VarInfo, NO_ENUM};
 use crate::model::{CoSimModel, StepOutcome};
 use crate::resources::resource_path;
 use crate::serialization::{decode, encode, fnv1a64};
@@ -102,6 +102,63 @@ pub fn panic_message(payload: &(dyn Any + Send)) -> &str {
     } else {
         "(no message)"
     }
+}
+
+/// `fmi2Get*`: state check, then a single-element fast path (the common
+/// `nvr = 1` call: no loop, so only the requested value is computed) or a loop.
+macro_rules! get_values {
+    ($self:ident, $op:expr, $one:ident, $vrs:ident, $values:ident) => {{
+        if !$op.allowed_in($self.w.state) {
+            return $self.wrong_state($op);
+        }
+        if let ([vr], [out, ..]) = ($vrs, &mut *$values) {
+            return match $self.$one(*vr) {
+                Ok(v) => {
+                    *out = v;
+                    Status::Ok
+                }
+                Err(status) => status,
+            };
+        }
+        let values = &mut $values[..$vrs.len()];
+        for i in 0..$vrs.len() {
+            match $self.$one($vrs[i]) {
+                Ok(v) => values[i] = v,
+                Err(status) => return status,
+            }
+        }
+        Status::Ok
+    }};
+}
+
+/// `fmi2Set*`: every element is checked before any is applied; a single-element
+/// fast path avoids the two loops.
+macro_rules! set_values {
+    ($self:ident, $op:expr, $check:ident, $vrs:ident, $values:ident, $apply:expr) => {{
+        // set_bit is non-zero exactly in the states where fmi2Set* is allowed
+        let bit = set_bit($self.w.state);
+        if bit == 0 {
+            return $self.wrong_state($op);
+        }
+        let apply = $apply;
+        if let ([vr], [v, ..]) = ($vrs, $values) {
+            if let Err(status) = $self.$check(bit, *vr, *v) {
+                return status;
+            }
+            apply(&mut $self.model, *vr, *v);
+            return Status::Ok;
+        }
+        let values = &$values[..$vrs.len()];
+        for i in 0..$vrs.len() {
+            if let Err(status) = $self.$check(bit, $vrs[i], values[i]) {
+                return status;
+            }
+        }
+        for i in 0..$vrs.len() {
+            apply(&mut $self.model, $vrs[i], values[i]);
+        }
+        Status::Ok
+    }};
 }
 
 /// An FMU instance of model `M`.
@@ -295,7 +352,15 @@ impl<M: CoSimModel> Instance<M> {
     #[cold]
     #[inline(never)]
     fn out_of_range(&self, op: Op, info: &VarInfo, value: f64) -> Status {
-        self.refuse_var(op, info, format_args!("{value} is outside [{}, {}]", info.lo, info.hi))
+        if !value.is_finite() {
+            return self.refuse_var(op, info, format_args!("{value} is not a finite number"));
+        }
+        let (min, max) = match &self.desc.variables[info.index as usize].kind {
+            crate::description::Kind::Real(r) => (r.min, r.max),
+            _ => (Some(info.lo), Some(info.hi)),
+        };
+        let show = |b: Option<f64>| b.map_or("unbounded".to_string(), |b| b.to_string());
+        self.refuse_var(op, info, format_args!("{value} is outside [min, max] = [{}, {}]", show(min), show(max)))
     }
 
     #[cold]
@@ -404,57 +469,51 @@ impl<M: CoSimModel> Instance<M> {
 
     // ---------- getters (hot path: no allocation) ----------
 
+    #[inline(always)]
+    fn get_real_one(&self, vr: u32) -> Result<f64, Status> {
+        match self.vars.real.get(vr) {
+            Some(info) if info.independent => Ok(self.w.time),
+            Some(_) => match self.model.get_real(vr) {
+                Some(v) => Ok(v),
+                None => Err(self.no_value(Op::GetReal, BaseType::Real, vr)),
+            },
+            None => Err(self.unknown_vr(Op::GetReal, BaseType::Real, vr)),
+        }
+    }
+
+    #[inline(always)]
+    fn get_integer_one(&self, vr: u32) -> Result<c_int, Status> {
+        if self.vars.integer.get(vr).is_none() {
+            return Err(self.unknown_vr(Op::GetInteger, BaseType::Integer, vr));
+        }
+        match self.model.get_integer(vr) {
+            Some(v) => Ok(v),
+            None => Err(self.no_value(Op::GetInteger, BaseType::Integer, vr)),
+        }
+    }
+
+    #[inline(always)]
+    fn get_boolean_one(&self, vr: u32) -> Result<c_int, Status> {
+        if self.vars.boolean.get(vr).is_none() {
+            return Err(self.unknown_vr(Op::GetBoolean, BaseType::Boolean, vr));
+        }
+        match self.model.get_boolean(vr) {
+            Some(v) => Ok(v as c_int),
+            None => Err(self.no_value(Op::GetBoolean, BaseType::Boolean, vr)),
+        }
+    }
+
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Status {
-        const OP: Op = Op::GetReal;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            match self.vars.real.get(vr) {
-                Some(info) if info.independent => *out = self.w.time,
-                Some(_) => match self.model.get_real(vr) {
-                    Some(v) => *out = v,
-                    None => return self.no_value(OP, BaseType::Real, vr),
-                },
-                None => return self.unknown_vr(OP, BaseType::Real, vr),
-            }
-        }
-        Status::Ok
+        get_values!(self, Op::GetReal, get_real_one, vrs, values)
     }
 
     pub fn get_integer(&self, vrs: &[u32], values: &mut [c_int]) -> Status {
-        const OP: Op = Op::GetInteger;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            if self.vars.integer.get(vr).is_none() {
-                return self.unknown_vr(OP, BaseType::Integer, vr);
-            }
-            match self.model.get_integer(vr) {
-                Some(v) => *out = v,
-                None => return self.no_value(OP, BaseType::Integer, vr),
-            }
-        }
-        Status::Ok
+        get_values!(self, Op::GetInteger, get_integer_one, vrs, values)
     }
 
     /// Booleans as `fmi2Boolean` (`fmi2True` = 1, `fmi2False` = 0).
     pub fn get_boolean(&self, vrs: &[u32], values: &mut [c_int]) -> Status {
-        const OP: Op = Op::GetBoolean;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
-        }
-        for (&vr, out) in vrs.iter().zip(values.iter_mut()) {
-            if self.vars.boolean.get(vr).is_none() {
-                return self.unknown_vr(OP, BaseType::Boolean, vr);
-            }
-            match self.model.get_boolean(vr) {
-                Some(v) => *out = v as c_int,
-                None => return self.no_value(OP, BaseType::Boolean, vr),
-            }
-        }
-        Status::Ok
+        get_values!(self, Op::GetBoolean, get_boolean_one, vrs, values)
     }
 
     /// There are no String variables: an empty request is fine, any value reference is unknown.
@@ -470,88 +529,75 @@ impl<M: CoSimModel> Instance<M> {
 
     // ---------- setters: validate every element, then apply all ----------
 
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+    /// Every check of one element of `fmi2SetReal` (state `bit`, see `set_bit`).
+    #[inline(always)]
+    fn check_real_one(&self, bit: u8, vr: u32, v: f64) -> Result<(), Status> {
         const OP: Op = Op::SetReal;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
+        let Some(info) = self.vars.real.get(vr) else {
+            return Err(self.unknown_vr(OP, BaseType::Real, vr));
+        };
+        if info.settable & bit == 0 {
+            return Err(self.not_settable(OP, info));
         }
-        let bit = set_bit(self.w.state);
-        for (&vr, &v) in vrs.iter().zip(values) {
-            let Some(info) = self.vars.real.get(vr) else {
-                return self.unknown_vr(OP, BaseType::Real, vr);
-            };
-            if info.settable & bit == 0 {
-                return self.not_settable(OP, info);
-            }
-            if !v.is_finite() {
-                return self.refuse_var(OP, info, format_args!("{v} is not a finite number"));
-            }
-            if v < info.lo || v > info.hi {
-                return self.out_of_range(OP, info, v);
-            }
-            if let Err(msg) = self.model.check_real(vr, v) {
-                return self.refuse_var(OP, info, format_args!("{v} refused: {msg}"));
-            }
+        // one test: the bounds are finite, so NaN and ±∞ fail it too
+        if !(v >= info.lo && v <= info.hi) {
+            return Err(self.out_of_range(OP, info, v));
         }
-        for (&vr, &v) in vrs.iter().zip(values) {
-            self.model.set_real(vr, v);
+        match self.model.check_real(vr, v) {
+            Ok(()) => Ok(()),
+            Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v} refused: {msg}"))),
         }
-        Status::Ok
+    }
+
+    #[inline(always)]
+    fn check_integer_one(&self, bit: u8, vr: u32, v: c_int) -> Result<(), Status> {
+        const OP: Op = Op::SetInteger;
+        let Some(info) = self.vars.integer.get(vr) else {
+            return Err(self.unknown_vr(OP, BaseType::Integer, vr));
+        };
+        if info.settable & bit == 0 {
+            return Err(self.not_settable(OP, info));
+        }
+        if (v as f64) < info.lo || (v as f64) > info.hi {
+            return Err(self.out_of_range(OP, info, v as f64));
+        }
+        if info.enum_type != NO_ENUM
+            && !self.desc.type_definitions[info.enum_type as usize].items.iter().any(|it| it.value == v)
+        {
+            return Err(self.refuse_var(OP, info, format_args!("{v} is not an item of its enumeration type")));
+        }
+        match self.model.check_integer(vr, v) {
+            Ok(()) => Ok(()),
+            Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v} refused: {msg}"))),
+        }
+    }
+
+    #[inline(always)]
+    fn check_boolean_one(&self, bit: u8, vr: u32, v: c_int) -> Result<(), Status> {
+        const OP: Op = Op::SetBoolean;
+        let Some(info) = self.vars.boolean.get(vr) else {
+            return Err(self.unknown_vr(OP, BaseType::Boolean, vr));
+        };
+        if info.settable & bit == 0 {
+            return Err(self.not_settable(OP, info));
+        }
+        match self.model.check_boolean(vr, v != 0) {
+            Ok(()) => Ok(()),
+            Err(msg) => Err(self.refuse_var(OP, info, format_args!("{} refused: {msg}", v != 0))),
+        }
+    }
+
+    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
+        set_values!(self, Op::SetReal, check_real_one, vrs, values, |m: &mut M, vr, v| m.set_real(vr, v))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        const OP: Op = Op::SetInteger;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
-        }
-        let bit = set_bit(self.w.state);
-        for (&vr, &v) in vrs.iter().zip(values) {
-            let Some(info) = self.vars.integer.get(vr) else {
-                return self.unknown_vr(OP, BaseType::Integer, vr);
-            };
-            if info.settable & bit == 0 {
-                return self.not_settable(OP, info);
-            }
-            if (v as f64) < info.lo || (v as f64) > info.hi {
-                return self.out_of_range(OP, info, v as f64);
-            }
-            if info.enum_type != u32::MAX
-                && !self.desc.type_definitions[info.enum_type as usize].items.iter().any(|it| it.value == v)
-            {
-                return self.refuse_var(OP, info, format_args!("{v} is not an item of its enumeration type"));
-            }
-            if let Err(msg) = self.model.check_integer(vr, v) {
-                return self.refuse_var(OP, info, format_args!("{v} refused: {msg}"));
-            }
-        }
-        for (&vr, &v) in vrs.iter().zip(values) {
-            self.model.set_integer(vr, v);
-        }
-        Status::Ok
+        set_values!(self, Op::SetInteger, check_integer_one, vrs, values, |m: &mut M, vr, v| m.set_integer(vr, v))
     }
 
     /// Booleans as `fmi2Boolean`; any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        const OP: Op = Op::SetBoolean;
-        if !OP.allowed_in(self.w.state) {
-            return self.wrong_state(OP);
-        }
-        let bit = set_bit(self.w.state);
-        for (&vr, &v) in vrs.iter().zip(values) {
-            let Some(info) = self.vars.boolean.get(vr) else {
-                return self.unknown_vr(OP, BaseType::Boolean, vr);
-            };
-            if info.settable & bit == 0 {
-                return self.not_settable(OP, info);
-            }
-            if let Err(msg) = self.model.check_boolean(vr, v != 0) {
-                return self.refuse_var(OP, info, format_args!("{} refused: {msg}", v != 0));
-            }
-        }
-        for (&vr, &v) in vrs.iter().zip(values) {
-            self.model.set_boolean(vr, v != 0);
-        }
-        Status::Ok
+        set_values!(self, Op::SetBoolean, check_boolean_one, vrs, values, |m: &mut M, vr, v: c_int| m.set_boolean(vr, v != 0))
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {

@@ -71,6 +71,8 @@ pub struct Log {
     env: ComponentEnvironment,
     instance_name: CString,
     categories: Vec<(CString, bool)>,
+    /// Whether any category is enabled: the fast path of [`Log::is_enabled`].
+    any_enabled: bool,
 }
 
 impl fmt::Debug for Log {
@@ -90,7 +92,8 @@ impl Log {
             .into_iter()
             .map(|(n, _)| (CString::new(n.replace('\0', "?")).unwrap_or_default(), logging_on))
             .collect();
-        Log { logger: callbacks.logger, env: callbacks.component_environment, instance_name, categories }
+        let any_enabled = logging_on && callbacks.logger.is_some();
+        Log { logger: callbacks.logger, env: callbacks.component_environment, instance_name, categories, any_enabled }
     }
 
     /// A logger that knows no categories (used before an instance exists).
@@ -100,6 +103,7 @@ impl Log {
             env: callbacks.component_environment,
             instance_name,
             categories: Vec::new(),
+            any_enabled: false,
         }
     }
 
@@ -112,10 +116,22 @@ impl Log {
     }
 
     /// Whether a message of `status` in `category` would reach the importer
-    /// (check this before formatting an expensive message).
+    /// (check this before formatting an expensive message). A few instructions
+    /// when no category is enabled.
+    #[inline]
     pub fn is_enabled(&self, status: Status, category: &str) -> bool {
-        self.logger.is_some()
-            && (status >= Status::Error || self.find(category).is_some_and(|i| self.categories[i].1))
+        if self.logger.is_none() {
+            false
+        } else if status >= Status::Error {
+            true
+        } else {
+            self.any_enabled && self.category_enabled(category)
+        }
+    }
+
+    #[inline(never)]
+    fn category_enabled(&self, category: &str) -> bool {
+        self.find(category).is_some_and(|i| self.categories[i].1)
     }
 
     /// Logs `message` if [`Log::is_enabled`].
@@ -134,12 +150,18 @@ impl Log {
     }
 
     /// Formats and logs, formatting only if the message will be delivered.
+    #[inline]
     pub fn log_fmt(&self, status: Status, category: &str, args: fmt::Arguments<'_>) {
         if self.is_enabled(status, category) {
-            match args.as_str() {
-                Some(s) => self.log(status, category, s),
-                None => self.log(status, category, &args.to_string()),
-            }
+            self.format_and_log(status, category, args)
+        }
+    }
+
+    #[inline(never)]
+    fn format_and_log(&self, status: Status, category: &str, args: fmt::Arguments<'_>) {
+        match args.as_str() {
+            Some(s) => self.log(status, category, s),
+            None => self.log(status, category, &args.to_string()),
         }
     }
 
@@ -188,6 +210,7 @@ impl Log {
         for i in picked {
             self.categories[i].1 = on;
         }
+        self.any_enabled = self.logger.is_some() && self.categories.iter().any(|(_, e)| *e);
         Ok(())
     }
 }

@@ -6,63 +6,58 @@
 use crate::description::{BaseType, Kind, ModelDescription};
 use crate::state_machine::set_mask;
 
-/// What the wrapper needs to know about a variable on the hot path.
+/// What the wrapper needs to know about a variable on the hot path (24 bytes).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct VarInfo {
-    /// 0-based position in `ModelDescription::variables`.
+    /// Inclusive bounds: `min`/`max`, else `±f64::MAX` (Real; so that one range
+    /// test also refuses NaN and ±∞) or the i32 range (Integer).
+    pub lo: f64,
+    pub hi: f64,
+    /// 0-based position in `ModelDescription::variables` (`NONE`: no variable).
     pub index: u32,
+    /// Position of the enumeration type in `type_definitions`, or `NO_ENUM`.
+    pub enum_type: u16,
     /// Bits of `state_machine::set_bit` in which the variable may be set.
     pub settable: u8,
     /// The independent variable (time): served by the wrapper, never set.
     pub independent: bool,
-    /// Inclusive bounds (`min`/`max`, ±∞ or the i32 range if absent).
-    pub lo: f64,
-    pub hi: f64,
-    /// Position of the enumeration type in `type_definitions`, or `u32::MAX`.
-    pub enum_type: u32,
 }
 
-const NONE: u32 = u32::MAX;
+pub(crate) const NONE: u32 = u32::MAX;
+pub(crate) const NO_ENUM: u16 = u16::MAX;
 
-enum Slots {
-    Dense(Vec<u32>),
-    Sparse(Vec<(u32, u32)>),
-}
+const EMPTY: VarInfo = VarInfo { lo: 0.0, hi: 0.0, index: NONE, enum_type: NO_ENUM, settable: 0, independent: false };
 
-pub(crate) struct Table {
-    slots: Slots,
-    entries: Vec<VarInfo>,
+/// Dense: indexed by value reference (holes are `EMPTY`); sparse: sorted by it.
+pub(crate) enum Table {
+    Dense(Vec<VarInfo>),
+    Sparse(Vec<(u32, VarInfo)>),
 }
 
 impl Table {
-    fn build(items: Vec<(u32, VarInfo)>) -> Table {
+    fn build(mut items: Vec<(u32, VarInfo)>) -> Table {
         let max = items.iter().map(|(vr, _)| *vr as usize).max();
-        let entries: Vec<VarInfo> = items.iter().map(|(_, info)| *info).collect();
-        let slots = match max {
+        match max {
             Some(max) if max <= 4 * items.len() + 64 => {
-                let mut dense = vec![NONE; max + 1];
-                for (slot, (vr, _)) in items.iter().enumerate() {
-                    dense[*vr as usize] = slot as u32;
+                let mut dense = vec![EMPTY; max + 1];
+                for (vr, info) in items {
+                    dense[vr as usize] = info;
                 }
-                Slots::Dense(dense)
+                Table::Dense(dense)
             }
             _ => {
-                let mut sparse: Vec<(u32, u32)> =
-                    items.iter().enumerate().map(|(slot, (vr, _))| (*vr, slot as u32)).collect();
-                sparse.sort_unstable();
-                Slots::Sparse(sparse)
+                items.sort_unstable_by_key(|(vr, _)| *vr);
+                Table::Sparse(items)
             }
-        };
-        Table { slots, entries }
+        }
     }
 
     #[inline]
     pub fn get(&self, vr: u32) -> Option<&VarInfo> {
-        let slot = match &self.slots {
-            Slots::Dense(d) => *d.get(vr as usize)?,
-            Slots::Sparse(s) => s[s.binary_search_by_key(&vr, |e| e.0).ok()?].1,
-        };
-        self.entries.get(slot as usize)
+        match self {
+            Table::Dense(d) => d.get(vr as usize).filter(|i| i.index != NONE),
+            Table::Sparse(s) => s.binary_search_by_key(&vr, |e| e.0).ok().map(|i| &s[i].1),
+        }
     }
 }
 
@@ -77,19 +72,19 @@ impl Lookup {
         let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
         for (i, v) in desc.variables.iter().enumerate() {
             let (lo, hi, enum_type) = match &v.kind {
-                Kind::Real(r) => (r.min.unwrap_or(f64::NEG_INFINITY), r.max.unwrap_or(f64::INFINITY), NONE),
+                Kind::Real(r) => (r.min.unwrap_or(-f64::MAX), r.max.unwrap_or(f64::MAX), NO_ENUM),
                 Kind::Integer(n) => (
                     n.min.unwrap_or(i32::MIN) as f64,
                     n.max.unwrap_or(i32::MAX) as f64,
-                    NONE,
+                    NO_ENUM,
                 ),
-                Kind::Boolean(_) => (0.0, 1.0, NONE),
+                Kind::Boolean(_) => (0.0, 1.0, NO_ENUM),
                 Kind::Enumeration(e) => {
                     let t = desc.type_definitions.iter().position(|t| t.name == e.type_name);
                     let items = t.map(|t| &desc.type_definitions[t].items[..]).unwrap_or(&[]);
                     let lo = items.iter().map(|it| it.value).min().unwrap_or(i32::MIN);
                     let hi = items.iter().map(|it| it.value).max().unwrap_or(i32::MAX);
-                    (lo as f64, hi as f64, t.map_or(NONE, |t| t as u32))
+                    (lo as f64, hi as f64, t.map_or(NO_ENUM, |t| t.min(NO_ENUM as usize - 1) as u16))
                 }
             };
             let info = VarInfo {

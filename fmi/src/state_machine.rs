@@ -205,3 +205,35 @@ pub(crate) fn settable_states(mask: u8) -> &'static str {
         _ => "in instantiated, initializationMode and stepComplete",
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ALL: [State; 9] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::StepInProgress,
+        State::StepFailed,
+        State::StepCanceled,
+        State::Terminated,
+        State::Error,
+        State::Fatal,
+    ];
+
+    #[test]
+    fn set_bit_matches_the_set_row() {
+        for s in ALL {
+            assert_eq!(set_bit(s) != 0, Op::SetReal.allowed_in(s), "{s:?}");
+        }
+    }
+
+    #[test]
+    fn nothing_is_allowed_in_fatal() {
+        use Op::*;
+        for op in [SetDebugLogging, Reset, GetReal, SetReal, GetFmuState, DoStep, GetStatus, Terminate] {
+            assert!(!op.allowed_in(State::Fatal), "{op:?}");
+        }
+    }
+}

@@ -38,7 +38,8 @@ class Progress:
 
     def close(self) -> None:
         if self.enabled:
-            self._draw(time.monotonic())
+            if self.done < self.total:
+                self._draw(time.monotonic())
             self.stream.write("\n")
             self.stream.flush()
 

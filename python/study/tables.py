@@ -13,8 +13,18 @@ ENDURANCE_STEP = 1000.0  # s: any step is exact; Discard ends the step at the ex
 ENDURANCE_LIMIT = 1.0e6  # s: "never" beyond this
 
 
+def exhausted_now(inst: Instance) -> list[str]:
+    """The joints already exhausted (Γcem <= Γ) at the current time."""
+    return [j for j in paper.JOINTS if inst.boolean(f"{j}.exhausted")]
+
+
 def discard_time(inst: Instance, step: float = ENDURANCE_STEP, limit: float = ENDURANCE_LIMIT) -> float:
-    """Step until fmi2Discard (stop_at_exhaustion) and return fmi2LastSuccessfulTime; inf if none by `limit`."""
+    """Step until fmi2Discard (stop_at_exhaustion) and return fmi2LastSuccessfulTime; inf if none by `limit`.
+
+    A joint exhausted before the first step (load >= Γmax) gives the current time: the FMU
+    discards only a step *inside* which exhaustion is reached, not one that starts exhausted."""
+    if exhausted_now(inst):
+        return inst.time
     while inst.time < limit:
         if not inst.step(step):
             return inst.stop_time()

@@ -9,6 +9,9 @@
 //! [`std::panic::catch_unwind`]. The only global state is the thread-local
 //! last error message, the C API's `errno`; the model itself has none.
 
+// Units are written in brackets ([s], [rad]) for the C header, not as links.
+#![allow(rustdoc::broken_intra_doc_links)]
+
 use std::cell::RefCell;
 use std::ffi::{c_char, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -16,9 +19,11 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::error::Error;
 
 mod arm;
+mod arm_types;
 mod joint;
 
 pub use arm::*;
+pub use arm_types::*;
 pub use joint::*;
 
 /// Status returned by every `af_` function (except `af_last_error_message`
@@ -130,9 +135,10 @@ pub(crate) fn all_finite(name: &str, values: &[f64]) -> Outcome {
 /// thread's exit; copy it to keep it. Never NULL.
 #[no_mangle]
 pub extern "C" fn af_last_error_message() -> *const c_char {
-    LAST_ERROR
-        .try_with(|m| m.borrow().as_ptr())
-        .unwrap_or(c"thread is exiting".as_ptr())
+    catch_unwind(|| LAST_ERROR.try_with(|m| m.borrow().as_ptr()).ok())
+        .ok()
+        .flatten()
+        .unwrap_or(c"error message unavailable (thread is exiting)".as_ptr())
 }
 
 #[cfg(test)]

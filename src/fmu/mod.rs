@@ -92,7 +92,6 @@ impl ArmFmu {
         use RealVar::*;
         let p = &self.settings.params;
         let i = self.model.inputs();
-        let ranges = [p.discomfort.shoulder, p.discomfort.elbow];
         match var {
             Q(k) => i.q[k],
             Qd(k) => i.qd[k],
@@ -111,18 +110,21 @@ impl ArmFmu {
             StrengthSd(j) => self.settings.fixed[j].sd,
             ShoulderAngleOffset => self.settings.coefficients.angles.shoulder_offset_deg.to_radians(),
             EnduranceCap => p.endurance_cap,
-            Range(j, r) => match r {
-                RangeVar::Lower => ranges[j].lower,
-                RangeVar::Upper => ranges[j].upper,
-                RangeVar::Neutral => ranges[j].neutral,
-                RangeVar::Weight => ranges[j].weight,
-            },
-            Tau(k) => self.model.instant().map_or(f64::NAN, |x| x.tau[k]),
-            StressIndex => self.model.instant().map_or(f64::NAN, |x| x.stress_index),
-            Discomfort => self.model.instant().map_or(f64::NAN, |x| x.discomfort),
-            Hand(k) => self.model.instant().map_or(f64::NAN, |x| x.hand[k]),
+            Range(j, r) => {
+                let range = if j == 0 { &p.discomfort.shoulder } else { &p.discomfort.elbow };
+                match r {
+                    RangeVar::Lower => range.lower,
+                    RangeVar::Upper => range.upper,
+                    RangeVar::Neutral => range.neutral,
+                    RangeVar::Weight => range.weight,
+                }
+            }
+            Tau(k) => self.model.instant_ref().map_or(f64::NAN, |x| x.tau[k]),
+            StressIndex => self.model.instant_ref().map_or(f64::NAN, |x| x.stress_index),
+            Discomfort => self.model.instant_ref().map_or(f64::NAN, |x| x.discomfort),
+            Hand(k) => self.model.instant_ref().map_or(f64::NAN, |x| x.hand[k]),
             Joint(j, x) => {
-                let Ok(o) = self.model.joint_outputs(j) else { return f64::NAN };
+                let Ok(o) = self.model.outputs().map(|o| &o[j]) else { return f64::NAN };
                 match x {
                     JointVar::Load => o.load,
                     JointVar::StrengthMax => o.strength_max,
@@ -169,10 +171,6 @@ impl ArmFmu {
         }
     }
 
-    fn is_input(var: RealVar) -> bool {
-        use RealVar::*;
-        matches!(var, Q(_) | Qd(_) | Qdd(_) | LoadMass | Thrust | Force(_))
-    }
 }
 
 /// Single-value checks the wrapper cannot know (combinations are checked when
@@ -232,7 +230,7 @@ impl CoSimModel for ArmFmu {
         Some(match BOOLEANS.get(vr as usize)? {
             BoolVar::Resting => self.model.inputs().resting,
             BoolVar::StopAtExhaustion => self.settings.stop_at_exhaustion,
-            BoolVar::Exhausted(j) => self.model.joint_outputs(*j).map(|o| o.exhausted).unwrap_or(false),
+            BoolVar::Exhausted(j) => self.model.outputs().map(|o| o[*j].exhausted).unwrap_or(false),
         })
     }
 
@@ -245,20 +243,19 @@ impl CoSimModel for ArmFmu {
 
     fn set_real(&mut self, vr: u32, value: f64) {
         let Some(&var) = self.reals.get(vr as usize) else { return };
-        if ArmFmu::is_input(var) {
-            use RealVar::*;
-            self.model.update_inputs(|i| match var {
-                Q(k) => i.q[k] = value,
-                Qd(k) => i.qd[k] = value,
-                Qdd(k) => i.qdd[k] = value,
-                LoadMass => i.load_mass = value,
-                Thrust => i.thrust = value,
-                Force(k) => i.hand_force[k] = value,
-                _ => {}
-            });
-        } else {
-            self.store_parameter(var, value);
-            let _ = self.rebuild();
+        use RealVar::*;
+        // Inputs one value at a time, without copying all of them (hot path).
+        match var {
+            Q(k) => self.model.set_input(|i| &mut i.q[k], value),
+            Qd(k) => self.model.set_input(|i| &mut i.qd[k], value),
+            Qdd(k) => self.model.set_input(|i| &mut i.qdd[k], value),
+            LoadMass => self.model.set_input(|i| &mut i.load_mass, value),
+            Thrust => self.model.set_input(|i| &mut i.thrust, value),
+            Force(k) => self.model.set_input(|i| &mut i.hand_force[k], value),
+            _ => {
+                self.store_parameter(var, value);
+                let _ = self.rebuild();
+            }
         }
     }
 
@@ -279,7 +276,7 @@ impl CoSimModel for ArmFmu {
 
     fn set_boolean(&mut self, vr: u32, value: bool) {
         match BOOLEANS.get(vr as usize) {
-            Some(BoolVar::Resting) => self.model.update_inputs(|i| i.resting = value),
+            Some(BoolVar::Resting) => self.model.set_resting(value),
             Some(BoolVar::StopAtExhaustion) => self.settings.stop_at_exhaustion = value,
             _ => {}
         }

@@ -203,8 +203,12 @@ class Instance:
 # --------------------------------------------------------------------------
 
 def paper_case(load_mass: float, z: float, **overrides) -> dict:
-    """Inputs and parameters of the paper's drilling case (Table 5)."""
-    from reference import GRAVITY, BODY_HEIGHT, BODY_MASS, K_PER_MIN, Q_DRILL, R_PER_MIN, THRUST, TOOL_OFFSET
+    """Inputs and parameters of the paper's drilling case (Table 5).
+
+    The rates k and R are left at their declared defaults (the paper's values;
+    test_package checks them in whatever unit the model description declares);
+    use `rate_values` to set others."""
+    from reference import GRAVITY, BODY_HEIGHT, BODY_MASS, Q_DRILL, THRUST, TOOL_OFFSET
 
     values = {f"{p}{i}": 0.0 for p in ("q", "qd", "qdd") for i in range(1, 6)}
     values.update(Q_DRILL)
@@ -213,8 +217,6 @@ def paper_case(load_mass: float, z: float, **overrides) -> dict:
         body_height=BODY_HEIGHT,
         gravity=GRAVITY,
         tool_offset=TOOL_OFFSET,
-        fatigue_rate=K_PER_MIN,
-        recovery_rate=R_PER_MIN,
         strength_mode=2,
         strength_z=float(z),
         recovery_mode=1,
@@ -228,6 +230,37 @@ def paper_case(load_mass: float, z: float, **overrides) -> dict:
     )
     values.update(overrides)
     return values
+
+
+def rate_values(model: "Model", k_per_min: float, r_per_min: float) -> dict:
+    """fatigue_rate and recovery_rate for k and R given per minute, in the unit
+    the model description declares for them (1/min, or 1/s)."""
+    out = {}
+    for name, value in (("fatigue_rate", k_per_min), ("recovery_rate", r_per_min)):
+        out[name] = value * per_minute_factor(model, name)
+    return out
+
+
+def per_minute_factor(model: "Model", name: str) -> float:
+    v = model.variables[name]
+    unit = v.unit if v.unit is not None else getattr(v.declaredType, "unit", None)
+    if unit == "1/min":
+        return 1.0
+    if unit in ("1/s", "Hz", "s-1"):
+        return 1.0 / 60.0
+    raise ValueError(f"{name}: unexpected unit {unit!r}")
+
+
+def declared_variables() -> list:
+    """The model variables of the repository's modelDescription.xml (for
+    parametrizing tests at collection time); empty if it does not exist yet."""
+    path = REPO / "modelDescription.xml"
+    if not path.is_file():
+        return []
+    try:
+        return list(read_model_description(str(path), validate=False).modelVariables)
+    except Exception:
+        return []
 
 
 def bits(x: float) -> bytes:

@@ -11,7 +11,7 @@ import pytest
 from fmpy.fmi1 import FMICallException
 
 import raw_calls
-from armfmu import paper_case, same_bits
+from armfmu import declared_variables, paper_case, same_bits
 
 fmi2Error = 3
 NAN, INF = math.nan, math.inf
@@ -73,7 +73,7 @@ def test_set_fixed_enumeration_after_initialization(stepping, model, name):
 
 
 @pytest.mark.parametrize("value", [NAN, INF, -INF], ids=["nan", "inf", "-inf"])
-@pytest.mark.parametrize("name", ["q1", "q4", "qd2", "qdd5", "load_mass", "thrust", "force_x", "force_y", "force_z"])
+@pytest.mark.parametrize("name", REAL_INPUTS)
 def test_non_finite_input(stepping, model, name, value):
     refused(stepping, stepping.slave.setReal, [model.vr(name)], [value])
 
@@ -100,10 +100,19 @@ def real_parameters(model):
     return [v.name for v in model.md.modelVariables if v.causality == "parameter" and v.type == "Real"]
 
 
-PARAMETERS = [
+CONTRACT_PARAMETERS = [
     "body_mass", "body_height", "gravity", "tool_offset", "fatigue_rate", "recovery_rate", "strength_z",
     "shoulder.strength_mean", "shoulder.strength_sd", "elbow.strength_mean", "elbow.strength_sd",
 ]
+# every Real parameter the model declares (the contract's at least)
+PARAMETERS = sorted(
+    set(CONTRACT_PARAMETERS)
+    | {v.name for v in declared_variables() if v.causality == "parameter" and v.type == "Real"}
+)
+REAL_INPUTS = sorted(
+    {"q1", "q4", "qd2", "qdd5", "load_mass", "thrust", "force_x", "force_y", "force_z"}
+    | {v.name for v in declared_variables() if v.causality == "input" and v.type == "Real"}
+)
 
 
 @pytest.mark.parametrize("value", [NAN, INF, -INF], ids=["nan", "inf", "-inf"])
@@ -120,7 +129,8 @@ def test_non_finite_parameter_in_initialization_mode(make_instance, model, name,
 
 
 def test_every_real_parameter_is_covered(model):
-    assert set(real_parameters(model)) >= set(PARAMETERS)
+    assert set(real_parameters(model)) >= set(CONTRACT_PARAMETERS)
+    assert set(real_parameters(model)) <= set(PARAMETERS), "modelDescription.xml in the FMU differs from the repository's"
 
 
 @pytest.mark.parametrize("name,value", [("body_mass", -70.0), ("body_mass", 0.0), ("body_height", -1.7), ("body_height", 0.0)])

@@ -52,8 +52,8 @@ EXPECTED.update(
     body_height=("Real", "parameter", "m"),
     gravity=("Real", "parameter", "m/s2"),
     tool_offset=("Real", "parameter", "m"),
-    fatigue_rate=("Real", "parameter", "1/min"),
-    recovery_rate=("Real", "parameter", "1/min"),
+    fatigue_rate=("Real", "parameter", None),  # 1/min, or 1/s with display unit 1/min: see test_rates
+    recovery_rate=("Real", "parameter", None),
     strength_z=("Real", "parameter", None),
     strength_mode=("Enumeration", "parameter", None),
     recovery_mode=("Enumeration", "parameter", None),
@@ -86,8 +86,6 @@ DEFAULT_STARTS = {
     "body_height": 1.70,
     "gravity": 9.81,
     "tool_offset": 0.02,
-    "fatigue_rate": 1.0,
-    "recovery_rate": 2.4,
     "strength_z": 0.0,
     "shoulder.strength_mean": 75.620,
     "shoulder.strength_sd": 17.476,
@@ -197,6 +195,26 @@ def test_contract_variable(model, name):
         assert float(v.start) == pytest.approx(DEFAULT_STARTS[name], rel=1e-12, abs=0)
     if name == "stop_at_exhaustion":
         assert v.start in ("false", "0", False)
+
+
+@pytest.mark.parametrize("name,per_minute", [("fatigue_rate", 1.0), ("recovery_rate", 2.4)])
+def test_rates(model, name, per_minute):
+    """k = 1/min and R = 2.4/min (Table 1) by default. The contract states them in
+    1/min; an SI declaration (1/s) must then offer 1/min as its display unit."""
+    v = model.variables[name]
+    unit = unit_of(v)
+    assert unit in ("1/min", "1/s"), f"{name}: unit {unit!r}"
+    if unit == "1/min":
+        assert float(v.start) == pytest.approx(per_minute, rel=1e-12)
+    else:
+        assert float(v.start) == pytest.approx(per_minute / 60.0, rel=1e-12)
+        units = {u.name: u for u in model.md.unitDefinitions}
+        assert "1/s" in units
+        display = {d.name: d for d in units["1/s"].displayUnits}
+        assert "1/min" in display, "no display unit 1/min for 1/s"
+        # value in display unit = factor * value + offset: 1/s -> 1/min is x 60
+        assert display["1/min"].factor == pytest.approx(60.0, rel=1e-12)
+        assert float(getattr(display["1/min"], "offset", 0.0) or 0.0) == 0.0
 
 
 @pytest.mark.parametrize("mode", ["strength_mode", "recovery_mode"])

@@ -239,3 +239,25 @@ def test_simulate_fmu_trajectory(fmu_path, load_mass, z):
     idx30 = list(result["time"]).index(30.0)
     iz = ref.Z_VALUES.index(z)
     assert abs(result["shoulder.fatigue_level"][idx30] - ref.U30[(load_mass, "shoulder")][iz]) <= 0.0005 + 1e-6
+
+
+# --------------------------------------------------------------------------
+# other rates
+# --------------------------------------------------------------------------
+
+def test_rates_scale_endurance_and_recovery(make_instance, model):
+    """k = 2/min halves the endurance time; R = 1.2/min halves the recovery rate."""
+    from armfmu import rate_values
+
+    k, r = 2.0 / 60.0, 1.2 / 60.0
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, **rate_values(model, 2.0, 1.2)))
+    gmax = ref.strength_max("shoulder", 0)
+    assert inst.get("shoulder.endurance") == pytest.approx(ref.ENDURANCE[(3.5, "shoulder")][2] / 2, rel=5e-4)
+    load = inst.get("shoulder.load")
+    inst.step(30.0)
+    g30 = inst.get("shoulder.strength")
+    assert g30 == pytest.approx(ref.fatigue_strength(gmax, load, gmax, 30.0, k=k), rel=1e-12)
+    inst.set({"resting": True})
+    inst.step(40.0)
+    assert inst.get("shoulder.strength") == pytest.approx(ref.recovery_strength(g30, gmax, 40.0, r=r), rel=1e-12)

@@ -7,7 +7,7 @@
 //!   6 `k` (tunable parameter), 7 `tau` = 1/a (calculated parameter),
 //!   8 `x_max` (fixed parameter: a step that would exceed it is discarded),
 //!   9 `threshold` (tunable parameter, below `x_max`).
-//! * Integer: 0 `method` (enumeration `Method`: 1 Euler, 2 Exact), 1 `steps` (output).
+//! * Integer: 0 `method` (enumeration `Method`: 1 Euler, 3 Exact), 1 `steps` (output).
 //! * Boolean: 0 `small` (output: |x| < threshold), 1 `enable` (input: u is used).
 //!
 //! A step whose new `x` is not finite fails (`StepOutcome::Error`).
@@ -42,7 +42,7 @@ pub mod vr {
 }
 
 pub const EULER: i32 = 1;
-pub const EXACT: i32 = 2;
+pub const EXACT: i32 = 3; // items 1 and 3: 2 is in range but not an item
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Decay {

@@ -1,0 +1,216 @@
+/*
+ * bench/drive.c — an FMI 2.0 co-simulation importer reduced to its hot loop.
+ *
+ * Loads the ArmFatigue shared library by path, instantiates it and runs N
+ * co-simulation steps of the paper's drilling cycle:
+ *
+ *   q1 = -30 deg, q4 = -90 deg (radians), q2 = q3 = q5 = 0,
+ *   load_mass = 3.5 kg, thrust = 24.525 N,
+ *   30 s work / 30 s rest (resting = (t mod 60 >= 30)), 0.1 s steps.
+ *
+ * Every step, as an importer does it: fmi2SetReal of the 5 q's, load_mass and
+ * thrust (one call, 7 values), fmi2SetBoolean of resting, fmi2DoStep(t, 0.1),
+ * fmi2GetReal of 10 outputs (one call). Prints the wall time per step
+ * (CLOCK_MONOTONIC around the loop only) and a checksum of the final outputs.
+ *
+ *   usage: drive LIBRARY.so N_STEPS [modelDescription.xml]
+ *
+ * With the third argument the hard-coded GUID and value references below are
+ * checked against the XML first (exit status 3 on a mismatch).
+ *
+ * Build (bench/Makefile-free; see BENCHMARKS.md):
+ *   cc -O2 -g -Wall -Wextra -I .venv/lib/python3.11/site-packages/fmpy/c-code \
+ *      -o /tmp/target-bench/drive bench/drive.c -ldl -lm
+ */
+#define _POSIX_C_SOURCE 200809L
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "fmi2FunctionTypes.h"
+
+#define GUID "{6d0c7e9e-4b1f-4a8e-9f3c-2a1b5e7d9c41}"
+#define DT 0.1
+#define STEPS_PER_CYCLE 600 /* 60 s */
+#define WORK_STEPS 300      /* 30 s */
+
+/* Inputs: Real value references (read from modelDescription.xml). */
+static const char *const IN_NAMES[] = {"q1", "q2", "q3", "q4", "q5", "load_mass", "thrust"};
+static const fmi2ValueReference IN_VR[] = {0, 1, 2, 3, 4, 15, 16};
+#define N_IN 7
+/* Boolean input. */
+static const char *const RESTING_NAME = "resting";
+static const fmi2ValueReference RESTING_VR = 0;
+/* The 10 outputs. */
+static const char *const OUT_NAMES[] = {
+    "tau1", "tau4", "shoulder.strength", "elbow.strength", "shoulder.U", "elbow.U",
+    "shoulder.fatigue_level", "elbow.fatigue_level", "shoulder.endurance", "stress_index",
+};
+static const fmi2ValueReference OUT_VR[] = {41, 44, 48, 58, 49, 59, 50, 60, 52, 66};
+#define N_OUT 10
+
+static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
+                   fmi2String category, fmi2String message, ...) {
+    (void)env;
+    va_list ap;
+    va_start(ap, message);
+    fprintf(stderr, "[%s %d %s] ", instance ? instance : "?", (int)status, category ? category : "?");
+    vfprintf(stderr, message, ap);
+    fputc('\n', stderr);
+    va_end(ap);
+}
+
+static void *sym(void *lib, const char *name) {
+    void *p = dlsym(lib, name);
+    if (!p) {
+        fprintf(stderr, "dlsym(%s): %s\n", name, dlerror());
+        exit(2);
+    }
+    return p;
+}
+
+/* ---- checking the hard-coded references against modelDescription.xml ---- */
+
+static char *read_file(const char *path) {
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        perror(path);
+        exit(2);
+    }
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *s = malloc((size_t)n + 1);
+    if (!s || fread(s, 1, (size_t)n, f) != (size_t)n) {
+        fprintf(stderr, "cannot read %s\n", path);
+        exit(2);
+    }
+    s[n] = 0;
+    fclose(f);
+    return s;
+}
+
+/* The ScalarVariable element named `name`: its valueReference and its type
+ * element (Real/Boolean/...) into `type`. -1 if absent. */
+static long lookup_vr(const char *xml, const char *name, char *type, size_t type_len) {
+    char key[128];
+    snprintf(key, sizeof key, "<ScalarVariable name=\"%s\"", name);
+    const char *p = strstr(xml, key);
+    if (!p) return -1;
+    const char *end = strstr(p, "</ScalarVariable>");
+    const char *v = strstr(p, "valueReference=\"");
+    if (!end || !v || v > end) return -1;
+    long vr = strtol(v + strlen("valueReference=\""), NULL, 10);
+    const char *t = strchr(strchr(p, '>') + 1, '<'); /* first child element */
+    size_t i = 0;
+    for (t++; t < end && *t != ' ' && *t != '/' && *t != '>' && i + 1 < type_len; t++) type[i++] = *t;
+    type[i] = 0;
+    return vr;
+}
+
+static int check_one(const char *xml, const char *name, fmi2ValueReference vr, const char *type) {
+    char found_type[32];
+    long found = lookup_vr(xml, name, found_type, sizeof found_type);
+    if (found != (long)vr || strcmp(found_type, type) != 0) {
+        fprintf(stderr, "value reference check: %s is %s %ld in the XML, %s %u here\n", name, found_type,
+                found, type, vr);
+        return 1;
+    }
+    return 0;
+}
+
+static void check_references(const char *path) {
+    char *xml = read_file(path);
+    int bad = 0;
+    if (!strstr(xml, "guid=\"" GUID "\"")) {
+        fprintf(stderr, "value reference check: GUID " GUID " not in %s\n", path);
+        bad++;
+    }
+    for (int i = 0; i < N_IN; i++) bad += check_one(xml, IN_NAMES[i], IN_VR[i], "Real");
+    bad += check_one(xml, RESTING_NAME, RESTING_VR, "Boolean");
+    for (int i = 0; i < N_OUT; i++) bad += check_one(xml, OUT_NAMES[i], OUT_VR[i], "Real");
+    free(xml);
+    if (bad) exit(3);
+    fprintf(stderr, "value references checked against %s: OK\n", path);
+}
+
+static double now_s(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 3) {
+        fprintf(stderr, "usage: %s LIBRARY.so N_STEPS [modelDescription.xml]\n", argv[0]);
+        return 2;
+    }
+    const char *path = argv[1];
+    long n = strtol(argv[2], NULL, 10);
+    if (n < 1) {
+        fprintf(stderr, "N_STEPS must be >= 1\n");
+        return 2;
+    }
+    if (argc > 3) check_references(argv[3]);
+
+    void *lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    if (!lib) {
+        fprintf(stderr, "dlopen(%s): %s\n", path, dlerror());
+        return 2;
+    }
+    fmi2InstantiateTYPE *instantiate = (fmi2InstantiateTYPE *)sym(lib, "fmi2Instantiate");
+    fmi2FreeInstanceTYPE *free_instance = (fmi2FreeInstanceTYPE *)sym(lib, "fmi2FreeInstance");
+    fmi2SetupExperimentTYPE *setup = (fmi2SetupExperimentTYPE *)sym(lib, "fmi2SetupExperiment");
+    fmi2EnterInitializationModeTYPE *enter_init =
+        (fmi2EnterInitializationModeTYPE *)sym(lib, "fmi2EnterInitializationMode");
+    fmi2ExitInitializationModeTYPE *exit_init =
+        (fmi2ExitInitializationModeTYPE *)sym(lib, "fmi2ExitInitializationMode");
+    fmi2TerminateTYPE *terminate = (fmi2TerminateTYPE *)sym(lib, "fmi2Terminate");
+    fmi2SetRealTYPE *set_real = (fmi2SetRealTYPE *)sym(lib, "fmi2SetReal");
+    fmi2SetBooleanTYPE *set_boolean = (fmi2SetBooleanTYPE *)sym(lib, "fmi2SetBoolean");
+    fmi2GetRealTYPE *get_real = (fmi2GetRealTYPE *)sym(lib, "fmi2GetReal");
+    fmi2DoStepTYPE *do_step = (fmi2DoStepTYPE *)sym(lib, "fmi2DoStep");
+
+    fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
+    fmi2Component c = instantiate("drive", fmi2CoSimulation, GUID, NULL, &cb, fmi2False, fmi2False);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate failed\n");
+        return 1;
+    }
+    const double deg = acos(-1.0) / 180.0;
+    const fmi2Real in[N_IN] = {-30.0 * deg, 0.0, 0.0, -90.0 * deg, 0.0, 3.5, 24.525};
+    if (setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) != fmi2OK || enter_init(c) != fmi2OK ||
+        set_real(c, IN_VR, N_IN, in) != fmi2OK || exit_init(c) != fmi2OK) {
+        fprintf(stderr, "initialization failed\n");
+        return 1;
+    }
+
+    fmi2Real out[N_OUT] = {0};
+    double t0 = now_s();
+    for (long i = 0; i < n; i++) {
+        const double t = (double)i * DT;
+        const fmi2Boolean resting = (i % STEPS_PER_CYCLE) >= WORK_STEPS; /* t mod 60 >= 30 */
+        if (set_real(c, IN_VR, N_IN, in) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
+            do_step(c, t, DT, fmi2True) != fmi2OK || get_real(c, OUT_VR, N_OUT, out) != fmi2OK) {
+            fprintf(stderr, "step %ld (t = %g s) failed\n", i, t);
+            return 1;
+        }
+    }
+    double wall = now_s() - t0;
+
+    double checksum = 0.0;
+    for (int k = 0; k < N_OUT; k++) checksum += out[k];
+    printf("steps %ld  simulated %.1f s  wall %.6f s  per step %.1f ns\n", n, (double)n * DT, wall,
+           1e9 * wall / (double)n);
+    for (int k = 0; k < N_OUT; k++) printf("  %-24s %.17g\n", OUT_NAMES[k], out[k]);
+    printf("checksum %.17g\n", checksum);
+
+    terminate(c);
+    free_instance(c);
+    dlclose(lib);
+    return 0;
+}

@@ -1,0 +1,172 @@
+//! A panic in the model never crosses the C ABI: it is caught, logged, and only
+//! the panicking instance goes to the error state.
+
+mod common;
+
+use common::*;
+use fmi2::{CoSimModel, ModelDescription, Status, StepOutcome, Variable};
+use std::ffi::{c_char, CString};
+use std::path::Path;
+use std::ptr::null;
+use std::sync::OnceLock;
+
+const GUID: &str = "{panicky}";
+
+struct Panicky {
+    x: f64,
+}
+
+impl CoSimModel for Panicky {
+    type Snapshot = f64;
+    fn description() -> &'static ModelDescription {
+        static D: OnceLock<ModelDescription> = OnceLock::new();
+        D.get_or_init(|| {
+            let mut d = ModelDescription::new("Panicky", "panicky", GUID);
+            d.variables = vec![
+                Variable::real("x", 0).output(),
+                Variable::real("u", 1).input(0.0),
+                Variable::real("boom", 2).output(),
+            ];
+            d
+        })
+    }
+    fn instantiate(resource_dir: Option<&Path>) -> Result<Self, String> {
+        if resource_dir == Some(Path::new("/panic")) {
+            panic!("instantiate panics on request");
+        }
+        if resource_dir == Some(Path::new("/refuse")) {
+            return Err("refusing on request".into());
+        }
+        Ok(Panicky { x: 0.0 })
+    }
+    fn get_real(&self, vr: u32) -> Option<f64> {
+        match vr {
+            0 => Some(self.x),
+            1 => Some(0.0),
+            _ => panic!("get_real({vr}) panics"),
+        }
+    }
+    fn check_real(&self, _vr: u32, value: f64) -> Result<(), String> {
+        if value == 13.0 {
+            panic!("unlucky number");
+        }
+        Ok(())
+    }
+    fn set_real(&mut self, _vr: u32, _value: f64) {}
+    fn do_step(&mut self, t: f64, _h: f64, _log: &fmi2::Log) -> StepOutcome {
+        if t >= 1.0 {
+            panic!("do_step panics at t = {t}");
+        }
+        self.x += 1.0;
+        StepOutcome::Ok
+    }
+    fn reset(&mut self) {
+        self.x = 0.0;
+    }
+    fn snapshot(&self) -> f64 {
+        self.x
+    }
+    fn restore(&mut self, s: &f64) {
+        self.x = *s;
+    }
+}
+
+fmi2::export_fmi2!(Panicky);
+
+fn run_to_stepcomplete(f: &Fmu) {
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+        assert_eq!(fmi2EnterInitializationMode(f.c), Status::Ok);
+        assert_eq!(fmi2ExitInitializationMode(f.c), Status::Ok);
+    }
+}
+
+fn inst_state(f: &Fmu) -> fmi2::State {
+    unsafe { (*(f.c as *const fmi2::Instance<Panicky>)).state() }
+}
+
+#[test]
+fn panic_in_do_step_is_caught() {
+    let f = Fmu::try_new("p", GUID, None, false).unwrap();
+    let other = Fmu::try_new("q", GUID, None, false).unwrap();
+    run_to_stepcomplete(&f);
+    run_to_stepcomplete(&other);
+    unsafe {
+        assert_eq!(fmi2DoStep(f.c, 0.0, 1.0, 0), Status::Ok);
+        assert_eq!(fmi2DoStep(f.c, 1.0, 1.0, 0), Status::Error);
+        let msg = f.last_error();
+        assert!(msg.contains("fmi2DoStep") && msg.contains("panic") && msg.contains("do_step panics at t = 1"), "{msg}");
+        assert_eq!(inst_state(&f), fmi2::State::Error);
+        assert_eq!(fmi2DoStep(f.c, 1.0, 1.0, 0), Status::Error); // refused: error state
+        // the other instance is unaffected
+        assert_eq!(fmi2DoStep(other.c, 0.0, 0.5, 0), Status::Ok);
+        // reset recovers
+        assert_eq!(fmi2Reset(f.c), Status::Ok);
+        run_to_stepcomplete(&f);
+        assert_eq!(fmi2DoStep(f.c, 0.0, 0.5, 0), Status::Ok);
+    }
+}
+
+#[test]
+fn panic_in_get_and_check_is_caught() {
+    let f = Fmu::try_new("p", GUID, None, false).unwrap();
+    run_to_stepcomplete(&f);
+    unsafe {
+        let mut x = 0.0;
+        assert_eq!(fmi2GetReal(f.c, &2, 1, &mut x), Status::Error);
+        assert!(f.last_error().contains("get_real(2) panics"));
+        assert_eq!(fmi2Reset(f.c), Status::Ok);
+        assert_eq!(fmi2SetReal(f.c, &1, 1, &13.0), Status::Error);
+        assert!(f.last_error().contains("fmi2SetReal: panic: unlucky number"));
+    }
+}
+
+#[test]
+fn panic_or_refusal_in_instantiate_gives_null() {
+    let rec = Fmu::try_new("p", GUID, Some("file:///panic"), false).err().unwrap();
+    let r = rec.records.lock().unwrap().clone();
+    assert!(r.iter().any(|r| r.message.contains("fmi2Instantiate: panic: instantiate panics on request")), "{r:?}");
+    let rec = Fmu::try_new("p", GUID, Some("file:///refuse"), false).err().unwrap();
+    let r = rec.records.lock().unwrap().clone();
+    assert!(r.iter().any(|r| r.message == "fmi2Instantiate: refusing on request"), "{r:?}");
+}
+
+#[test]
+fn invalid_description_is_refused_at_instantiate() {
+    // same wrapper, a model whose description breaks the rules
+    struct Broken;
+    impl CoSimModel for Broken {
+        type Snapshot = ();
+        fn description() -> &'static ModelDescription {
+            static D: OnceLock<ModelDescription> = OnceLock::new();
+            D.get_or_init(|| {
+                let mut d = ModelDescription::new("Broken", "broken", "{b}");
+                d.variables = vec![Variable::real("p", 0).causality(fmi2::Causality::Parameter)]; // no start
+                d
+            })
+        }
+        fn instantiate(_: Option<&Path>) -> Result<Self, String> {
+            Ok(Broken)
+        }
+        fn get_real(&self, _: u32) -> Option<f64> {
+            None
+        }
+        fn set_real(&mut self, _: u32, _: f64) {}
+        fn do_step(&mut self, _: f64, _: f64, _: &fmi2::Log) -> StepOutcome {
+            StepOutcome::Ok
+        }
+        fn reset(&mut self) {}
+        fn snapshot(&self) {}
+        fn restore(&mut self, _: &()) {}
+    }
+    let rec = Recorder::default();
+    let cb = callbacks(&rec);
+    let name = CString::new("b").unwrap();
+    let guid = CString::new("{b}").unwrap();
+    let c = unsafe {
+        fmi2::ffi::instantiate::<Broken>(name.as_ptr(), 1, guid.as_ptr() as *const c_char, null(), &cb, 0, 0)
+    };
+    assert!(c.is_null());
+    let r = rec.records.lock().unwrap().clone();
+    assert!(r[0].message.contains("model description is invalid") && r[0].message.contains("start value is required"), "{r:?}");
+}

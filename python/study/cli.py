@@ -1,0 +1,275 @@
+"""Command line of the drilling study (python/drilling_study.py)."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import time
+from pathlib import Path
+
+from . import StudyError, paper
+
+REPO = Path(__file__).resolve().parents[2]
+DEFAULT_FMU = REPO / "target" / "fmu" / "ArmFatigue.fmu"
+DEFAULT_OUT = REPO / "out"
+MAX_ABS_Z = 4.0
+
+DESCRIPTION = """\
+The drilling study of Ma et al. (2010), Sec. 4-5, on the ArmFatigue FMU: Tables 5 and 6 beside the paper's
+printed values, Fig. 5-14 as PNG files, work-rest schedules and the shortest safe rest, and the working
+distance optimum. Writes tables.md, *.csv and fig*.png under --out and prints the tables."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="drilling_study.py", description=DESCRIPTION,
+                                formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    p.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="the ArmFatigue FMU (built by `make fmu`)")
+    p.add_argument("--load", type=float, nargs="+", default=list(paper.LOADS), metavar="KG",
+                   help="tool mass(es) held by the arm [kg] (the paper: half the drill, 2.5 and 3.5)")
+    p.add_argument("--body-mass", type=float, default=paper.BODY_MASS, metavar="KG", help="body mass M [kg]")
+    p.add_argument("--body-height", type=float, default=paper.BODY_HEIGHT, metavar="M", help="body height H [m]")
+    p.add_argument("--thrust", type=float, default=paper.THRUST, metavar="N",
+                   help="drilling thrust along the forearm axis [N] (the paper: 49 N / 2 arms)")
+    p.add_argument("--z", type=float, nargs="+", default=list(paper.Z_VALUES), metavar="Z",
+                   help="population positions (strength = mean + z SD), |z| <= 4")
+    p.add_argument("--work", type=float, default=paper.WORK, metavar="S", help="drilling time per hole [s]")
+    p.add_argument("--rest", type=float, nargs="+", default=[30.0, 60.0], metavar="S",
+                   help="rest(s) after each hole for the work-rest schedules [s]")
+    p.add_argument("--shift", type=float, default=8.0, metavar="H", help="shift length for the shortest-rest search [h]")
+    p.add_argument("--tool-length", type=float, default=0.30, metavar="M",
+                   help="posture study: drill tip beyond the wrist along the forearm axis [m]")
+    p.add_argument("--hole-height", type=float, default=0.0, metavar="M",
+                   help="posture study: hole height above the shoulder [m] (the paper: 0)")
+    p.add_argument("--distance", type=float, nargs=2, default=[0.40, 0.75], metavar=("FROM", "TO"),
+                   help="posture study: range of working distances shoulder-hole [m]")
+    p.add_argument("--out", type=Path, default=DEFAULT_OUT, help="output directory")
+    p.add_argument("--fast", action="store_true", help="a quick variant (fewer points; for tests)")
+    p.add_argument("--no-figures", action="store_true", help="tables and CSV only")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    return p
+
+
+def _finite(p, name, x):
+    if not math.isfinite(x):
+        p.error(f"{name} must be a finite number, got {x}")
+
+
+def validate(p: argparse.ArgumentParser, a: argparse.Namespace):
+    from .case import Config
+    from .posture import inverse_kinematics
+
+    for name, xs in (("--load", a.load), ("--z", a.z), ("--rest", a.rest), ("--distance", a.distance)):
+        for x in xs:
+            _finite(p, name, x)
+    for name, x in (("--body-mass", a.body_mass), ("--body-height", a.body_height), ("--thrust", a.thrust),
+                    ("--work", a.work), ("--shift", a.shift), ("--tool-length", a.tool_length),
+                    ("--hole-height", a.hole_height)):
+        _finite(p, name, x)
+    if any(m < 0 for m in a.load):
+        p.error(f"--load: a mass cannot be negative (got {', '.join(f'{m:g}' for m in a.load if m < 0)} kg)")
+    if max(a.load) > 100:
+        p.error("--load: more than 100 kg in one hand is not a drilling task")
+    if not 0 < a.body_mass <= 500:
+        p.error(f"--body-mass must be in (0, 500] kg, got {a.body_mass:g}")
+    if not 0.3 <= a.body_height <= 3.0:
+        p.error(f"--body-height must be in [0.3, 3.0] m, got {a.body_height:g}")
+    if a.thrust < 0:
+        p.error(f"--thrust pushes the hand toward the elbow and must be >= 0, got {a.thrust:g} N")
+    bad = [z for z in a.z if abs(z) > MAX_ABS_Z]
+    if bad:
+        p.error(f"--z must be within ±{MAX_ABS_Z:g} (population position in SDs), got {', '.join(f'{z:g}' for z in bad)}")
+    for j, (mean, sd) in paper.STRENGTH.items():
+        if any(mean + z * sd <= 0 for z in a.z):
+            p.error(f"--z: the {j} strength mean + z SD must be positive")
+    if a.work <= 0:
+        p.error(f"--work must be > 0 s, got {a.work:g}")
+    if any(r < 0 for r in a.rest):
+        p.error("--rest cannot be negative")
+    if a.shift <= 0 or a.shift * 3600 < a.work:
+        p.error("--shift must be positive and hold at least one hole")
+    if a.shift > 24 * 7:
+        p.error("--shift longer than a week is not a shift")
+    if a.tool_length < 0:
+        p.error("--tool-length cannot be negative")
+    lo, hi = a.distance
+    if not 0 < lo < hi:
+        p.error("--distance needs 0 < FROM < TO")
+    cfg = Config(
+        fmu_path=a.fmu,
+        out=a.out,
+        loads=tuple(sorted(set(a.load))),
+        zs=tuple(sorted(set(float(z) for z in a.z))),
+        body_mass=a.body_mass,
+        body_height=a.body_height,
+        thrust=a.thrust,
+        work=a.work,
+        rests=tuple(sorted(set(a.rest))),
+        shift_hours=a.shift,
+        tool_length=a.tool_length,
+        hole_height=a.hole_height,
+        distances=(lo, hi),
+        fast=a.fast,
+        figures=not a.no_figures,
+        progress=not a.no_progress,
+    )
+    l1, l2 = cfg.upper_arm, cfg.forearm + cfg.tool_length
+    for d in (lo, hi):
+        try:
+            inverse_kinematics(d, l1, l2, cfg.hole_height)
+        except StudyError:
+            reach = (abs(l1 - l2), l1 + l2)
+            p.error(f"--distance: {d:g} m is out of reach (the arm reaches {math.sqrt(max(reach[0]**2 - cfg.hole_height**2, 0)):.3f}"
+                    f"…{math.sqrt(max(reach[1]**2 - cfg.hole_height**2, 0)):.3f} m at hole height {cfg.hole_height:g} m)")
+    return cfg
+
+
+def run(cfg) -> dict:
+    """The whole study; returns its results (also written under cfg.out)."""
+    import numpy as np
+
+    from . import case, cycles, holding, posture, report, strength, tables
+    from .fmu import Fmu
+    from .progress import Progress
+
+    try:
+        cfg.out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise StudyError(f"cannot create the output directory {cfg.out}: {e}", exit_code=2) from e
+
+    def bar(total, label):
+        return Progress(total, label, enabled=cfg.progress)
+
+    results: dict = {"config": cfg}
+    with Fmu(cfg.fmu_path) as fmu:
+        t5 = tables.table5(fmu, cfg)
+        with bar(len(cfg.loads) * len(cfg.zs) * 2, "Table 6") as pb:
+            cells, workers = tables.table6(fmu, cfg, pb)
+        endurance = {(c.load, c.joint, c.z): c.et_discard for c in cells}
+        with bar(len(cfg.loads) * len(cfg.zs) * 2, "Fig. 6-9 holding") as pb:
+            curves = holding.holding_curves(fmu, cfg, endurance, pb)
+
+        # work-rest schedules
+        n_cycles = 8 if cfg.fast else 12
+        dt = 3.0 if cfg.fast else 0.5
+        tol = 0.01 if cfg.fast else 0.001
+        inst = fmu.instance("cycles")
+        traces, shift_runs, steadies = [], {}, {}
+        with bar(len(cfg.rests) * len(cfg.zs) * (1 + len(cfg.loads)), "Fig. 10-11 schedules") as pb:
+            for rest in cfg.rests:
+                for z in cfg.zs:
+                    traces.append(cycles.trace(inst, cfg, cfg.schedule_load, z, rest, n_cycles, dt))
+                    st = cycles.steady_state(inst, cfg, cfg.schedule_load, z, rest)
+                    inst.start(case.values(cfg, cfg.schedule_load, z))
+                    steadies[(cfg.schedule_load, rest, z)] = cycles.ScheduleSteady(st, inst.real("shoulder.load"))
+                    pb.advance()
+                    for m in cfg.loads:
+                        shift_runs[(m, rest, z)] = cycles.run_shift(inst, cfg, m, z, rest)
+                        pb.advance()
+        rests = []
+        n_eval = int(math.ceil(math.log2(200.0 / tol))) + 4
+        with bar(len(cfg.loads) * len(cfg.zs) * n_eval, "shortest rest (bisection)") as pb:
+            for m in cfg.loads:
+                for z in cfg.zs:
+                    rests.append(cycles.shortest_rest(inst, cfg, m, z, tol, pb))
+            pb.done = pb.total - 1
+            pb.advance()
+
+        # posture
+        grid = posture.distance_grid(cfg)
+        main_load = cfg.loads[0]
+        with bar(len(grid) * (1 + len(cfg.loads) + 3), "Fig. 12-14 posture") as pb:
+            main = posture.sweep(fmu, cfg, main_load, grid, cfg.zs, label="posture regression", progress=pb)
+            zref = [0.0] if 0.0 in cfg.zs else [cfg.zs[len(cfg.zs) // 2]]
+            variants = [posture.sweep(fmu, cfg, m, grid, zref, label="posture regression", progress=pb)
+                        for m in cfg.loads if m != main_load]
+            variants.append(posture.sweep(fmu, cfg, main_load, grid, zref, strength_mode=2, label="fixed strength (Table 5)",
+                                          progress=pb))
+            variants.append(posture.sweep(fmu, cfg, main_load, grid, zref, penalty_form=2,
+                                          label="penalty as printed (Eq. 14-15, c = 1)", progress=pb))
+            variants.append(posture.sweep(fmu, cfg, main_load, grid, zref, label="elbow upper limit 180° (no penalty in the sweep)",
+                                          progress=pb, overrides={"discomfort.elbow.upper": math.radians(180.0)}))
+        per_z = []
+        for z in cfg.zs:
+            s = main.stress[z]
+            obj = s / s.max() + main.d_total / main.d_total.max()
+            k = int(np.argmin(obj))
+            per_z.append((z, float(grid[k]), math.degrees(main.shoulder[k]), math.degrees(main.elbow[k])))
+        pts = posture.pareto(main, 11 if cfg.fast else 101)
+        paper_pt = posture.paper_posture_point(cfg)
+
+        with bar(8, "Fig. 5 strength") as pb:
+            sweeps = strength.strength_sweeps(fmu, cfg, pb)
+
+    # ---------------------------------------------------------------- output
+    out = cfg.out
+    report.table5_csv(out / "table5.csv", cfg, *t5)
+    report.table6_csv(out / "table6.csv", cfg, cells, workers)
+    report.schedules_csv(out / "schedules.csv", cfg, shift_runs, steadies)
+    report.rest_csv(out / "rest.csv", rests)
+    report.posture_csv(out / "posture.csv", main)
+    report.pareto_csv(out / "pareto.csv", pts)
+    report.strength_csv(out / "strength.csv", sweeps)
+
+    settings = (f"FMU `{cfg.fmu_path}`; body {cfg.body_mass:g} kg, {cfg.body_height:g} m; thrust {cfg.thrust:g} N; "
+                f"loads {', '.join(f'{m:g}' for m in cfg.loads)} kg; z = {', '.join(f'{z:+g}' for z in cfg.zs)}; "
+                f"{cfg.work:g} s per hole; rests {', '.join(f'{r:g}' for r in cfg.rests)} s; shift {cfg.shift_hours:g} h; "
+                f"k = 1/min, R = 2.4/min{'; fast variant' if cfg.fast else ''}.")
+    md = [
+        "# Drilling study: Ma et al. (2010), Sec. 4–5, recomputed on the ArmFatigue FMU",
+        "",
+        settings,
+        "",
+        report.table5_md(cfg, *t5),
+        "",
+        report.table6_md(cfg, cells, workers),
+        "",
+        report.schedules_md(cfg, shift_runs, steadies, rests),
+        "",
+        report.posture_md(cfg, main, variants, per_z, pts, paper_pt),
+        "",
+        report.strength_md(sweeps),
+        "",
+    ]
+    figs = []
+    if cfg.figures:
+        from . import figures
+
+        with bar(7, "figures") as pb:
+            figs.append(figures.strength_figure(out, sweeps, cfg)); pb.advance()
+            figs += figures.holding_figures(out, curves, cfg); pb.advance()
+            figs += figures.schedule_figures(out, traces, cfg, shift_runs, n_cycles); pb.advance()
+            f = figures.rest_figure(out, rests, cfg)
+            if f:
+                figs.append(f)
+            pb.advance()
+            assumptions = report.posture_assumptions(cfg)
+            figs.append(figures.distance_figure(out, main, cfg, assumptions)); pb.advance()
+            figs.append(figures.pareto_figure(out, main, pts)); pb.advance()
+            figs.append(figures.posture_figure(out, main, cfg, assumptions)); pb.advance()
+        md += ["## Figures", ""] + [f"* `{f.name}`" for f in figs] + [""]
+    text = "\n".join(md)
+    (out / "tables.md").write_text(text, encoding="utf-8")
+    results.update(table5=t5, cells=cells, workers=workers, curves=curves, traces=traces, shift_runs=shift_runs,
+                   steadies=steadies, rests=rests, posture=main, variants=variants, per_z=per_z, pareto=pts,
+                   strength=sweeps, figures=figs, markdown=text)
+    return results
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    cfg = validate(parser, args)
+    t0 = time.monotonic()
+    try:
+        res = run(cfg)
+    except StudyError as e:
+        print(f"{parser.prog}: error: {e}", file=sys.stderr)
+        return e.exit_code
+    except KeyboardInterrupt:
+        print(f"{parser.prog}: interrupted", file=sys.stderr)
+        return 130
+    print(res["markdown"])
+    written = sorted(p.name for p in cfg.out.iterdir() if p.suffix in (".md", ".csv", ".png"))
+    print(f"wrote {len(written)} files to {cfg.out} in {time.monotonic() - t0:.1f} s", file=sys.stderr)
+    return 0

@@ -1,0 +1,246 @@
+//! The plain C structs of the whole-arm API and their conversions to and from
+//! the model's types.
+
+use std::ffi::c_int;
+
+use super::joint::{recovery_mode, AfRecoveryMode, AF_RECOVERY_PAPER, AF_RECOVERY_SIMULTANEOUS};
+use super::{invalid, Failure};
+use crate::arm_model::{ArmInputs, ArmParameters, JointOutputs};
+use crate::error::{non_negative, positive};
+use crate::fatigue::{Rates, RecoveryMode};
+use crate::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
+use crate::units::to_per_minute;
+
+/// Where strengths come from; one of the `AF_STRENGTH_` constants (an `int`, so
+/// that any value can be checked).
+pub type AfStrengthMode = c_int;
+
+/// Γmax = mean + z·SD with the mean and SD of `AfArmParameters`, whatever the posture.
+pub const AF_STRENGTH_FIXED: AfStrengthMode = 0;
+/// Γmax from the posture regressions with the default coefficients (an
+/// assumption: the Stobbe/Chaffin form scaled to Table 5 at α_E = α_S = 90°,
+/// docs/model.md); the mean and SD fields of `AfArmParameters` are checked
+/// but not used.
+pub const AF_STRENGTH_POSTURE: AfStrengthMode = 1;
+
+/// Everything fixed for an arm. `af_arm_parameters_default` fills in the
+/// paper's values; change fields from there.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfArmParameters {
+    /// Body mass M [kg], in (0, 500] (paper: 70).
+    pub body_mass: f64,
+    /// Body height H [m], in (0, 3] (paper: 1.70).
+    pub body_height: f64,
+    /// Gravity g [m/s²], > 0 (paper: 9.81).
+    pub gravity: f64,
+    /// Tool's centre of mass beyond the wrist on the forearm axis [m], ≥ 0 (0.02).
+    pub tool_offset: f64,
+    /// Fatigue rate k [1/min], > 0 (Table 1: 1).
+    pub fatigue_rate_per_min: f64,
+    /// Recovery rate R [1/min], > 0 (Table 1: 2.4).
+    pub recovery_rate_per_min: f64,
+    /// Population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
+    pub strength_z: f64,
+    /// `AF_STRENGTH_FIXED` (default) or `AF_STRENGTH_POSTURE`.
+    pub strength_mode: AfStrengthMode,
+    /// Shoulder flexion strength mean [N·m] (Table 5: 75.620), fixed mode.
+    pub shoulder_mean: f64,
+    /// Shoulder flexion strength SD [N·m] (Table 5: 17.476), fixed mode.
+    pub shoulder_sd: f64,
+    /// Elbow flexion strength mean [N·m] (Table 5: 75.141), fixed mode.
+    pub elbow_mean: f64,
+    /// Elbow flexion strength SD [N·m] (Table 5: 18.470), fixed mode.
+    pub elbow_sd: f64,
+    /// `AF_RECOVERY_PAPER` (default) or `AF_RECOVERY_SIMULTANEOUS`.
+    pub recovery_mode: AfRecoveryMode,
+    /// Endurance reported when the load is never reached [s], > 0 (86400).
+    pub endurance_cap: f64,
+}
+
+impl AfArmParameters {
+    pub(super) fn from_model(p: &ArmParameters) -> Self {
+        let (shoulder, elbow) = match p.strength {
+            StrengthModel::Fixed { shoulder, elbow } => (shoulder, elbow),
+            StrengthModel::Posture(_) => (TABLE5_SHOULDER, TABLE5_ELBOW),
+        };
+        AfArmParameters {
+            body_mass: p.body_mass,
+            body_height: p.body_height,
+            gravity: p.gravity,
+            tool_offset: p.tool_offset,
+            fatigue_rate_per_min: to_per_minute(p.rates.fatigue),
+            recovery_rate_per_min: to_per_minute(p.rates.recovery),
+            strength_z: p.strength_z,
+            strength_mode: AF_STRENGTH_FIXED,
+            shoulder_mean: shoulder.mean,
+            shoulder_sd: shoulder.sd,
+            elbow_mean: elbow.mean,
+            elbow_sd: elbow.sd,
+            recovery_mode: match p.recovery_mode {
+                RecoveryMode::Paper => AF_RECOVERY_PAPER,
+                RecoveryMode::Simultaneous => AF_RECOVERY_SIMULTANEOUS,
+            },
+            endurance_cap: p.endurance_cap,
+        }
+    }
+
+    pub(super) fn to_model(self) -> Result<ArmParameters, Failure> {
+        // Checked in both modes, so that no NaN passes unnoticed.
+        positive("shoulder strength mean", self.shoulder_mean)?;
+        non_negative("shoulder strength SD", self.shoulder_sd)?;
+        positive("elbow strength mean", self.elbow_mean)?;
+        non_negative("elbow strength SD", self.elbow_sd)?;
+        let strength = match self.strength_mode {
+            AF_STRENGTH_FIXED => StrengthModel::Fixed {
+                shoulder: Population { mean: self.shoulder_mean, sd: self.shoulder_sd },
+                elbow: Population { mean: self.elbow_mean, sd: self.elbow_sd },
+            },
+            AF_STRENGTH_POSTURE => StrengthModel::Posture(StrengthCoefficients::stobbe_scaled_to_table5()),
+            other => return Err(invalid(format!("invalid strength mode = {other}: expected AF_STRENGTH_FIXED or AF_STRENGTH_POSTURE"))),
+        };
+        Ok(ArmParameters {
+            body_mass: self.body_mass,
+            body_height: self.body_height,
+            gravity: self.gravity,
+            tool_offset: self.tool_offset,
+            rates: Rates::per_minute(self.fatigue_rate_per_min, self.recovery_rate_per_min)?,
+            strength,
+            strength_z: self.strength_z,
+            recovery_mode: recovery_mode(self.recovery_mode)?,
+            endurance_cap: self.endurance_cap,
+            ..ArmParameters::default()
+        })
+    }
+}
+
+
+/// Loads on the hand for `af_arm_joint_torques`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfLoads {
+    /// Tool mass [kg], ≥ 0: a point mass `tool_offset` beyond the wrist.
+    pub tool_mass: f64,
+    /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
+    pub thrust: f64,
+    /// Any further force on the hand, base frame (x forward, z up) [N].
+    pub hand_force: [f64; 3],
+}
+
+/// What the arm does now; held constant over each `af_arm_step`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfArmInputs {
+    /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion is
+    /// negative q1 (shoulder) and q4 (elbow)).
+    pub q: [f64; 5],
+    /// Joint velocities [rad/s].
+    pub qd: [f64; 5],
+    /// Joint accelerations [rad/s²].
+    pub qdd: [f64; 5],
+    /// Tool mass held in the hand [kg], ≥ 0.
+    pub load_mass: f64,
+    /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
+    pub thrust: f64,
+    /// Extra force on the hand, base frame [N].
+    pub hand_force: [f64; 3],
+    /// Nonzero: the arm rests (no fatigue, recovery by Eq. 3).
+    pub resting: c_int,
+}
+
+impl AfArmInputs {
+    pub(super) fn from_model(i: &ArmInputs) -> Self {
+        AfArmInputs {
+            q: i.q,
+            qd: i.qd,
+            qdd: i.qdd,
+            load_mass: i.load_mass,
+            thrust: i.thrust,
+            hand_force: i.hand_force,
+            resting: i.resting.into(),
+        }
+    }
+
+    pub(super) fn to_model(self) -> ArmInputs {
+        ArmInputs {
+            q: self.q,
+            qd: self.qd,
+            qdd: self.qdd,
+            load_mass: self.load_mass,
+            thrust: self.thrust,
+            hand_force: self.hand_force,
+            resting: self.resting != 0,
+        }
+    }
+}
+
+/// Outputs of one joint.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfJointOutputs {
+    /// Flexion load Γ = max(0, −τ) [N·m].
+    pub load: f64,
+    /// Strength Γmax [N·m] (Sec. 4.5).
+    pub strength_max: f64,
+    /// Current strength Γcem [N·m] (Eq. 2–3).
+    pub strength: f64,
+    /// Fatigue index U of Eq. 1 [s].
+    pub fatigue_index: f64,
+    /// Fatigue level ln(Γmax/Γcem) (Table 6's "U of 30 s").
+    pub fatigue_level: f64,
+    /// Load ratio Γ/Γmax.
+    pub load_ratio: f64,
+    /// Time left at this load until Γcem = Γ [s], at most the endurance cap.
+    pub endurance: f64,
+    /// 1 when Γcem ≤ Γ (exhausted), else 0.
+    pub exhausted: c_int,
+    /// dΓcem/dt [N·m/s].
+    pub strength_rate: f64,
+    /// dU/dt (dimensionless).
+    pub fatigue_index_rate: f64,
+}
+
+impl From<JointOutputs> for AfJointOutputs {
+    fn from(o: JointOutputs) -> Self {
+        AfJointOutputs {
+            load: o.load,
+            strength_max: o.strength_max,
+            strength: o.strength,
+            fatigue_index: o.fatigue_index,
+            fatigue_level: o.fatigue_level,
+            load_ratio: o.load_ratio,
+            endurance: o.endurance,
+            exhausted: o.exhausted.into(),
+            strength_rate: o.strength_rate,
+            fatigue_index_rate: o.fatigue_index_rate,
+        }
+    }
+}
+
+/// Everything the arm reports for its current inputs and state.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfArmOutputs {
+    /// Actuator torques τ [N·m], robotics sign convention (Sec. 4.4).
+    pub tau: [f64; 5],
+    /// Wrist position, base frame [m] (Eq. 6).
+    pub hand: [f64; 3],
+    /// Stress index of Eq. 11.
+    pub stress_index: f64,
+    /// Discomfort of Eq. 12, shoulder plus elbow, default parameters.
+    pub discomfort: f64,
+    /// Shoulder flexion (joint 1).
+    pub shoulder: AfJointOutputs,
+    /// Elbow flexion (joint 4).
+    pub elbow: AfJointOutputs,
+}
+
+/// Shoulder and elbow flexion strength Γmax [N·m].
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfStrengths {
+    /// Shoulder flexion.
+    pub shoulder: f64,
+    /// Elbow flexion.
+    pub elbow: f64,
+}

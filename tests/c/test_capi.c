@@ -1,0 +1,428 @@
+/* Exercises every function of arm_fatigue.h, its error paths included (NULL
+ * pointers, NaN, out-of-domain values), and checks that outputs stay untouched
+ * on error. Prints "<checks> checks, <failures> failed" and exits non-zero on
+ * any failure. Plain C99. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "arm_fatigue.h"
+
+#define PI 3.14159265358979323846
+#define DEG (PI / 180.0)
+#define SENTINEL (-12345.0)
+
+static int checks, failures;
+
+#define CHECK(cond)                                                                     \
+    do {                                                                                \
+        checks++;                                                                       \
+        if (!(cond)) {                                                                  \
+            failures++;                                                                 \
+            fprintf(stderr, "%s:%d: CHECK(%s) failed (last error: \"%s\")\n", __FILE__, \
+                    __LINE__, #cond, af_last_error_message());                          \
+        }                                                                               \
+    } while (0)
+
+/* Does the last error message start with "<function>: "? */
+static int names(const char *function)
+{
+    const char *msg = af_last_error_message();
+    size_t n = strlen(function);
+    return strncmp(msg, function, n) == 0 && strncmp(msg + n, ": ", 2) == 0;
+}
+
+/* A call must return `status`; on error the message must name the function. */
+#define EXPECT(call, status, function)   \
+    do {                                 \
+        AfStatus got_ = (call);          \
+        CHECK(got_ == (status));         \
+        if ((status) != AF_OK)           \
+            CHECK(names(function));      \
+    } while (0)
+
+#define OK(call, function) EXPECT(call, AF_OK, function)
+#define NUL(call, function) EXPECT(call, AF_ERROR_NULL_POINTER, function)
+#define BAD(call, function) EXPECT(call, AF_ERROR_INVALID_ARGUMENT, function)
+
+static int close_to(double a, double b, double rel)
+{
+    return fabs(a - b) <= rel * fabs(b);
+}
+
+static void test_defaults(void)
+{
+    AfArmParameters p;
+    AfArmInputs in;
+    const char *msg = af_last_error_message();
+    CHECK(msg != NULL && msg[0] == '\0'); /* nothing has failed yet */
+
+    NUL(af_arm_parameters_default(NULL), "af_arm_parameters_default");
+    CHECK(strstr(af_last_error_message(), "out is NULL") != NULL);
+    OK(af_arm_parameters_default(&p), "af_arm_parameters_default");
+    CHECK(strstr(af_last_error_message(), "out is NULL") != NULL); /* success keeps it */
+    CHECK(p.body_mass == 70.0 && p.body_height == 1.70 && p.gravity == 9.81);
+    CHECK(p.tool_offset == 0.02 && p.strength_z == 0.0 && p.endurance_cap == 86400.0);
+    CHECK(close_to(p.fatigue_rate_per_min, 1.0, 1e-12) && close_to(p.recovery_rate_per_min, 2.4, 1e-12));
+    CHECK(p.strength_mode == AF_STRENGTH_FIXED && p.recovery_mode == AF_RECOVERY_PAPER);
+    CHECK(p.shoulder_mean == 75.620 && p.shoulder_sd == 17.476);
+    CHECK(p.elbow_mean == 75.141 && p.elbow_sd == 18.470);
+
+    NUL(af_arm_inputs_default(NULL), "af_arm_inputs_default");
+    OK(af_arm_inputs_default(&in), "af_arm_inputs_default");
+    CHECK(close_to(in.q[0], -30.0 * DEG, 1e-12) && close_to(in.q[3], -90.0 * DEG, 1e-12));
+    CHECK(in.load_mass == 2.5 && in.thrust == 24.525 && in.resting == 0);
+}
+
+static void test_new_free(void)
+{
+    AfArmParameters p, bad;
+    AfArm *const sentinel = (AfArm *)&p; /* never dereferenced */
+    AfArm *arm = sentinel;
+    int i;
+
+    af_arm_parameters_default(&p);
+    NUL(af_arm_new(NULL, &arm), "af_arm_new");
+    NUL(af_arm_new(&p, NULL), "af_arm_new");
+
+#define REJECT(field, value)                                  \
+    do {                                                      \
+        bad = p;                                              \
+        bad.field = (value);                                  \
+        BAD(af_arm_new(&bad, &arm), "af_arm_new");            \
+        CHECK(arm == sentinel);                               \
+    } while (0)
+    REJECT(body_mass, NAN);
+    REJECT(body_mass, 0.0);
+    REJECT(body_mass, 600.0);
+    REJECT(body_height, -1.7);
+    REJECT(gravity, INFINITY);
+    REJECT(tool_offset, -0.1);
+    REJECT(fatigue_rate_per_min, 0.0);
+    REJECT(recovery_rate_per_min, NAN);
+    REJECT(strength_z, 5.0);
+    REJECT(strength_z, NAN);
+    REJECT(strength_z, -4.5);
+    REJECT(strength_mode, 7);
+    REJECT(recovery_mode, -1);
+    REJECT(shoulder_mean, 0.0);
+    REJECT(elbow_sd, -1.0);
+    REJECT(elbow_mean, NAN);
+    REJECT(endurance_cap, 0.0);
+#undef REJECT
+    /* A strength that is not positive at z: 75.620 - 4 * 20 < 0. */
+    bad = p;
+    bad.shoulder_sd = 20.0;
+    bad.strength_z = -4.0;
+    BAD(af_arm_new(&bad, &arm), "af_arm_new");
+    CHECK(arm == sentinel);
+
+    af_arm_free(NULL);
+    for (i = 0; i < 1000; i++) {
+        AfArm *a = NULL;
+        bad = p;
+        bad.strength_mode = i % 2 ? AF_STRENGTH_POSTURE : AF_STRENGTH_FIXED;
+        bad.recovery_mode = i % 3 ? AF_RECOVERY_PAPER : AF_RECOVERY_SIMULTANEOUS;
+        if (af_arm_new(&bad, &a) != AF_OK || a == NULL) {
+            CHECK(0);
+            break;
+        }
+        af_arm_free(a);
+    }
+    CHECK(i == 1000);
+}
+
+static void test_dynamics(AfArm *arm)
+{
+    const double q[5] = {-30.0 * DEG, 0.0, 0.0, -90.0 * DEG, 0.0};
+    const double zero[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    double nan_q[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    double tau[5] = {SENTINEL, SENTINEL, SENTINEL, SENTINEL, SENTINEL};
+    double hand[3] = {SENTINEL, SENTINEL, SENTINEL};
+    AfLoads loads = {0};
+    AfLoads bad;
+    const char *f = "af_arm_joint_torques";
+    int i;
+
+    loads.tool_mass = 2.5;
+    loads.thrust = 24.525;
+    nan_q[3] = NAN;
+    NUL(af_arm_joint_torques(NULL, q, zero, zero, &loads, tau), f);
+    NUL(af_arm_joint_torques(arm, NULL, zero, zero, &loads, tau), f);
+    NUL(af_arm_joint_torques(arm, q, NULL, zero, &loads, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, NULL, &loads, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, zero, NULL, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, zero, &loads, NULL), f);
+    BAD(af_arm_joint_torques(arm, nan_q, zero, zero, &loads, tau), f);
+    BAD(af_arm_joint_torques(arm, q, nan_q, zero, &loads, tau), f);
+    BAD(af_arm_joint_torques(arm, q, zero, nan_q, &loads, tau), f);
+    bad = loads;
+    bad.tool_mass = -1.0;
+    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, tau), f);
+    bad = loads;
+    bad.hand_force[2] = NAN;
+    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, tau), f);
+    for (i = 0; i < 5; i++)
+        CHECK(tau[i] == SENTINEL);
+
+    /* Table 5: 23.043 and 7.394 N.m (2.5 kg), 26.873 and 9.672 N.m (3.5 kg). */
+    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), f);
+    CHECK(fabs(-tau[0] - 23.043) < 2e-3 && fabs(-tau[3] - 7.394) < 2e-3);
+    loads.tool_mass = 3.5;
+    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), f);
+    CHECK(fabs(-tau[0] - 26.873) < 2e-3 && fabs(-tau[3] - 9.672) < 2e-3);
+
+    f = "af_arm_hand_position";
+    NUL(af_arm_hand_position(NULL, zero, hand), f);
+    NUL(af_arm_hand_position(arm, NULL, hand), f);
+    NUL(af_arm_hand_position(arm, zero, NULL), f);
+    BAD(af_arm_hand_position(arm, nan_q, hand), f);
+    CHECK(hand[0] == SENTINEL && hand[1] == SENTINEL && hand[2] == SENTINEL);
+    /* Arm hanging: the wrist is (0.186 + 0.146) H below the shoulder. */
+    OK(af_arm_hand_position(arm, zero, hand), f);
+    CHECK(fabs(hand[0]) < 1e-12 && fabs(hand[1]) < 1e-12 && close_to(hand[2], -0.332 * 1.70, 1e-12));
+}
+
+static void test_strength(AfArm *fixed)
+{
+    AfArmParameters p;
+    AfArm *posture = NULL;
+    AfStrengths s = {SENTINEL, SENTINEL};
+    const double q1 = -30.0 * DEG, q4 = -90.0 * DEG;
+    const char *f = "af_strength";
+
+    NUL(af_strength(NULL, q1, q4, 0.0, &s), f);
+    NUL(af_strength(fixed, q1, q4, 0.0, NULL), f);
+    BAD(af_strength(fixed, q1, q4, 5.0, &s), f);
+    BAD(af_strength(fixed, q1, q4, NAN, &s), f);
+    BAD(af_strength(fixed, NAN, q4, 0.0, &s), f);
+    CHECK(s.shoulder == SENTINEL && s.elbow == SENTINEL);
+
+    OK(af_strength(fixed, q1, q4, -2.0, &s), f);
+    CHECK(close_to(s.shoulder, 75.620 - 2 * 17.476, 1e-12) && close_to(s.elbow, 75.141 - 2 * 18.470, 1e-12));
+    OK(af_strength(fixed, 0.0, 0.0, 1.0, &s), f); /* fixed: posture does not matter */
+    CHECK(close_to(s.shoulder, 75.620 + 17.476, 1e-12) && close_to(s.elbow, 75.141 + 18.470, 1e-12));
+
+    af_arm_parameters_default(&p);
+    p.strength_mode = AF_STRENGTH_POSTURE;
+    OK(af_arm_new(&p, &posture), "af_arm_new");
+    /* The regressions are scaled to Table 5 at the paper's posture. */
+    OK(af_strength(posture, q1, q4, 0.0, &s), f);
+    CHECK(close_to(s.shoulder, 75.620, 1e-9) && close_to(s.elbow, 75.141, 1e-9));
+    /* Raising the arm (alpha_S 90 -> 150 deg) weakens both flexions. */
+    OK(af_strength(posture, -90.0 * DEG, q4, 0.0, &s), f);
+    CHECK(s.shoulder < 75.620 && s.elbow < 75.141);
+    BAD(af_strength(posture, q1, q4, -4.1, &s), f);
+    af_arm_free(posture);
+}
+
+static void test_joint(void)
+{
+    const double k = 1.0 / 60.0, r = 2.4 / 60.0;
+    const AfJointState fresh = {1.0, 0.0};
+    AfJointState s = {SENTINEL, SENTINEL}, bad;
+    double t = SENTINEL, t2;
+    const char *f = "af_joint_step";
+
+    NUL(af_joint_step(NULL, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    NUL(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, NULL), f);
+    BAD(af_joint_step(&fresh, NAN, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, -1.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 0.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 20.0, 0, 0.0, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 20.0, 0, k, NAN, AF_RECOVERY_PAPER, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, 2, 1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, -1.0, &s), f);
+    BAD(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, NAN, &s), f);
+    bad = fresh;
+    bad.capacity = 0.0;
+    BAD(af_joint_step(&bad, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    bad.capacity = 1.5;
+    BAD(af_joint_step(&bad, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    bad = fresh;
+    bad.fatigue_index = NAN;
+    BAD(af_joint_step(&bad, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), f);
+    CHECK(s.capacity == SENTINEL && s.fatigue_index == SENTINEL);
+
+    /* Eq. 2: x = exp(-k f t); Eq. 1 integrated: U = (exp(2 k f t) - 1) / (2 k). */
+    OK(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 30.0, &s), f);
+    CHECK(close_to(s.capacity, exp(-k * 0.5 * 30.0), 1e-12));
+    CHECK(close_to(s.fatigue_index, expm1(2 * k * 0.5 * 30.0) / (2 * k), 1e-12));
+    /* Eq. 3 (resting), in place: x = 1 + (x0 - 1) exp(-R t). */
+    t2 = s.capacity;
+    OK(af_joint_step(&s, 10.0, 20.0, 1, k, r, AF_RECOVERY_PAPER, 20.0, &s), f);
+    CHECK(close_to(s.capacity, 1.0 + (t2 - 1.0) * exp(-r * 20.0), 1e-12));
+    /* Simultaneous: the capacity settles at R / (k f + R). */
+    OK(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_SIMULTANEOUS, 1e5, &s), f);
+    CHECK(close_to(s.capacity, r / (k * 0.5 + r), 1e-9));
+
+    f = "af_time_to_exhaustion";
+    NUL(af_time_to_exhaustion(NULL, 10.0, 20.0, k, r, AF_RECOVERY_PAPER, &t), f);
+    NUL(af_time_to_exhaustion(&fresh, 10.0, 20.0, k, r, AF_RECOVERY_PAPER, NULL), f);
+    BAD(af_time_to_exhaustion(&fresh, NAN, 20.0, k, r, AF_RECOVERY_PAPER, &t), f);
+    BAD(af_time_to_exhaustion(&fresh, 10.0, -20.0, k, r, AF_RECOVERY_PAPER, &t), f);
+    BAD(af_time_to_exhaustion(&fresh, 10.0, 20.0, k, r, 42, &t), f);
+    CHECK(t == SENTINEL);
+    OK(af_time_to_exhaustion(&fresh, 10.0, 20.0, k, r, AF_RECOVERY_PAPER, &t), f);
+    CHECK(close_to(t, -log(0.5) / (k * 0.5), 1e-12));
+    OK(af_time_to_exhaustion(&fresh, 0.0, 20.0, k, r, AF_RECOVERY_PAPER, &t), f);
+    CHECK(isinf(t) && t > 0);
+    /* Simultaneous at f = 0.5: the capacity settles at 0.8276 > 0.5, never exhausted. */
+    OK(af_time_to_exhaustion(&fresh, 10.0, 20.0, k, r, AF_RECOVERY_SIMULTANEOUS, &t), f);
+    CHECK(isinf(t));
+
+    f = "af_endurance_time";
+    t = SENTINEL;
+    NUL(af_endurance_time(0.5, k, NULL), f);
+    BAD(af_endurance_time(NAN, k, &t), f);
+    BAD(af_endurance_time(-0.5, k, &t), f);
+    BAD(af_endurance_time(0.5, 0.0, &t), f);
+    BAD(af_endurance_time(0.5, INFINITY, &t), f);
+    CHECK(t == SENTINEL);
+    OK(af_endurance_time(0.5, k, &t), f);
+    OK(af_time_to_exhaustion(&fresh, 10.0, 20.0, k, r, AF_RECOVERY_PAPER, &t2), "af_time_to_exhaustion");
+    CHECK(close_to(t, t2, 1e-12));
+    OK(af_endurance_time(0.0, k, &t), f);
+    CHECK(isinf(t));
+    OK(af_endurance_time(1.5, k, &t), f);
+    CHECK(t == 0.0);
+
+    f = "af_recovery_time";
+    t = SENTINEL;
+    NUL(af_recovery_time(0.5, 0.99, r, NULL), f);
+    BAD(af_recovery_time(1.5, 0.99, r, &t), f);
+    BAD(af_recovery_time(NAN, 0.99, r, &t), f);
+    BAD(af_recovery_time(0.5, 1.0, r, &t), f);
+    BAD(af_recovery_time(0.5, NAN, r, &t), f);
+    BAD(af_recovery_time(0.5, 0.99, -r, &t), f);
+    CHECK(t == SENTINEL);
+    OK(af_recovery_time(0.5, 0.99, r, &t), f);
+    CHECK(close_to(t, -log(0.01 / 0.5) / r, 1e-12));
+    OK(af_recovery_time(0.995, 0.99, r, &t), f);
+    CHECK(t == 0.0);
+}
+
+static void test_indices(void)
+{
+    const double ratios[2] = {0.3, 0.1};
+    const double nan_ratios[2] = {0.3, NAN};
+    const double negative[2] = {0.3, -0.1};
+    double x = SENTINEL;
+    uint64_t holes = 77;
+    AfDiscomfort d = {SENTINEL, SENTINEL, SENTINEL};
+
+    NUL(af_holes(233.984, 30.0, NULL), "af_holes");
+    BAD(af_holes(NAN, 30.0, &holes), "af_holes");
+    BAD(af_holes(-1.0, 30.0, &holes), "af_holes");
+    BAD(af_holes(100.0, 0.0, &holes), "af_holes");
+    CHECK(holes == 77);
+    OK(af_holes(233.984, 30.0, &holes), "af_holes");
+    CHECK(holes == 7);
+    OK(af_holes(INFINITY, 30.0, &holes), "af_holes");
+    CHECK(holes == UINT64_MAX);
+
+    NUL(af_stress_index(ratios, 2, NULL), "af_stress_index");
+    NUL(af_stress_index(NULL, 2, &x), "af_stress_index");
+    BAD(af_stress_index(nan_ratios, 2, &x), "af_stress_index");
+    BAD(af_stress_index(negative, 2, &x), "af_stress_index");
+    CHECK(x == SENTINEL);
+    OK(af_stress_index(ratios, 2, &x), "af_stress_index");
+    CHECK(close_to(x, 0.1, 1e-12));
+    OK(af_stress_index(NULL, 0, &x), "af_stress_index");
+    CHECK(x == 0.0);
+
+    NUL(af_discomfort(0.5, 1.5, NULL), "af_discomfort");
+    BAD(af_discomfort(NAN, 1.5, &d), "af_discomfort");
+    BAD(af_discomfort(0.5, INFINITY, &d), "af_discomfort");
+    CHECK(d.shoulder == SENTINEL && d.elbow == SENTINEL && d.total == SENTINEL);
+    OK(af_discomfort(0.0, 70.0 * DEG, &d), "af_discomfort"); /* both neutral */
+    CHECK(d.shoulder >= 0.0 && d.elbow >= 0.0 && d.total < 1e-9 && d.total == d.shoulder + d.elbow);
+    OK(af_discomfort(90.0 * DEG, 140.0 * DEG, &d), "af_discomfort"); /* elbow near its limit */
+    CHECK(d.total > 1e-6 && d.total == d.shoulder + d.elbow);
+}
+
+static void test_whole_arm(void)
+{
+    AfArmParameters p;
+    AfArmInputs in, bad;
+    AfArmOutputs out, before;
+    AfArm *arm = NULL;
+    double elapsed = SENTINEL, et;
+
+    af_arm_parameters_default(&p);
+    p.strength_z = -2.0;
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    af_arm_inputs_default(&in);
+    in.load_mass = 3.5;
+
+    NUL(af_arm_set_inputs(NULL, &in), "af_arm_set_inputs");
+    NUL(af_arm_set_inputs(arm, NULL), "af_arm_set_inputs");
+    bad = in;
+    bad.q[1] = NAN;
+    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+    bad = in;
+    bad.load_mass = -3.5;
+    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+    bad = in;
+    bad.thrust = INFINITY;
+    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+
+    NUL(af_arm_outputs(NULL, &out), "af_arm_outputs");
+    NUL(af_arm_outputs(arm, NULL), "af_arm_outputs");
+    OK(af_arm_outputs(arm, &before), "af_arm_outputs"); /* still the default 2.5 kg */
+    CHECK(fabs(before.shoulder.load - 23.043) < 2e-3 && fabs(before.elbow.load - 7.394) < 2e-3);
+
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(fabs(out.shoulder.load - 26.873) < 2e-3 && fabs(out.tau[0] + out.shoulder.load) < 1e-12);
+    CHECK(close_to(out.shoulder.strength_max, 75.620 - 2 * 17.476, 1e-12));
+    CHECK(close_to(out.shoulder.endurance, 37.623, 5e-4) && close_to(out.elbow.endurance, 325.501, 5e-4));
+    CHECK(out.shoulder.strength == out.shoulder.strength_max && out.shoulder.exhausted == 0);
+    CHECK(close_to(out.stress_index, out.shoulder.load_ratio * out.shoulder.load_ratio +
+                                         out.elbow.load_ratio * out.elbow.load_ratio, 1e-12));
+    CHECK(out.discomfort >= 0.0 && out.hand[0] > 0.0);
+    et = out.shoulder.endurance;
+
+    NUL(af_arm_step(NULL, 1.0, 0, &elapsed), "af_arm_step");
+    BAD(af_arm_step(arm, 0.0, 0, &elapsed), "af_arm_step");
+    BAD(af_arm_step(arm, -1.0, 0, &elapsed), "af_arm_step");
+    BAD(af_arm_step(arm, NAN, 0, &elapsed), "af_arm_step");
+    CHECK(elapsed == SENTINEL);
+    OK(af_arm_outputs(arm, &before), "af_arm_outputs");
+    /* Failed steps changed nothing. */
+    CHECK(before.shoulder.strength == out.shoulder.strength && before.elbow.strength == out.elbow.strength);
+    CHECK(before.shoulder.fatigue_index == 0.0 && before.elbow.fatigue_index == 0.0);
+
+    OK(af_arm_step(arm, 10.0, 0, NULL), "af_arm_step");
+    OK(af_arm_step(arm, 1000.0, 1, &elapsed), "af_arm_step");
+    CHECK(close_to(10.0 + elapsed, et, 1e-9));
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(out.shoulder.exhausted == 1 && out.elbow.exhausted == 0);
+    CHECK(close_to(out.shoulder.strength, out.shoulder.load, 1e-12));
+    CHECK(close_to(out.shoulder.fatigue_level, -log(out.shoulder.load_ratio), 1e-12));
+
+    /* Rest: Eq. 3, and no step is cut short. */
+    in.resting = 1;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_step(arm, 600.0, 1, &elapsed), "af_arm_step");
+    CHECK(elapsed == 600.0);
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(out.shoulder.exhausted == 0 && out.shoulder.strength > 0.99 * out.shoulder.strength_max);
+    CHECK(out.shoulder.endurance == p.endurance_cap);
+
+    test_dynamics(arm);
+    test_strength(arm);
+    af_arm_free(arm);
+}
+
+int main(void)
+{
+    test_defaults();
+    test_new_free();
+    test_joint();
+    test_indices();
+    test_whole_arm();
+    printf("%d checks, %d failed\n", checks, failures);
+    return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

@@ -1,0 +1,311 @@
+"""The drilling study (python/drilling_study.py) against the paper's printed numbers.
+
+The fast variant runs once in a subprocess into a temporary directory; its CSV
+files are checked against Ma et al. (2010), Tables 5 and 6 (the printed values
+are typed here again, with the misprints of NOTES.md corrected: Table 6's
+fourth column is +σ, the recovery rows are 3.5 kg shoulder, 3.5 kg elbow,
+2.5 kg shoulder, 2.5 kg elbow).
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+SCRIPT = REPO / "python" / "drilling_study.py"
+if str(REPO / "python") not in sys.path:
+    sys.path.insert(0, str(REPO / "python"))
+
+Z = (-2.0, -1.0, 0.0, 1.0, 2.0)
+TORQUE = {2.5: {"shoulder": 23.043, "elbow": 7.394}, 3.5: {"shoulder": 26.873, "elbow": 9.672}}
+ENDURANCE = {
+    (2.5, "shoulder"): (60.155, 140.125, 233.984, 338.456, 451.520),
+    (2.5, "elbow"): (509.083, 936.582, 1413.831, 1928.300, 2472.535),
+    (3.5, "shoulder"): (37.623, 100.198, 174.683, 258.268, 349.221),
+    (3.5, "elbow"): (325.501, 621.517, 955.564, 1318.062, 1703.315),
+}
+U30 = {
+    (2.5, "shoulder"): (0.283, 0.198, 0.152, 0.124, 0.104),
+    (2.5, "elbow"): (0.097, 0.065, 0.049, 0.039, 0.033),
+    (3.5, "shoulder"): (0.330, 0.231, 0.178, 0.144, 0.122),
+    (3.5, "elbow"): (0.127, 0.085, 0.064, 0.052, 0.043),
+}
+RECOVERY = {
+    (3.5, "shoulder"): (83.542, 75.758, 69.815, 65.011, 60.981),
+    (3.5, "elbow"): (61.945, 52.576, 45.774, 40.432, 36.033),
+    (2.5, "shoulder"): (80.243, 72.301, 66.270, 61.412, 57.343),
+    (2.5, "elbow"): (55.584, 46.101, 39.240, 33.863, 29.439),
+}
+CASES = [(m, j, i) for m in (2.5, 3.5) for j in ("shoulder", "elbow") for i in range(5)]
+FIGURES = [
+    "fig05_strength.png",
+    "fig06_holding_elbow_2.5kg.png",
+    "fig07_holding_elbow_3.5kg.png",
+    "fig08_holding_shoulder_2.5kg.png",
+    "fig09_holding_shoulder_3.5kg.png",
+    "fig06-09_holding.png",
+    "fig10_schedule_3.5kg_30s_work_30s_rest.png",
+    "fig11_schedule_3.5kg_30s_work_60s_rest.png",
+    "fig12_distance.png",
+    "fig13_pareto.png",
+    "fig14_posture.png",
+    "rest_needed.png",
+]
+
+
+def case_id(c):
+    m, j, i = c
+    return f"{m}kg-{j}-z{Z[i]:+g}"
+
+
+@pytest.fixture(scope="module")
+def study_fmu(request) -> Path:
+    """The conftest's `fmu_path` if there is one, else target/fmu/ArmFatigue.fmu."""
+    try:
+        return Path(request.getfixturevalue("fmu_path"))
+    except pytest.FixtureLookupError:
+        path = REPO / "target" / "fmu" / "ArmFatigue.fmu"
+        if not path.is_file():
+            pytest.fail(f"{path} not found: build it with `make fmu`", pytrace=False)
+        return path
+
+
+@pytest.fixture(scope="module")
+def study(study_fmu, tmp_path_factory):
+    out = tmp_path_factory.mktemp("study")
+    proc = subprocess.run(
+        [sys.executable, str(SCRIPT), "--fast", "--no-progress", "--fmu", str(study_fmu), "--out", str(out)],
+        capture_output=True, text=True, timeout=600, cwd=str(REPO),
+    )
+    assert proc.returncode == 0, f"study failed ({proc.returncode}):\n{proc.stderr[-4000:]}"
+    return out, proc
+
+
+def read_csv(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def table6_value(out: Path, load, joint, z, quantity) -> float:
+    for r in read_csv(out / "table6.csv"):
+        if float(r["load_kg"]) == load and r["joint"] == joint and float(r["z"]) == z and r["quantity"] == quantity:
+            return float(r["fmu"])
+    raise KeyError((load, joint, z, quantity))
+
+
+# --------------------------------------------------------------------------
+# files and stdout
+# --------------------------------------------------------------------------
+
+def test_files_written(study):
+    out, proc = study
+    for name in ["tables.md", "table5.csv", "table6.csv", "schedules.csv", "rest.csv", "posture.csv", "pareto.csv",
+                 "strength.csv"]:
+        assert (out / name).is_file(), name
+        assert (out / name).stat().st_size > 100, name
+    for name in FIGURES:
+        path = out / name
+        assert path.is_file(), name
+        data = path.read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n", name
+        assert len(data) > 10_000, name
+
+
+def test_tables_printed_and_misprints_named(study):
+    out, proc = study
+    md = (out / "tables.md").read_text(encoding="utf-8")
+    assert proc.stdout.strip().startswith("# Drilling study")
+    for text in ("Table 5", "Table 6", "+σ", "ln", "Euler", "floor", "printed: 3.5 kg Shoulder", "Fig. 12"):
+        assert text in md, text
+    assert "Table 6" in proc.stdout
+
+
+# --------------------------------------------------------------------------
+# Table 5
+# --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("load", [2.5, 3.5])
+@pytest.mark.parametrize("joint", ["shoulder", "elbow"])
+def test_table5_torques(study, load, joint):
+    out, _ = study
+    rows = {(r["quantity"], float(r["load_kg"])): r for r in read_csv(out / "table5.csv") if r["load_kg"]}
+    printed = TORQUE[load][joint]
+    assert float(rows[(f"{joint}_load", load)]["fmu"]) == pytest.approx(printed, abs=0.002)
+    # robotics sign: the actuator torque holding the load is negative
+    assert float(rows[(f"{joint}_tau", load)]["fmu"]) == pytest.approx(-printed, abs=0.002)
+
+
+def test_table5_strengths(study):
+    out, _ = study
+    for r in read_csv(out / "table5.csv"):
+        if r["quantity"] == "strength_max":
+            assert float(r["fmu"]) == pytest.approx(float(r["paper"]), rel=1e-9), r
+
+
+# --------------------------------------------------------------------------
+# Table 6
+# --------------------------------------------------------------------------
+
+@pytest.mark.parametrize("c", CASES, ids=case_id)
+def test_table6_endurance(study, c):
+    out, _ = study
+    load, joint, i = c
+    printed = ENDURANCE[(load, joint)][i]
+    by_stop = table6_value(out, load, joint, Z[i], "endurance_discard_s")
+    at_zero = table6_value(out, load, joint, Z[i], "endurance_output_s")
+    assert by_stop == pytest.approx(printed, rel=5e-4)
+    assert at_zero == pytest.approx(printed, rel=5e-4)
+    assert by_stop == pytest.approx(at_zero, rel=1e-9)
+
+
+@pytest.mark.parametrize("c", CASES, ids=case_id)
+def test_table6_u_of_30s(study, c):
+    out, _ = study
+    load, joint, i = c
+    level = table6_value(out, load, joint, Z[i], "fatigue_level_30s")
+    assert abs(level - U30[(load, joint)][i]) <= 0.001
+    # Eq. 1 integrated is larger than the printed "U of 30 s": (e^{2x} - 1)/2 > x
+    u_min = table6_value(out, load, joint, Z[i], "U_eq1_30s_min")
+    assert u_min == pytest.approx(math.expm1(2 * level) / 2, rel=1e-6)
+
+
+@pytest.mark.parametrize("c", CASES, ids=case_id)
+def test_table6_recovery(study, c):
+    out, _ = study
+    load, joint, i = c
+    printed = RECOVERY[(load, joint)][i]
+    euler = table6_value(out, load, joint, Z[i], "recovery_euler_s")
+    exact = table6_value(out, load, joint, Z[i], "recovery_exact_s")
+    assert euler == pytest.approx(printed, rel=2e-4)
+    # exact integration: at most 0.14 % (here 0.2 %) below the Euler-based printed values
+    assert printed * (1 - 2e-3) < exact < printed
+    assert table6_value(out, load, joint, Z[i], "recovery_check_ratio") == pytest.approx(0.99, abs=1e-9)
+
+
+@pytest.mark.parametrize("load", [2.5, 3.5])
+def test_table6_holes_are_completed_holes(study, load):
+    out, _ = study
+    rows = [r for r in read_csv(out / "table6.csv") if r["joint"] == "worker" and float(r["load_kg"]) == load]
+    for i, z in enumerate(Z):
+        et = min(ENDURANCE[(load, "shoulder")][i], ENDURANCE[(load, "elbow")][i])
+        holes = next(float(r["fmu"]) for r in rows if float(r["z"]) == z and r["quantity"] == "holes_floor")
+        assert holes == math.floor(et / 30.0)
+
+
+# --------------------------------------------------------------------------
+# work-rest schedules
+# --------------------------------------------------------------------------
+
+def test_schedules(study):
+    out, _ = study
+    rows = {(float(r["load_kg"]), float(r["rest_s"]), float(r["z"])): r for r in read_csv(out / "schedules.csv")}
+    # Fig. 10: with 30 s rests the weakest worker gives out during the second hole, the others never do
+    weakest = rows[(3.5, 30.0, -2.0)]
+    assert int(weakest["holes_before_exhaustion"]) == 1
+    assert 60.0 < float(weakest["exhausted_at_s"]) < 90.0 + 1e-9
+    for z in Z[1:]:
+        assert rows[(3.5, 30.0, z)]["exhausted_at_s"] == ""
+    # Fig. 11: 60 s rests are enough for everyone over the shift
+    for z in Z:
+        r = rows[(3.5, 60.0, z)]
+        assert r["exhausted_at_s"] == ""
+        assert int(r["holes_before_exhaustion"]) == int(r["holes_in_shift"]) == 320
+
+
+def test_shortest_rest(study):
+    out, _ = study
+    for r in read_csv(out / "rest.csv"):
+        shift, long_run, tol = float(r["rest_shift_s"]), float(r["rest_long_run_s"]), float(r["tol_s"])
+        # bisection returns the upper end of its bracket; the 8 h shift reaches steady state
+        assert long_run - 1e-9 <= shift <= long_run + 2 * tol, r
+        assert float(r["steady_low_shoulder_Nm"]) >= float(r["shoulder_load_Nm"]) - 1e-9, r
+    weakest = next(r for r in read_csv(out / "rest.csv") if float(r["load_kg"]) == 3.5 and float(r["z"]) == -2.0)
+    assert 30.0 < float(weakest["rest_shift_s"]) < 60.0  # consistent with Fig. 10 and 11
+
+
+# --------------------------------------------------------------------------
+# posture
+# --------------------------------------------------------------------------
+
+def test_posture_sweep(study):
+    out, _ = study
+    rows = read_csv(out / "posture.csv")
+    assert len(rows) >= 30
+    d = [float(r["distance_m"]) for r in rows]
+    assert d[0] == pytest.approx(0.40) and d[-1] == pytest.approx(0.75)
+    # the mean stress index rises with the distance (the moment arms grow), the elbow straightens
+    stress = [float(r["stress_z+0"]) for r in rows]
+    assert all(b > a for a, b in zip(stress, stress[1:]))
+    elbow = [float(r["elbow_deg"]) for r in rows]
+    assert all(b < a for a, b in zip(elbow, elbow[1:]))
+    # the optimum is the minimum of the printed objective, inside the sweep
+    obj = [float(r["objective_w1_1_w2_1"]) for r in rows]
+    k = obj.index(min(obj))
+    assert 0 < k < len(obj) - 1
+    pareto = read_csv(out / "pareto.csv")
+    assert float(pareto[0]["w1"]) == 0.0 and float(pareto[-1]["w1"]) == 1.0
+
+
+def test_inverse_kinematics_reaches_the_hole():
+    from study.posture import forward, inverse_kinematics
+
+    l1, lf, tool = 0.186 * 1.7, 0.146 * 1.7, 0.30
+    for d in (0.40, 0.53, 0.75):
+        s, e = inverse_kinematics(d, l1, lf + tool, 0.0)
+        assert e >= 0.0
+        tip = forward(s, e, l1, lf, tool)["tip"]
+        assert tip[0] == pytest.approx(d, abs=1e-12)
+        assert tip[1] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_long_run_rest_closed_form():
+    from study.cycles import closed_form_steady, long_run_rest
+
+    gmax, load, work = 40.668, 26.873, 30.0
+    r = long_run_rest(load / gmax, work)
+    _, low = closed_form_steady(gmax, load / gmax, work, r)
+    assert low == pytest.approx(load, rel=1e-12)
+    assert long_run_rest(0.9, 30.0) == math.inf or long_run_rest(0.9, 30.0) > 0
+
+
+# --------------------------------------------------------------------------
+# the command line
+# --------------------------------------------------------------------------
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["--load", "-1"],
+        ["--z", "5"],
+        ["--z", "-4.5"],
+        ["--body-mass", "-70"],
+        ["--body-height", "0"],
+        ["--work", "0"],
+        ["--rest", "-30"],
+        ["--distance", "0.05", "0.2"],
+        ["--distance", "0.5", "0.4"],
+        ["--load", "nan"],
+        ["--load", "abc"],
+    ],
+    ids=lambda a: " ".join(a),
+)
+def test_impossible_values_exit_2(args, tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPT), *args, "--out", str(tmp_path / "o")],
+                          capture_output=True, text=True, timeout=60, cwd=str(REPO))
+    assert proc.returncode == 2, proc.stderr
+    assert "error" in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_missing_fmu_is_a_message(tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPT), "--fast", "--fmu", str(tmp_path / "none.fmu"), "--out",
+                           str(tmp_path / "o")], capture_output=True, text=True, timeout=60, cwd=str(REPO))
+    assert proc.returncode == 1
+    assert "make fmu" in proc.stderr
+    assert "Traceback" not in proc.stderr
