@@ -197,11 +197,8 @@ pub struct ArmModel {
     dynamics: ArmDynamics,
     inputs: ArmInputs,
     state: [JointState; 2],
-    /// [`Instant`] of the current inputs; emptied when they change.
+    /// The [`Instant`] of the current inputs; emptied when they change.
     cache: OnceCell<Instant>,
-    /// Both joints' outputs for the current inputs and state; emptied when
-    /// either changes.
-    outputs: OnceCell<[JointOutputs; 2]>,
 }
 
 impl ArmModel {
@@ -217,7 +214,6 @@ impl ArmModel {
             inputs: ArmInputs::default(),
             state: [JointState::FRESH; 2],
             cache: OnceCell::new(),
-            outputs: OnceCell::new(),
         };
         model.instant()?;
         Ok(model)
@@ -242,7 +238,6 @@ impl ArmModel {
             let instant = self.evaluate(&inputs)?;
             self.inputs = inputs;
             self.cache = OnceCell::from(instant);
-            self.outputs.take();
         }
         Ok(())
     }
@@ -259,7 +254,6 @@ impl ArmModel {
         if mechanics_changed {
             self.cache.take();
         }
-        self.outputs.take();
     }
 
     /// Sets one Real input in place: the hot path of an importer setting the
@@ -273,17 +267,13 @@ impl ArmModel {
         *slot = value;
         if changed {
             self.cache.take();
-            self.outputs.take();
         }
     }
 
     /// Sets `resting`, which changes the fatigue law, not the cached evaluation.
     #[inline]
     pub fn set_resting(&mut self, resting: bool) {
-        if self.inputs.resting != resting {
-            self.inputs.resting = resting;
-            self.outputs.take();
-        }
+        self.inputs.resting = resting;
     }
 
     /// The joints' fatigue states (shoulder, elbow).
@@ -300,7 +290,6 @@ impl ArmModel {
             non_negative("fatigue index U", s.fatigue_index)?;
         }
         self.state = state;
-        self.outputs.take();
         Ok(())
     }
 
@@ -311,10 +300,17 @@ impl ArmModel {
     }
 
     /// As [`ArmModel::instant`], by reference (no copy on the hot path).
+    #[inline]
     pub fn instant_ref(&self) -> Result<&Instant> {
-        if let Some(i) = self.cache.get() {
-            return Ok(i);
+        match self.cache.get() {
+            Some(i) => Ok(i),
+            None => self.evaluate_and_cache(),
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn evaluate_and_cache(&self) -> Result<&Instant> {
         let i = self.evaluate(&self.inputs)?;
         Ok(self.cache.get_or_init(|| i))
     }
@@ -360,67 +356,128 @@ impl ArmModel {
         let mut h = dt;
         if stop_at_exhaustion {
             for j in [SHOULDER, ELBOW] {
+                // A step that starts exhausted (t = 0) or ends exactly at
+                // exhaustion (t = h) stops too.
                 if let Some(t) = fatigue::time_to_exhaustion(&self.state[j], &rates, mode, &exertions[j]) {
-                    if t > 0.0 && t < h {
+                    if t <= h {
                         h = t;
                         outcome = StepOutcome::Exhausted { elapsed: t, joint: j };
                     }
                 }
             }
         }
-        for j in [SHOULDER, ELBOW] {
-            self.state[j] = fatigue::step(&self.state[j], &rates, mode, &exertions[j], h);
-        }
-        self.outputs.take();
-        if let StepOutcome::Exhausted { joint, .. } = outcome {
-            // Land exactly on the load, free of rounding in the exponential.
-            self.state[joint].capacity = exertions[joint].load_ratio;
+        if h > 0.0 {
+            for j in [SHOULDER, ELBOW] {
+                self.state[j] = fatigue::step(&self.state[j], &rates, mode, &exertions[j], h);
+            }
+            if let StepOutcome::Exhausted { joint, .. } = outcome {
+                // Land exactly on the load, free of rounding in the exponential.
+                self.state[joint].capacity = exertions[joint].load_ratio;
+            }
         }
         Ok(outcome)
     }
 
     /// All outputs of one joint.
     pub fn joint_outputs(&self, j: usize) -> Result<JointOutputs> {
-        self.outputs().map(|o| o[j])
+        self.joint(j).map(|o| o.outputs())
     }
 
-    /// All outputs of both joints ([`SHOULDER`], [`ELBOW`]), computed once per
-    /// change of the inputs or the state.
-    pub fn outputs(&self) -> Result<&[JointOutputs; 2]> {
-        if let Some(o) = self.outputs.get() {
-            return Ok(o);
-        }
-        let instant = self.instant_ref()?;
-        let o = [self.evaluate_joint(instant, SHOULDER), self.evaluate_joint(instant, ELBOW)];
-        Ok(self.outputs.get_or_init(|| o))
+    /// One joint's outputs one at a time, each computing only what it needs
+    /// (an importer's `fmi2GetReal` asks for a few of them).
+    #[inline]
+    pub fn joint(&self, j: usize) -> Result<JointView<'_>> {
+        Ok(JointView { model: self, instant: self.instant_ref()?, j })
     }
+}
 
-    fn evaluate_joint(&self, instant: &Instant, j: usize) -> JointOutputs {
-        let s = self.state[j];
-        let gmax = instant.strength(j);
-        let e = self.exertion(instant, j);
-        let f = e.load_ratio;
-        let law = fatigue::ExponentialLaw::new(&self.params.rates, self.params.recovery_mode, &e);
-        let endurance = if self.inputs.resting {
-            self.params.endurance_cap
+/// The outputs of joint `j` of an [`ArmModel`], computed on demand; see
+/// [`JointOutputs`] for their meaning.
+#[derive(Debug, Clone, Copy)]
+pub struct JointView<'a> {
+    model: &'a ArmModel,
+    instant: &'a Instant,
+    j: usize,
+}
+
+impl JointView<'_> {
+    #[inline]
+    fn state(&self) -> JointState {
+        self.model.state[self.j]
+    }
+    #[inline]
+    fn exertion(&self) -> Exertion {
+        self.model.exertion(self.instant, self.j)
+    }
+    #[inline]
+    pub fn load(&self) -> f64 {
+        self.instant.loads[self.j]
+    }
+    #[inline]
+    pub fn strength_max(&self) -> f64 {
+        self.instant.strength(self.j)
+    }
+    #[inline]
+    pub fn strength(&self) -> f64 {
+        self.state().capacity * self.strength_max()
+    }
+    #[inline]
+    pub fn fatigue_index(&self) -> f64 {
+        self.state().fatigue_index
+    }
+    #[inline]
+    pub fn fatigue_level(&self) -> f64 {
+        self.state().fatigue_level()
+    }
+    #[inline]
+    pub fn load_ratio(&self) -> f64 {
+        self.exertion().load_ratio
+    }
+    pub fn endurance(&self) -> f64 {
+        let p = &self.model.params;
+        if self.model.inputs.resting {
+            p.endurance_cap
         } else {
-            match fatigue::time_to_exhaustion(&s, &self.params.rates, self.params.recovery_mode, &e) {
-                Some(t) => t.min(self.params.endurance_cap),
-                None => self.params.endurance_cap,
+            match fatigue::time_to_exhaustion(&self.state(), &p.rates, p.recovery_mode, &self.exertion()) {
+                Some(t) => t.min(p.endurance_cap),
+                None => p.endurance_cap,
             }
-        };
+        }
+    }
+    #[inline]
+    pub fn exhausted(&self) -> bool {
+        let (s, f) = (self.state(), self.load_ratio());
+        s.capacity <= f && f > 0.0 && !self.model.inputs.resting
+    }
+    #[inline]
+    pub fn discomfort(&self) -> f64 {
+        self.instant.joint_discomfort[self.j]
+    }
+    pub fn strength_rate(&self) -> f64 {
+        let p = &self.model.params;
+        let law = fatigue::ExponentialLaw::new(&p.rates, p.recovery_mode, &self.exertion());
+        self.strength_max() * law.rate * (law.target - self.state().capacity)
+    }
+    #[inline]
+    pub fn fatigue_index_rate(&self) -> f64 {
+        let s = self.state();
+        self.exertion().effective_ratio() / (s.capacity * s.capacity)
+    }
+
+    /// All of them.
+    pub fn outputs(&self) -> JointOutputs {
         JointOutputs {
-            load: instant.loads[j],
-            strength_max: gmax,
-            strength: s.capacity * gmax,
-            fatigue_index: s.fatigue_index,
-            fatigue_level: s.fatigue_level(),
-            load_ratio: f,
-            endurance,
-            exhausted: s.capacity <= f && f > 0.0 && !self.inputs.resting,
-            discomfort: instant.joint_discomfort[j],
-            strength_rate: gmax * law.rate * (law.target - s.capacity),
-            fatigue_index_rate: e.effective_ratio() / (s.capacity * s.capacity),
+            load: self.load(),
+            strength_max: self.strength_max(),
+            strength: self.strength(),
+            fatigue_index: self.fatigue_index(),
+            fatigue_level: self.fatigue_level(),
+            load_ratio: self.load_ratio(),
+            endurance: self.endurance(),
+            exhausted: self.exhausted(),
+            discomfort: self.discomfort(),
+            strength_rate: self.strength_rate(),
+            fatigue_index_rate: self.fatigue_index_rate(),
         }
     }
 }

@@ -121,3 +121,29 @@ fn holes_are_floor_of_endurance_over_30_s() {
         }
     }
 }
+
+#[test]
+fn the_model_stops_at_the_exact_endurance_time() {
+    use armfatigue::arm_model::StepOutcome;
+    let k = Rates::paper().fatigue;
+    for t in &TABLE6 {
+        for z in Z {
+            let params = ArmParameters { strength_z: z, ..ArmParameters::default() };
+            let mut m = ArmModel::new(params).unwrap();
+            m.set_inputs(ArmInputs { load_mass: t.mass, ..ArmInputs::default() }).unwrap();
+            let f = m.instant().unwrap().load_ratio(SHOULDER);
+            let expected = endurance_time(f, k);
+            match m.step(10_000.0, true).unwrap() {
+                StepOutcome::Exhausted { elapsed, joint } => {
+                    assert_eq!(joint, SHOULDER);
+                    assert!(rel(elapsed, expected) < 1e-12);
+                }
+                other => panic!("expected exhaustion, got {other:?}"),
+            }
+            // Starting exhausted, the next step stops at once and changes nothing.
+            let before = m.state();
+            assert_eq!(m.step(1.0, true).unwrap(), StepOutcome::Exhausted { elapsed: 0.0, joint: SHOULDER });
+            assert_eq!(m.state(), before);
+        }
+    }
+}

@@ -20,7 +20,10 @@ pub struct LogCategory {
 
 impl LogCategory {
     pub fn new(name: impl Into<String>, description: impl Into<String>) -> Self {
-        LogCategory { name: name.into(), description: description.into() }
+        LogCategory {
+            name: name.into(),
+            description: description.into(),
+        }
     }
 }
 
@@ -42,7 +45,18 @@ pub struct BaseUnit {
 
 impl Default for BaseUnit {
     fn default() -> Self {
-        BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 }
+        BaseUnit {
+            kg: 0,
+            m: 0,
+            s: 0,
+            a: 0,
+            k: 0,
+            mol: 0,
+            cd: 0,
+            rad: 0,
+            factor: 1.0,
+            offset: 0.0,
+        }
     }
 }
 
@@ -64,11 +78,19 @@ pub struct Unit {
 
 impl Unit {
     pub fn new(name: impl Into<String>, base_unit: BaseUnit) -> Self {
-        Unit { name: name.into(), base_unit: Some(base_unit), display_units: Vec::new() }
+        Unit {
+            name: name.into(),
+            base_unit: Some(base_unit),
+            display_units: Vec::new(),
+        }
     }
     /// Adds a display unit (`display = factor * value + offset`).
     pub fn display(mut self, name: impl Into<String>, factor: f64, offset: f64) -> Self {
-        self.display_units.push(DisplayUnit { name: name.into(), factor, offset });
+        self.display_units.push(DisplayUnit {
+            name: name.into(),
+            factor,
+            offset,
+        });
         self
     }
 }
@@ -91,10 +113,23 @@ pub struct EnumType {
 
 impl EnumType {
     pub fn new(name: impl Into<String>, description: impl Into<String>) -> Self {
-        EnumType { name: name.into(), description: description.into(), items: Vec::new() }
+        EnumType {
+            name: name.into(),
+            description: description.into(),
+            items: Vec::new(),
+        }
     }
-    pub fn item(mut self, name: impl Into<String>, value: i32, description: impl Into<String>) -> Self {
-        self.items.push(EnumItem { name: name.into(), value, description: description.into() });
+    pub fn item(
+        mut self,
+        name: impl Into<String>,
+        value: i32,
+        description: impl Into<String>,
+    ) -> Self {
+        self.items.push(EnumItem {
+            name: name.into(),
+            value,
+            description: description.into(),
+        });
         self
     }
 }
@@ -325,7 +360,11 @@ pub struct Variable {
 /// panic: that is a bug in the model's description, found by its first test.
 impl Variable {
     fn with_kind(name: impl Into<String>, value_reference: u32, kind: Kind) -> Self {
-        let variability = if let Kind::Real(_) = kind { Variability::Continuous } else { Variability::Discrete };
+        let variability = if let Kind::Real(_) = kind {
+            Variability::Continuous
+        } else {
+            Variability::Discrete
+        };
         Variable {
             name: name.into(),
             value_reference,
@@ -345,11 +384,18 @@ impl Variable {
     pub fn boolean(name: impl Into<String>, value_reference: u32) -> Self {
         Self::with_kind(name, value_reference, Kind::Boolean(Boolean::default()))
     }
-    pub fn enumeration(name: impl Into<String>, value_reference: u32, type_name: impl Into<String>) -> Self {
+    pub fn enumeration(
+        name: impl Into<String>,
+        value_reference: u32,
+        type_name: impl Into<String>,
+    ) -> Self {
         Self::with_kind(
             name,
             value_reference,
-            Kind::Enumeration(Enumeration { type_name: type_name.into(), start: None }),
+            Kind::Enumeration(Enumeration {
+                type_name: type_name.into(),
+                start: None,
+            }),
         )
     }
     pub fn description(mut self, text: impl Into<String>) -> Self {
@@ -370,7 +416,9 @@ impl Variable {
     }
     /// Shorthand: `causality = parameter`, the given variability, start value.
     pub fn parameter(self, variability: Variability, start: impl Into<Start>) -> Self {
-        self.causality(Causality::Parameter).variability(variability).start(start)
+        self.causality(Causality::Parameter)
+            .variability(variability)
+            .start(start)
     }
     /// Shorthand: `causality = input`, start value.
     pub fn input(self, start: impl Into<Start>) -> Self {
@@ -389,7 +437,12 @@ impl Variable {
             (Kind::Integer(i), Start::Integer(v)) => i.start = Some(v),
             (Kind::Enumeration(e), Start::Integer(v)) => e.start = Some(v),
             (Kind::Boolean(b), Start::Boolean(v)) => b.start = Some(v),
-            (kind, value) => panic!("variable '{}': start {:?} does not fit a {} variable", self.name, value, kind.type_name()),
+            (kind, value) => panic!(
+                "variable '{}': start {:?} does not fit a {} variable",
+                self.name,
+                value,
+                kind.type_name()
+            ),
         }
         self
     }
@@ -399,7 +452,12 @@ impl Variable {
             (Kind::Real(r), Start::Real(v)) => r.min = Some(v),
             (Kind::Real(r), Start::Integer(v)) => r.min = Some(v as f64),
             (Kind::Integer(i), Start::Integer(v)) => i.min = Some(v),
-            (kind, value) => panic!("variable '{}': min {:?} does not fit a {} variable", self.name, value, kind.type_name()),
+            (kind, value) => panic!(
+                "variable '{}': min {:?} does not fit a {} variable",
+                self.name,
+                value,
+                kind.type_name()
+            ),
         }
         self
     }
@@ -409,14 +467,24 @@ impl Variable {
             (Kind::Real(r), Start::Real(v)) => r.max = Some(v),
             (Kind::Real(r), Start::Integer(v)) => r.max = Some(v as f64),
             (Kind::Integer(i), Start::Integer(v)) => i.max = Some(v),
-            (kind, value) => panic!("variable '{}': max {:?} does not fit a {} variable", self.name, value, kind.type_name()),
+            (kind, value) => panic!(
+                "variable '{}': max {:?} does not fit a {} variable",
+                self.name,
+                value,
+                kind.type_name()
+            ),
         }
         self
     }
     fn real_mut(&mut self, what: &str) -> &mut Real {
         match &mut self.kind {
             Kind::Real(r) => r,
-            kind => panic!("variable '{}': {} needs a Real variable, not {}", self.name, what, kind.type_name()),
+            kind => panic!(
+                "variable '{}': {} needs a Real variable, not {}",
+                self.name,
+                what,
+                kind.type_name()
+            ),
         }
     }
     pub fn unit(mut self, unit: impl Into<String>) -> Self {
@@ -431,7 +499,11 @@ impl Variable {
         match &mut self.kind {
             Kind::Real(r) => r.quantity = Some(quantity.into()),
             Kind::Integer(i) => i.quantity = Some(quantity.into()),
-            kind => panic!("variable '{}': quantity needs a Real or Integer variable, not {}", self.name, kind.type_name()),
+            kind => panic!(
+                "variable '{}': quantity needs a Real or Integer variable, not {}",
+                self.name,
+                kind.type_name()
+            ),
         }
         self
     }
@@ -452,10 +524,13 @@ impl Variable {
     pub fn effective_initial(&self) -> Option<Initial> {
         match self.causality {
             Causality::Input | Causality::Independent => None,
-            _ => Some(self.initial.unwrap_or(match (self.causality, self.variability) {
-                (_, Variability::Constant) | (Causality::Parameter, _) => Initial::Exact,
-                _ => Initial::Calculated,
-            })),
+            _ => Some(
+                self.initial
+                    .unwrap_or(match (self.causality, self.variability) {
+                        (_, Variability::Constant) | (Causality::Parameter, _) => Initial::Exact,
+                        _ => Initial::Calculated,
+                    }),
+            ),
         }
     }
 
@@ -467,7 +542,10 @@ impl Variable {
 /// The allowed values of `initial` for a causality/variability combination
 /// (FMI 2.0, section 2.2.7, the two tables). `None`: the combination is not
 /// allowed at all. `Some(&[])`: allowed, but `initial` must not be given.
-pub fn allowed_initials(causality: Causality, variability: Variability) -> Option<&'static [Initial]> {
+pub fn allowed_initials(
+    causality: Causality,
+    variability: Variability,
+) -> Option<&'static [Initial]> {
     use Causality as C;
     use Initial::*;
     use Variability as V;
@@ -506,7 +584,11 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
-    pub fn new(model_name: impl Into<String>, model_identifier: impl Into<String>, guid: impl Into<String>) -> Self {
+    pub fn new(
+        model_name: impl Into<String>,
+        model_identifier: impl Into<String>,
+        guid: impl Into<String>,
+    ) -> Self {
         ModelDescription {
             model_name: model_name.into(),
             model_identifier: model_identifier.into(),
@@ -560,13 +642,24 @@ impl ModelDescription {
     /// outputs with initial approx/calculated, all calculated parameters, and the
     /// continuous states and state derivatives with initial approx/calculated.
     pub fn initial_unknowns(&self) -> Vec<usize> {
-        let not_exact = |v: &Variable| matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
+        let not_exact = |v: &Variable| {
+            matches!(
+                v.effective_initial(),
+                Some(Initial::Approx | Initial::Calculated)
+            )
+        };
         let mut set = vec![false; self.variables.len()];
         for (i, v) in self.variables.iter().enumerate() {
-            if (v.causality == Causality::Output && not_exact(v)) || v.causality == Causality::CalculatedParameter {
+            if (v.causality == Causality::Output && not_exact(v))
+                || v.causality == Causality::CalculatedParameter
+            {
                 set[i] = true;
             }
-            if let Kind::Real(Real { derivative: Some(state_vr), .. }) = &v.kind {
+            if let Kind::Real(Real {
+                derivative: Some(state_vr),
+                ..
+            }) = &v.kind
+            {
                 if not_exact(v) {
                     set[i] = true;
                 }
@@ -577,6 +670,10 @@ impl ModelDescription {
                 }
             }
         }
-        set.iter().enumerate().filter(|(_, &b)| b).map(|(i, _)| i + 1).collect()
+        set.iter()
+            .enumerate()
+            .filter(|(_, &b)| b)
+            .map(|(i, _)| i + 1)
+            .collect()
     }
 }

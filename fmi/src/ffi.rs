@@ -13,6 +13,11 @@
 //! FMI 2.0 standard says — `c` NULL or returned by [`instantiate`] for the same
 //! model `M` and not yet freed, arrays of at least the given length, strings
 //! NUL-terminated, FMU states NULL or returned by this instance's model.
+//! (This section applies to every function below.)
+//!
+//! The `fmi2Component` is a `Box<Instance<M>>` turned into a raw pointer, so
+//! Rust code holding one may look at the instance through `&*(c as *const Instance<M>)`.
+#![allow(clippy::missing_safety_doc)]
 
 use crate::instance::{panic_message, FmuState, Instance};
 use crate::logging::Log;
@@ -26,7 +31,11 @@ use std::ptr;
 
 /// Runs `f` on the instance behind `c`, catching panics.
 #[inline(always)]
-unsafe fn with<M: CoSimModel>(c: Component, function: &'static str, f: impl FnOnce(&mut Instance<M>) -> Status) -> Status {
+unsafe fn with<M: CoSimModel>(
+    c: Component,
+    function: &'static str,
+    f: impl FnOnce(&mut Instance<M>) -> Status,
+) -> Status {
     let Some(inst) = (c as *mut Instance<M>).as_mut() else {
         return Status::Error;
     };
@@ -108,15 +117,21 @@ pub unsafe fn instantiate<M: CoSimModel>(
     visible: c_int,
     logging_on: c_int,
 ) -> Component {
-    let callbacks = if functions.is_null() { CallbackFunctions::default() } else { *functions };
+    let callbacks = if functions.is_null() {
+        CallbackFunctions::default()
+    } else {
+        *functions
+    };
     let name = (!instance_name.is_null()).then(|| CStr::from_ptr(instance_name));
     let result = catch_unwind(AssertUnwindSafe(|| {
         let Some(name) = name else {
-            Log::bare(&callbacks, CString::default()).error(format_args!("fmi2Instantiate: instanceName is NULL"));
+            Log::bare(&callbacks, CString::default())
+                .error(format_args!("fmi2Instantiate: instanceName is NULL"));
             return ptr::null_mut();
         };
         if guid.is_null() {
-            Log::bare(&callbacks, name.to_owned()).error(format_args!("fmi2Instantiate: fmuGUID is NULL"));
+            Log::bare(&callbacks, name.to_owned())
+                .error(format_args!("fmi2Instantiate: fmuGUID is NULL"));
             return ptr::null_mut();
         }
         let resources = (!resource_location.is_null()).then(|| CStr::from_ptr(resource_location));
@@ -136,8 +151,10 @@ pub unsafe fn instantiate<M: CoSimModel>(
     result.unwrap_or_else(|payload| {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             let name = name.map(CStr::to_owned).unwrap_or_default();
-            Log::bare(&callbacks, name)
-                .error(format_args!("fmi2Instantiate: panic: {}", panic_message(&*payload)));
+            Log::bare(&callbacks, name).error(format_args!(
+                "fmi2Instantiate: panic: {}",
+                panic_message(&*payload)
+            ));
         }));
         ptr::null_mut()
     })
@@ -146,7 +163,9 @@ pub unsafe fn instantiate<M: CoSimModel>(
 /// `fmi2FreeInstance` (NULL is ignored; allowed in every state).
 pub unsafe fn free_instance<M: CoSimModel>(c: Component) {
     if !c.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance<M>))));
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            drop(Box::from_raw(c as *mut Instance<M>))
+        }));
     }
 }
 
@@ -168,11 +187,15 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
 }
 
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: Component) -> Status {
-    with::<M>(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization_mode())
+    with::<M>(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: Component) -> Status {
-    with::<M>(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization_mode())
+    with::<M>(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 pub unsafe fn terminate<M: CoSimModel>(c: Component) -> Status {
@@ -185,11 +208,18 @@ pub unsafe fn reset<M: CoSimModel>(c: Component) -> Status {
 
 macro_rules! getter {
     ($name:ident, $method:ident, $t:ty, $fname:literal) => {
-        pub unsafe fn $name<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *mut $t) -> Status {
-            with::<M>(c, $fname, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
-                (Some(vrs), Some(values)) => inst.$method(vrs, values),
-                (None, _) => inst.null_argument($fname, "vr"),
-                (_, None) => inst.null_argument($fname, "value"),
+        pub unsafe fn $name<M: CoSimModel>(
+            c: Component,
+            vr: *const u32,
+            nvr: usize,
+            value: *mut $t,
+        ) -> Status {
+            with::<M>(c, $fname, |inst| {
+                match (slice(vr, nvr), slice_mut(value, nvr)) {
+                    (Some(vrs), Some(values)) => inst.$method(vrs, values),
+                    (None, _) => inst.null_argument($fname, "vr"),
+                    (_, None) => inst.null_argument($fname, "value"),
+                }
             })
         }
     };
@@ -197,11 +227,18 @@ macro_rules! getter {
 
 macro_rules! setter {
     ($name:ident, $method:ident, $t:ty, $fname:literal) => {
-        pub unsafe fn $name<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *const $t) -> Status {
-            with::<M>(c, $fname, |inst| match (slice(vr, nvr), slice(value, nvr)) {
-                (Some(vrs), Some(values)) => inst.$method(vrs, values),
-                (None, _) => inst.null_argument($fname, "vr"),
-                (_, None) => inst.null_argument($fname, "value"),
+        pub unsafe fn $name<M: CoSimModel>(
+            c: Component,
+            vr: *const u32,
+            nvr: usize,
+            value: *const $t,
+        ) -> Status {
+            with::<M>(c, $fname, |inst| {
+                match (slice(vr, nvr), slice(value, nvr)) {
+                    (Some(vrs), Some(values)) => inst.$method(vrs, values),
+                    (None, _) => inst.null_argument($fname, "vr"),
+                    (_, None) => inst.null_argument($fname, "value"),
+                }
             })
         }
     };
@@ -214,7 +251,12 @@ setter!(set_real, set_real, f64, "fmi2SetReal");
 setter!(set_integer, set_integer, c_int, "fmi2SetInteger");
 setter!(set_boolean, set_boolean, c_int, "fmi2SetBoolean");
 
-pub unsafe fn get_string<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *mut *const c_char) -> Status {
+pub unsafe fn get_string<M: CoSimModel>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *mut *const c_char,
+) -> Status {
     const F: &str = "fmi2GetString";
     with::<M>(c, F, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
         (Some(vrs), Some(_)) => inst.get_string(vrs),
@@ -223,7 +265,12 @@ pub unsafe fn get_string<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize
     })
 }
 
-pub unsafe fn set_string<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *const *const c_char) -> Status {
+pub unsafe fn set_string<M: CoSimModel>(
+    c: Component,
+    vr: *const u32,
+    nvr: usize,
+    value: *const *const c_char,
+) -> Status {
     const F: &str = "fmi2SetString";
     with::<M>(c, F, |inst| match (slice(vr, nvr), slice(value, nvr)) {
         (Some(vrs), Some(_)) => inst.set_string(vrs),
@@ -234,7 +281,12 @@ pub unsafe fn set_string<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize
 
 /// Stores `new` in `*slot`: reuses the state `*slot` points to if it is one of
 /// this model's (the standard's "previously returned FMUstate"), else allocates.
-unsafe fn store_state<M: CoSimModel>(inst: &Instance<M>, function: &str, slot: *mut FmuStatePtr, new: FmuState<M>) -> Status {
+unsafe fn store_state<M: CoSimModel>(
+    inst: &Instance<M>,
+    function: &str,
+    slot: *mut FmuStatePtr,
+    new: FmuState<M>,
+) -> Status {
     let existing = *slot as *mut FmuState<M>;
     if existing.is_null() {
         *slot = Box::into_raw(Box::new(new)) as FmuStatePtr;
@@ -243,7 +295,9 @@ unsafe fn store_state<M: CoSimModel>(inst: &Instance<M>, function: &str, slot: *
         *existing = new;
         Status::Ok
     } else {
-        inst.fail(format_args!("{function}: *FMUstate is neither NULL nor an FMU state of this model"))
+        inst.fail(format_args!(
+            "{function}: *FMUstate is neither NULL nor an FMU state of this model"
+        ))
     }
 }
 
@@ -293,7 +347,11 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(c: Component, state: *mut FmuStatePt
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(c: Component, state: FmuStatePtr, size: *mut usize) -> Status {
+pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
+    c: Component,
+    state: FmuStatePtr,
+    size: *mut usize,
+) -> Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     with::<M>(c, F, |inst| {
         if let Err(status) = inst.check_op(Op::SerializedFmuStateSize) {
@@ -317,7 +375,12 @@ pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(c: Component, state: FmuS
 
 /// `fmi2SerializeFMUstate`: `size` must be at least `fmi2SerializedFMUstateSize`
 /// (exactly that many bytes are written).
-pub unsafe fn serialize_fmu_state<M: CoSimModel>(c: Component, state: FmuStatePtr, buffer: *mut c_char, size: usize) -> Status {
+pub unsafe fn serialize_fmu_state<M: CoSimModel>(
+    c: Component,
+    state: FmuStatePtr,
+    buffer: *mut c_char,
+    size: usize,
+) -> Status {
     const F: &str = "fmi2SerializeFMUstate";
     with::<M>(c, F, |inst| {
         let Some(saved) = (state as *const FmuState<M>).as_ref() else {
@@ -328,7 +391,10 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(c: Component, state: FmuStatePt
             Err(status) => return status,
         };
         if size < bytes.len() {
-            return inst.fail(format_args!("{F}: the buffer has {size} bytes, {} are needed", bytes.len()));
+            return inst.fail(format_args!(
+                "{F}: the buffer has {size} bytes, {} are needed",
+                bytes.len()
+            ));
         }
         let Some(out) = slice_mut(buffer as *mut u8, bytes.len()) else {
             return inst.null_argument(F, "serializedState");
@@ -361,7 +427,11 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
 }
 
 /// Refuses a function this wrapper does not provide (logged, `fmi2Error`).
-pub unsafe fn unsupported<M: CoSimModel>(c: Component, function: &'static str, why: &'static str) -> Status {
+pub unsafe fn unsupported<M: CoSimModel>(
+    c: Component,
+    function: &'static str,
+    why: &'static str,
+) -> Status {
     with::<M>(c, function, |inst| inst.unsupported(function, why))
 }
 
@@ -371,8 +441,15 @@ pub unsafe fn model_exchange_only<M: CoSimModel>(c: Component, function: &'stati
     unsupported::<M>(c, function, "this FMU supports co-simulation only")
 }
 
-pub unsafe fn do_step<M: CoSimModel>(c: Component, current_time: f64, step: f64, no_set_fmu_state_prior: c_int) -> Status {
-    with::<M>(c, "fmi2DoStep", |inst| inst.do_step(current_time, step, no_set_fmu_state_prior != 0))
+pub unsafe fn do_step<M: CoSimModel>(
+    c: Component,
+    current_time: f64,
+    step: f64,
+    no_set_fmu_state_prior: c_int,
+) -> Status {
+    with::<M>(c, "fmi2DoStep", |inst| {
+        inst.do_step(current_time, step, no_set_fmu_state_prior != 0)
+    })
 }
 
 pub unsafe fn cancel_step<M: CoSimModel>(c: Component) -> Status {
@@ -395,7 +472,11 @@ pub unsafe fn get_real_status<M: CoSimModel>(c: Component, kind: c_int, value: *
     })
 }
 
-pub unsafe fn get_integer_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut c_int) -> Status {
+pub unsafe fn get_integer_status<M: CoSimModel>(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Status {
     const F: &str = "fmi2GetIntegerStatus";
     with::<M>(c, F, |inst| match value.as_mut() {
         Some(v) => inst.get_integer_status(kind, v),
@@ -403,7 +484,11 @@ pub unsafe fn get_integer_status<M: CoSimModel>(c: Component, kind: c_int, value
     })
 }
 
-pub unsafe fn get_boolean_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut c_int) -> Status {
+pub unsafe fn get_boolean_status<M: CoSimModel>(
+    c: Component,
+    kind: c_int,
+    value: *mut c_int,
+) -> Status {
     const F: &str = "fmi2GetBooleanStatus";
     with::<M>(c, F, |inst| match value.as_mut() {
         Some(v) => inst.get_boolean_status(kind, v),
@@ -411,7 +496,11 @@ pub unsafe fn get_boolean_status<M: CoSimModel>(c: Component, kind: c_int, value
     })
 }
 
-pub unsafe fn get_string_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut *const c_char) -> Status {
+pub unsafe fn get_string_status<M: CoSimModel>(
+    c: Component,
+    kind: c_int,
+    value: *mut *const c_char,
+) -> Status {
     const F: &str = "fmi2GetStringStatus";
     with::<M>(c, F, |inst| {
         if value.is_null() {

@@ -67,6 +67,8 @@ const STATE_TAG: u64 = 0x464d_4932_5354_4154; // "FMI2STAT"
 
 /// A saved FMU state (what an `fmi2FMUstate` points to): the wrapper's time,
 /// state-machine state and status flags plus the model's snapshot.
+/// `repr(C)` so that the guard tag is the first field whatever the model.
+#[repr(C)]
 pub struct FmuState<M: CoSimModel> {
     tag: u64,
     wrapper: WrapperState,
@@ -207,8 +209,14 @@ impl<M: CoSimModel> Instance<M> {
             log.error(format_args!("fmi2Instantiate: {args}"));
         };
         if fmu_type != CO_SIMULATION {
-            let what = if fmu_type == MODEL_EXCHANGE { "model exchange".to_string() } else { format!("fmuType {fmu_type}") };
-            refuse(format_args!("{what} is not supported; this FMU supports co-simulation (fmi2CoSimulation) only"));
+            let what = if fmu_type == MODEL_EXCHANGE {
+                "model exchange".to_string()
+            } else {
+                format!("fmuType {fmu_type}")
+            };
+            refuse(format_args!(
+                "{what} is not supported; this FMU supports co-simulation (fmi2CoSimulation) only"
+            ));
             return None;
         }
         if guid.to_bytes() != desc.guid.as_bytes() {
@@ -220,14 +228,19 @@ impl<M: CoSimModel> Instance<M> {
             return None;
         }
         if let Err(problems) = desc.validate() {
-            refuse(format_args!("the model description is invalid: {}", problems.join("; ")));
+            refuse(format_args!(
+                "the model description is invalid: {}",
+                problems.join("; ")
+            ));
             return None;
         }
         let location = resource_location.map(|c| c.to_string_lossy());
         let resource_dir = match resource_path(location.as_deref()) {
             Ok(dir) => dir,
             Err(msg) => {
-                log.warning(format_args!("fmi2Instantiate: ignoring the resource location: {msg}"));
+                log.warning(format_args!(
+                    "fmi2Instantiate: ignoring the resource location: {msg}"
+                ));
                 None
             }
         };
@@ -290,7 +303,11 @@ impl<M: CoSimModel> Instance<M> {
     #[cold]
     #[inline(never)]
     fn wrong_state(&self, op: Op) -> Status {
-        self.fail(format_args!("{}: not allowed in state {}", op.name(), self.w.state.name()))
+        self.fail(format_args!(
+            "{}: not allowed in state {}",
+            op.name(),
+            self.w.state.name()
+        ))
     }
 
     #[inline]
@@ -317,7 +334,11 @@ impl<M: CoSimModel> Instance<M> {
     #[cold]
     #[inline(never)]
     fn unknown_vr(&self, op: Op, t: BaseType, vr: u32) -> Status {
-        self.fail(format_args!("{}: unknown {} value reference {vr}", op.name(), t.as_str()))
+        self.fail(format_args!(
+            "{}: unknown {} value reference {vr}",
+            op.name(),
+            t.as_str()
+        ))
     }
 
     #[cold]
@@ -360,13 +381,25 @@ impl<M: CoSimModel> Instance<M> {
             _ => (Some(info.lo), Some(info.hi)),
         };
         let show = |b: Option<f64>| b.map_or("unbounded".to_string(), |b| b.to_string());
-        self.refuse_var(op, info, format_args!("{value} is outside [min, max] = [{}, {}]", show(min), show(max)))
+        self.refuse_var(
+            op,
+            info,
+            format_args!(
+                "{value} is outside [min, max] = [{}, {}]",
+                show(min),
+                show(max)
+            ),
+        )
     }
 
     #[cold]
     #[inline(never)]
     fn no_value(&self, op: Op, t: BaseType, vr: u32) -> Status {
-        self.fail(format_args!("{}: the model has no value for {} value reference {vr}", op.name(), t.as_str()))
+        self.fail(format_args!(
+            "{}: the model has no value for {} value reference {vr}",
+            op.name(),
+            t.as_str()
+        ))
     }
 
     /// A panic caught at the C boundary: the instance goes to the error state.
@@ -389,22 +422,33 @@ impl<M: CoSimModel> Instance<M> {
         }
         match self.log.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(msg) => self.fail(format_args!("fmi2SetDebugLogging: {msg}; nothing was changed")),
+            Err(msg) => self.fail(format_args!(
+                "fmi2SetDebugLogging: {msg}; nothing was changed"
+            )),
         }
     }
 
     /// `fmi2SetupExperiment`: stores the start time (which becomes the instance's
     /// time) and the stop time (recorded, not enforced); the tolerance is ignored.
-    pub fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        _tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Status {
         if let Err(s) = self.check(Op::SetupExperiment) {
             return s;
         }
         if !start_time.is_finite() {
-            return self.fail(format_args!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
+            return self.fail(format_args!(
+                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+            ));
         }
         if let Some(stop) = stop_time {
             if stop.is_nan() || stop < start_time {
-                return self.fail(format_args!("fmi2SetupExperiment: stopTime = {stop} < startTime = {start_time}"));
+                return self.fail(format_args!(
+                    "fmi2SetupExperiment: stopTime = {stop} < startTime = {start_time}"
+                ));
             }
         }
         self.w.start_time = start_time;
@@ -443,7 +487,9 @@ impl<M: CoSimModel> Instance<M> {
             }
             Err(msg) => {
                 self.model.restore(&before);
-                self.fail(format_args!("fmi2ExitInitializationMode: {msg}; still in initializationMode"))
+                self.fail(format_args!(
+                    "fmi2ExitInitializationMode: {msg}; still in initializationMode"
+                ))
             }
         }
     }
@@ -562,9 +608,16 @@ impl<M: CoSimModel> Instance<M> {
             return Err(self.out_of_range(OP, info, v as f64));
         }
         if info.enum_type != NO_ENUM
-            && !self.desc.type_definitions[info.enum_type as usize].items.iter().any(|it| it.value == v)
+            && !self.desc.type_definitions[info.enum_type as usize]
+                .items
+                .iter()
+                .any(|it| it.value == v)
         {
-            return Err(self.refuse_var(OP, info, format_args!("{v} is not an item of its enumeration type")));
+            return Err(self.refuse_var(
+                OP,
+                info,
+                format_args!("{v} is not an item of its enumeration type"),
+            ));
         }
         match self.model.check_integer(vr, v) {
             Ok(()) => Ok(()),
@@ -588,16 +641,37 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        set_values!(self, Op::SetReal, check_real_one, vrs, values, |m: &mut M, vr, v| m.set_real(vr, v))
+        set_values!(
+            self,
+            Op::SetReal,
+            check_real_one,
+            vrs,
+            values,
+            |m: &mut M, vr, v| m.set_real(vr, v)
+        )
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(self, Op::SetInteger, check_integer_one, vrs, values, |m: &mut M, vr, v| m.set_integer(vr, v))
+        set_values!(
+            self,
+            Op::SetInteger,
+            check_integer_one,
+            vrs,
+            values,
+            |m: &mut M, vr, v| m.set_integer(vr, v)
+        )
     }
 
     /// Booleans as `fmi2Boolean`; any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(self, Op::SetBoolean, check_boolean_one, vrs, values, |m: &mut M, vr, v: c_int| m.set_boolean(vr, v != 0))
+        set_values!(
+            self,
+            Op::SetBoolean,
+            check_boolean_one,
+            vrs,
+            values,
+            |m: &mut M, vr, v: c_int| m.set_boolean(vr, v != 0)
+        )
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
@@ -615,7 +689,11 @@ impl<M: CoSimModel> Instance<M> {
     /// `fmi2GetFMUstate`: a copy of the complete state.
     pub fn get_fmu_state(&self) -> Result<FmuState<M>, Status> {
         self.check(Op::GetFmuState)?;
-        Ok(FmuState { tag: self.tag, wrapper: self.w, snapshot: self.model.snapshot() })
+        Ok(FmuState {
+            tag: self.tag,
+            wrapper: self.w,
+            snapshot: self.model.snapshot(),
+        })
     }
 
     /// `fmi2SetFMUstate`: back to a saved state, including time and state-machine state.
@@ -624,7 +702,9 @@ impl<M: CoSimModel> Instance<M> {
             return s;
         }
         if !saved.tag_ok(self.tag) {
-            return self.fail(format_args!("fmi2SetFMUstate: the FMU state does not belong to this model"));
+            return self.fail(format_args!(
+                "fmi2SetFMUstate: the FMU state does not belong to this model"
+            ));
         }
         self.model.restore(&saved.snapshot);
         self.w = saved.wrapper;
@@ -643,7 +723,9 @@ impl<M: CoSimModel> Instance<M> {
 
     pub(crate) fn encode_state(&self, saved: &FmuState<M>) -> Result<Vec<u8>, Status> {
         if !saved.tag_ok(self.tag) {
-            return Err(self.fail(format_args!("fmi2SerializeFMUstate: the FMU state does not belong to this model")));
+            return Err(self.fail(format_args!(
+                "fmi2SerializeFMUstate: the FMU state does not belong to this model"
+            )));
         }
         encode(&self.desc.guid, &(&saved.wrapper, &saved.snapshot))
             .map_err(|msg| self.fail(format_args!("fmi2SerializeFMUstate: {msg}")))
@@ -655,25 +737,40 @@ impl<M: CoSimModel> Instance<M> {
         let (wrapper, snapshot): (WrapperState, M::Snapshot) = decode(&self.desc.guid, bytes)
             .map_err(|msg| self.fail(format_args!("fmi2DeSerializeFMUstate: {msg}")))?;
         if !wrapper.plausible() {
-            return Err(self.fail(format_args!("fmi2DeSerializeFMUstate: the serialized wrapper state is implausible")));
+            return Err(self.fail(format_args!(
+                "fmi2DeSerializeFMUstate: the serialized wrapper state is implausible"
+            )));
         }
-        Ok(FmuState { tag: self.tag, wrapper, snapshot })
+        Ok(FmuState {
+            tag: self.tag,
+            wrapper,
+            snapshot,
+        })
     }
 
     // ---------- co-simulation ----------
 
     /// `fmi2DoStep` (synchronous: never returns `fmi2Pending`).
     /// `noSetFMUStatePriorToCurrentPoint` is accepted and ignored.
-    pub fn do_step(&mut self, current_time: f64, step: f64, _no_set_fmu_state_prior: bool) -> Status {
+    pub fn do_step(
+        &mut self,
+        current_time: f64,
+        step: f64,
+        _no_set_fmu_state_prior: bool,
+    ) -> Status {
         const OP: Op = Op::DoStep;
         if !OP.allowed_in(self.w.state) {
             return self.wrong_state(OP);
         }
         if !(step > 0.0 && step.is_finite()) {
-            return self.fail(format_args!("fmi2DoStep: communicationStepSize = {step} must be positive and finite"));
+            return self.fail(format_args!(
+                "fmi2DoStep: communicationStepSize = {step} must be positive and finite"
+            ));
         }
         let now = self.w.time;
-        if !current_time.is_finite() || (current_time - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
+        if !current_time.is_finite()
+            || (current_time - now).abs() > TIME_TOLERANCE * now.abs().max(1.0)
+        {
             return self.fail(format_args!(
                 "fmi2DoStep: currentCommunicationPoint = {current_time} is not the instance's time {now}"
             ));
@@ -687,7 +784,11 @@ impl<M: CoSimModel> Instance<M> {
                 Status::Ok
             }
             StepOutcome::Discard { end_time } => {
-                let reached = if end_time.is_nan() { current_time } else { end_time.clamp(current_time, end) };
+                let reached = if end_time.is_nan() {
+                    current_time
+                } else {
+                    end_time.clamp(current_time, end)
+                };
                 self.w.time = reached;
                 self.w.last_successful_time = reached;
                 self.w.terminated = true;
@@ -701,7 +802,9 @@ impl<M: CoSimModel> Instance<M> {
             StepOutcome::Error(msg) => {
                 self.w.state = State::Error;
                 self.w.last_status = Status::Error;
-                self.fail(format_args!("fmi2DoStep: step from t = {current_time} by {step} failed: {msg}"))
+                self.fail(format_args!(
+                    "fmi2DoStep: step from t = {current_time} by {step} failed: {msg}"
+                ))
             }
         }
     }
@@ -719,7 +822,11 @@ impl<M: CoSimModel> Instance<M> {
     fn status_unavailable(&self, op: Op, kind: c_int) -> Status {
         match StatusKind::from_c(kind) {
             Some(k) => {
-                self.log.discard(format_args!("{}: {} is not available from this function", op.name(), k.name()));
+                self.log.discard(format_args!(
+                    "{}: {} is not available from this function",
+                    op.name(),
+                    k.name()
+                ));
                 Status::Discard
             }
             None => self.fail(format_args!("{}: unknown fmi2StatusKind {kind}", op.name())),

@@ -2,7 +2,7 @@
 //!
 //! [`Op::allowed`] is the standard's table of which function may be called in
 //! which state. The per-variable conditions for `fmi2Set*` (the table's
-//! footnotes 1–3) are in [`set_mask`]. The wrapper never enters
+//! footnotes 1–3) are in `set_mask`. The wrapper never enters
 //! `StepInProgress` (its `fmi2DoStep` is synchronous) or `StepCanceled`, and
 //! enters `Fatal` never (a panic only puts the panicking instance in `Error`:
 //! instances share nothing, so the others are unaffected).
@@ -104,7 +104,11 @@ impl Op {
             GetReal | GetInteger | GetBoolean | GetString => INIT | DONE | FAIL | CANC | TERM | ERR,
             // per-variable conditions 1, 2, 3: see set_mask
             SetReal | SetInteger | SetBoolean | SetString => INST | INIT | DONE,
-            GetFmuState | SetFmuState | FreeFmuState | SerializedFmuStateSize | SerializeFmuState
+            GetFmuState
+            | SetFmuState
+            | FreeFmuState
+            | SerializedFmuStateSize
+            | SerializeFmuState
             | DeSerializeFmuState => INST | INIT | DONE | FAIL | CANC | TERM | ERR,
             GetDirectionalDerivative => INIT | DONE | FAIL | CANC | TERM | ERR,
             SetRealInputDerivatives => INST | INIT | DONE,
@@ -232,7 +236,16 @@ mod tests {
     #[test]
     fn nothing_is_allowed_in_fatal() {
         use Op::*;
-        for op in [SetDebugLogging, Reset, GetReal, SetReal, GetFmuState, DoStep, GetStatus, Terminate] {
+        for op in [
+            SetDebugLogging,
+            Reset,
+            GetReal,
+            SetReal,
+            GetFmuState,
+            DoStep,
+            GetStatus,
+            Terminate,
+        ] {
             assert!(!op.allowed_in(State::Fatal), "{op:?}");
         }
     }

@@ -239,12 +239,12 @@ def distance_figure(out: Path, sw, cfg, assumptions: str) -> Path:
     ax.plot(d, sw.d_total / sw.d_total.max(), color="C2", lw=0.8, ls="--", label="discomfort / max")
     ax.plot([d[i]], [obj[i]], "o", color="C3", mec="k", ms=8, zorder=5)
     ax.annotate(f"optimum {d[i]:.3f} m\nshoulder {math.degrees(sw.shoulder[i]):.1f}°, elbow {math.degrees(sw.elbow[i]):.1f}°",
-                (d[i], obj[i]), xytext=(0.2, 0.78), textcoords="axes fraction", ha="left", fontsize=8,
+                (d[i], obj[i]), xytext=(0.41, 0.12), textcoords="axes fraction", ha="left", fontsize=8,
                 arrowprops=dict(arrowstyle="-", color="0.4"))
     ax.axvline(paper.OPTIMUM_DISTANCE, color="0.4", ls=":", lw=1.0)
     ax.text(paper.OPTIMUM_DISTANCE, ax.get_ylim()[1], " paper 0.53 m", fontsize=7, va="top", color="0.35")
     ax.set_title("combined objective")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="center right")
     for row in axes:
         for ax in row:
             ax.set_xlabel("working distance shoulder–hole [m]")

@@ -94,7 +94,7 @@ def table5_md(cfg: Config, rows, strengths) -> str:
             p = paper.TORQUE.get(r.load, {}).get(key) if ap else None
             body.append([f"{r.load:g} kg", joint, num(p), num(tau, 4), num(load, 4),
                          signed(None if p is None else load - p, 4), pct(rel(load, p))])
-    out.append(md_table(["load", "joint", "paper |Γ| [N·m]", "FMU τ [N·m]", "FMU `J.load` [N·m]", "diff [N·m]", "rel. diff"], body))
+    out.append(md_table(["load", "joint", "paper \\|Γ\\| [N·m]", "FMU τ [N·m]", "FMU `J.load` [N·m]", "diff [N·m]", "rel. diff"], body))
     out.append("")
     out.append("Strengths Γmax = mean + z·SD [N·m] (Chaffin, quoted at α_E = α_S = 90°). `fixed` = strength_mode 2 "
                "(Table 5's mean and SD as parameters); `posture` = strength_mode 1, the FMU's posture regression "

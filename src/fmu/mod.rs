@@ -88,6 +88,7 @@ impl ArmFmu {
         Ok(())
     }
 
+    #[inline(always)]
     fn real(&self, var: RealVar) -> f64 {
         use RealVar::*;
         let p = &self.settings.params;
@@ -124,18 +125,19 @@ impl ArmFmu {
             Discomfort => self.model.instant_ref().map_or(f64::NAN, |x| x.discomfort),
             Hand(k) => self.model.instant_ref().map_or(f64::NAN, |x| x.hand[k]),
             Joint(j, x) => {
-                let Ok(o) = self.model.outputs().map(|o| &o[j]) else { return f64::NAN };
+                // Only the output asked for is computed.
+                let Ok(o) = self.model.joint(j) else { return f64::NAN };
                 match x {
-                    JointVar::Load => o.load,
-                    JointVar::StrengthMax => o.strength_max,
-                    JointVar::Strength => o.strength,
-                    JointVar::U => o.fatigue_index,
-                    JointVar::FatigueLevel => o.fatigue_level,
-                    JointVar::LoadRatio => o.load_ratio,
-                    JointVar::Endurance => o.endurance,
-                    JointVar::Discomfort => o.discomfort,
-                    JointVar::DerStrength => o.strength_rate,
-                    JointVar::DerU => o.fatigue_index_rate,
+                    JointVar::Load => o.load(),
+                    JointVar::StrengthMax => o.strength_max(),
+                    JointVar::Strength => o.strength(),
+                    JointVar::U => o.fatigue_index(),
+                    JointVar::FatigueLevel => o.fatigue_level(),
+                    JointVar::LoadRatio => o.load_ratio(),
+                    JointVar::Endurance => o.endurance(),
+                    JointVar::Discomfort => o.discomfort(),
+                    JointVar::DerStrength => o.strength_rate(),
+                    JointVar::DerU => o.fatigue_index_rate(),
                 }
             }
         }
@@ -175,6 +177,7 @@ impl ArmFmu {
 
 /// Single-value checks the wrapper cannot know (combinations are checked when
 /// initialization ends).
+#[inline(always)]
 fn check_parameter(var: RealVar, value: f64) -> Result<(), String> {
     use RealVar::*;
     let positive = |what: &str| if value > 0.0 { Ok(()) } else { Err(format!("{what} must be > 0, got {value}")) };
@@ -207,6 +210,7 @@ impl CoSimModel for ArmFmu {
         ArmFmu::new(coefficients)
     }
 
+    #[inline(always)]
     fn get_real(&self, vr: u32) -> Option<f64> {
         self.reals.get(vr as usize).map(|&v| self.real(v))
     }
@@ -230,10 +234,11 @@ impl CoSimModel for ArmFmu {
         Some(match BOOLEANS.get(vr as usize)? {
             BoolVar::Resting => self.model.inputs().resting,
             BoolVar::StopAtExhaustion => self.settings.stop_at_exhaustion,
-            BoolVar::Exhausted(j) => self.model.outputs().map(|o| o[*j].exhausted).unwrap_or(false),
+            BoolVar::Exhausted(j) => self.model.joint(*j).map(|o| o.exhausted()).unwrap_or(false),
         })
     }
 
+    #[inline(always)]
     fn check_real(&self, vr: u32, value: f64) -> Result<(), String> {
         match self.reals.get(vr as usize) {
             Some(&v) => check_parameter(v, value),
@@ -241,6 +246,7 @@ impl CoSimModel for ArmFmu {
         }
     }
 
+    #[inline(always)]
     fn set_real(&mut self, vr: u32, value: f64) {
         let Some(&var) = self.reals.get(vr as usize) else { return };
         use RealVar::*;
