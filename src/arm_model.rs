@@ -199,6 +199,9 @@ pub struct ArmModel {
     state: [JointState; 2],
     /// The [`Instant`] of the current inputs; emptied when they change.
     cache: OnceCell<Instant>,
+    /// The exponentials of the last step, for the next one of the same size
+    /// under the same exertions (see [`StepFactors`]).
+    step_cache: Option<StepFactors>,
 }
 
 impl ArmModel {
@@ -214,6 +217,7 @@ impl ArmModel {
             inputs: ArmInputs::default(),
             state: [JointState::FRESH; 2],
             cache: OnceCell::new(),
+            step_cache: None,
         };
         model.instant()?;
         Ok(model)
@@ -367,15 +371,28 @@ impl ArmModel {
             }
         }
         if h > 0.0 {
-            for j in [SHOULDER, ELBOW] {
-                self.state[j] = fatigue::step(&self.state[j], &rates, mode, &exertions[j], h);
-            }
+            self.advance(&exertions, h);
             if let StepOutcome::Exhausted { joint, .. } = outcome {
                 // Land exactly on the load, free of rounding in the exponential.
                 self.state[joint].capacity = exertions[joint].load_ratio;
             }
         }
         Ok(outcome)
+    }
+
+    /// Both joints by `h` under `exertions`: [`fatigue::step`] bit for bit,
+    /// with the step's exponentials reused while `h` and the exertions stay
+    /// the same (an importer's fixed communication step at a constant posture
+    /// evaluates none).
+    #[inline]
+    fn advance(&mut self, exertions: &[Exertion; 2], h: f64) {
+        let factors = match &self.step_cache {
+            Some(c) if c.dt == h && c.exertions == *exertions => c,
+            _ => self.step_cache.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
+        };
+        for j in [SHOULDER, ELBOW] {
+            self.state[j] = factors.joints[j].apply(&self.state[j], h);
+        }
     }
 
     /// All outputs of one joint.
@@ -478,6 +495,79 @@ impl JointView<'_> {
             discomfort: self.discomfort(),
             strength_rate: self.strength_rate(),
             fatigue_index_rate: self.fatigue_index_rate(),
+        }
+    }
+}
+
+/// [`fatigue::step`] of both joints over `dt` with what depends only on the
+/// exertions and `dt` evaluated once: e^{−rate·dt} of Eq. 2/3 and, for Eq. 2
+/// (decay to zero), expm1(2·rate·dt) of the exact U increment. The rates and
+/// the recovery mode are the model's, fixed for its lifetime.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct StepFactors {
+    dt: f64,
+    exertions: [Exertion; 2],
+    joints: [JointStep; 2],
+}
+
+impl StepFactors {
+    fn new(rates: &Rates, mode: RecoveryMode, exertions: &[Exertion; 2], dt: f64) -> Self {
+        StepFactors {
+            dt,
+            exertions: *exertions,
+            joints: [JointStep::new(rates, mode, &exertions[0], dt), JointStep::new(rates, mode, &exertions[1], dt)],
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct JointStep {
+    law: fatigue::ExponentialLaw,
+    /// Effective load ratio f.
+    f: f64,
+    /// e^{−rate·dt}, as `ExponentialLaw::value` computes it.
+    decay: f64,
+    index: IndexStep,
+}
+
+/// The U increment of `ExponentialLaw::fatigue_index_increment`, case by case.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum IndexStep {
+    /// f = 0 or dt = 0.
+    Zero,
+    /// Target 0, rate b ≠ 0: f·expm1(2b·dt) / (2b·x0²), numerator `k`, `two_b` = 2b.
+    Decay { k: f64, two_b: f64 },
+    /// Anything else: the law's own function, per step.
+    General,
+}
+
+impl JointStep {
+    fn new(rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> Self {
+        let law = fatigue::ExponentialLaw::new(rates, mode, exertion);
+        let f = exertion.effective_ratio();
+        let (a, b) = (law.target, law.rate);
+        let index = if f == 0.0 || dt == 0.0 {
+            IndexStep::Zero
+        } else if b != 0.0 && a == 0.0 {
+            IndexStep::Decay { k: f * (2.0 * b * dt).exp_m1(), two_b: 2.0 * b }
+        } else {
+            IndexStep::General
+        };
+        JointStep { law, f, decay: (-law.rate * dt).exp(), index }
+    }
+
+    /// `fatigue::step(state, …, dt)`, the same operations in the same order.
+    #[inline]
+    fn apply(&self, state: &JointState, dt: f64) -> JointState {
+        let x0 = state.capacity;
+        let increment = match self.index {
+            IndexStep::Zero => 0.0,
+            IndexStep::Decay { k, two_b } => k / (two_b * x0 * x0),
+            IndexStep::General => self.law.fatigue_index_increment(x0, self.f, dt),
+        };
+        JointState {
+            capacity: (self.law.target + (x0 - self.law.target) * self.decay).min(1.0),
+            fatigue_index: state.fatigue_index + increment,
         }
     }
 }

@@ -94,6 +94,7 @@ pub mod serialization;
 pub mod state_machine;
 pub mod types;
 mod validate;
+mod values;
 mod xml;
 
 pub use description::{

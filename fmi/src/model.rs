@@ -68,7 +68,8 @@ pub trait CoSimModel: Send + Sized + 'static {
 
     /// Model-specific acceptance of a value, before anything is changed
     /// (e.g. `Err("mass must be positive")`). The wrapper already checked
-    /// finiteness and `min`/`max`.
+    /// finiteness and `min`/`max`. This is inlined into the wrapper's
+    /// `fmi2Set*`: keep message formatting in a `#[cold]` function.
     fn check_real(&self, _vr: u32, _value: f64) -> Result<(), String> {
         Ok(())
     }

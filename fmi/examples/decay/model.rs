@@ -166,6 +166,13 @@ fn build() -> ModelDescription {
     d
 }
 
+/// Error text off the hot path (`#[cold]` keeps the formatting machinery out of
+/// the wrapper's inlined `fmi2SetReal`).
+#[cold]
+fn not_positive(value: f64) -> String {
+    format!("a must be positive (got {value}; 100% sure)")
+}
+
 impl CoSimModel for Decay {
     type Snapshot = Decay;
 
@@ -211,7 +218,7 @@ impl CoSimModel for Decay {
 
     fn check_real(&self, vr: u32, value: f64) -> Result<(), String> {
         if vr == vr::A && value <= 0.0 {
-            return Err(format!("a must be positive (got {value}; 100% sure)"));
+            return Err(not_positive(value));
         }
         Ok(())
     }
