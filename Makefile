@@ -50,7 +50,7 @@ model-description:
 # package_fmu.py uses the standard library only; it copies the committed
 # top-level modelDescription.xml (a Rust test keeps it equal to the model's own).
 fmu: build
-	$(PYTHON) python/package_fmu.py --root . --library $(LIBRARY) --output $(FMU)
+	$(PYTHON) python/package_fmu.py --root . --output $(FMU)
 
 # --- Tests --------------------------------------------------------------------
 # Every test the project has. test-c is filled in by the C-side tests.

@@ -6,7 +6,8 @@
 #
 # Defaults: /tmp/target-bench/release/libarmfatigue.so and /tmp/target-bench/drive
 # (see BENCHMARKS.md for how both are built). N1, N2 and OUT (the directory of
-# the callgrind.out files) can be overridden from the environment.
+# the callgrind.out files) can be overridden from the environment;
+# DRIVE_MOVING=1 is passed on to the driver (q1 changing every step).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

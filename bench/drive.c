@@ -16,7 +16,9 @@
  *   usage: drive LIBRARY.so N_STEPS [modelDescription.xml]
  *
  * With the third argument the hard-coded GUID and value references below are
- * checked against the XML first (exit status 3 on a mismatch).
+ * checked against the XML first (exit status 3 on a mismatch). With
+ * DRIVE_MOVING=1 in the environment, q1 moves by +-1e-6 rad every step, so
+ * the FMU recomputes its inverse dynamics every step (the uncached cost).
  *
  * Build (bench/Makefile-free; see BENCHMARKS.md):
  *   cc -O2 -g -Wall -Wextra -I .venv/lib/python3.11/site-packages/fmpy/c-code \
@@ -189,12 +191,17 @@ int main(int argc, char **argv) {
         return 1;
     }
 
+    const char *moving_env = getenv("DRIVE_MOVING");
+    const int moving = moving_env && moving_env[0] == '1';
+    fmi2Real q[N_IN];
+    memcpy(q, in, sizeof q);
     fmi2Real out[N_OUT] = {0};
     double t0 = now_s();
     for (long i = 0; i < n; i++) {
         const double t = (double)i * DT;
         const fmi2Boolean resting = (i % STEPS_PER_CYCLE) >= WORK_STEPS; /* t mod 60 >= 30 */
-        if (set_real(c, IN_VR, N_IN, in) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
+        if (moving) q[0] = in[0] + ((i & 1) ? -1e-6 : 1e-6);
+        if (set_real(c, IN_VR, N_IN, q) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
             do_step(c, t, DT, fmi2True) != fmi2OK || get_real(c, OUT_VR, N_OUT, out) != fmi2OK) {
             fprintf(stderr, "step %ld (t = %g s) failed\n", i, t);
             return 1;
@@ -204,8 +211,8 @@ int main(int argc, char **argv) {
 
     double checksum = 0.0;
     for (int k = 0; k < N_OUT; k++) checksum += out[k];
-    printf("steps %ld  simulated %.1f s  wall %.6f s  per step %.1f ns\n", n, (double)n * DT, wall,
-           1e9 * wall / (double)n);
+    printf("steps %ld  simulated %.1f s  wall %.6f s  per step %.1f ns%s\n", n, (double)n * DT, wall,
+           1e9 * wall / (double)n, moving ? "  (DRIVE_MOVING: q1 changes every step)" : "");
     for (int k = 0; k < N_OUT; k++) printf("  %-24s %.17g\n", OUT_NAMES[k], out[k]);
     printf("checksum %.17g\n", checksum);
 

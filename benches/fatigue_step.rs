@@ -42,7 +42,7 @@ fn main() {
     bench("ArmModel::step 0.1 s, both joints, 30/30 cycle", || {
         let resting = i % 600 >= 300;
         i += 1;
-        model.update_inputs(|x| x.resting = resting);
+        model.set_resting(resting);
         black_box(model.step(black_box(0.1), false).unwrap());
     });
     black_box(model.state());

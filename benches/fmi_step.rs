@@ -228,17 +228,21 @@ fn main() {
 
     // The pieces, each through its C function.
     let mut imp = Importer::new(&xml, &callbacks);
-    let (c, sr, gr, ds) = (imp.c, imp.set_real, imp.get_real, imp.do_step);
-    let (in_vr, inputs, out_vr) = (imp.in_vr, imp.inputs, imp.out_vr);
+    let (c, sr, sb, gr, ds) = (imp.c, imp.set_real, imp.set_boolean, imp.get_real, imp.do_step);
+    let (in_vr, inputs, out_vr, resting_vr) = (imp.in_vr, imp.inputs, imp.out_vr, imp.resting_vr);
     bench("  fmi2SetReal, 7 unchanged inputs", || unsafe {
         black_box(sr(c, in_vr.as_ptr(), 7, inputs.as_ptr()));
     });
     let mut out = [0.0; 10];
-    bench("  fmi2GetReal, 10 outputs (outputs cached)", || unsafe {
+    bench("  fmi2GetReal, 10 outputs", || unsafe {
         black_box(gr(c, out_vr.as_ptr(), 10, out.as_mut_ptr()));
     });
     let mut i: u64 = 0;
-    bench("  fmi2DoStep 0.1 s (working)", || unsafe {
+    bench("  fmi2DoStep 0.1 s (30/30 cycle, resting set at phase changes)", || unsafe {
+        if i % 300 == 0 {
+            let resting = (i % 600 >= 300) as c_int;
+            assert_eq!(sb(c, &resting_vr, 1, &resting), Status::Ok);
+        }
         assert_eq!(ds(c, i as f64 * DT, DT, 1), Status::Ok);
         i += 1;
     });

@@ -4,7 +4,8 @@
 The archive holds
 
     modelDescription.xml               the repository's top-level modelDescription.xml
-    binaries/linux64/ArmFatigue.so     target/release/libArmFatigue.so
+    binaries/linux64/ArmFatigue.so     target/release/libArmFatigue.so (or libarmfatigue.so,
+                                       whichever the cargo lib name gives)
     documentation/index.html           generated from docs/*.md (or a minimal page)
                                        plus any other files found in docs/
     resources/...                      a copy of the repository's resources/, if any
@@ -47,6 +48,7 @@ def _inline(text: str) -> str:
         s = html.escape(part)
         s = re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", s)
         s = re.sub(r"(?<![\w*])\*(?!\s)(.+?)(?<!\s)\*(?![\w*])", r"<em>\1</em>", s)
+        s = re.sub(r"!\[([^\]]*)\]\(([^)\s]+)\)", r'<img src="\2" alt="\1">', s)
         s = re.sub(r"\[([^\]]+)\]\(([^)\s]+)\)", r'<a href="\2">\1</a>', s)
         out.append(s)
     return "".join(out)
@@ -211,6 +213,20 @@ def documentation_html(root: Path, model_description: bytes) -> str:
         body = "\n<hr>\n".join(markdown_to_html(p.read_text(encoding="utf-8")) for p in md_files)
     else:
         body = markdown_to_html(DEFAULT_DOC)
+    # figures shipped in docs/ but not referenced by the text get a section of their own
+    if docs.is_dir():
+        images = sorted(
+            p.relative_to(docs).as_posix()
+            for p in docs.rglob("*")
+            if p.is_file() and p.suffix.lower() in (".png", ".svg", ".jpg", ".jpeg", ".gif")
+        )
+        unreferenced = [i for i in images if i not in body]
+        if unreferenced:
+            body += "\n<h2>Figures</h2>\n" + "\n".join(
+                f'<figure><img src="{html.escape(i)}" alt="{html.escape(Path(i).stem)}" style="max-width:100%">'
+                f"<figcaption>{html.escape(Path(i).stem.replace('_', ' '))}</figcaption></figure>"
+                for i in unreferenced
+            )
     body += "\n<h2>Model variables</h2>\n" + variables_table(model_description)
     style = (
         "body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}"
@@ -287,15 +303,27 @@ def write_zip(entries: dict[str, tuple[bytes, int]], output: Path) -> None:
     tmp.replace(output)
 
 
+LIBRARY_NAMES = ("libArmFatigue.so", "libarmfatigue.so")
+
+
+def default_library(root: Path) -> Path:
+    """The cdylib cargo built: target/release/lib<lib name>.so."""
+    for name in LIBRARY_NAMES:
+        path = root / "target" / "release" / name
+        if path.is_file():
+            return path
+    return root / "target" / "release" / LIBRARY_NAMES[0]
+
+
 def main(argv: list[str] | None = None) -> int:
     here = Path(__file__).resolve().parent
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--root", type=Path, default=here.parent, help="repository root")
-    parser.add_argument("--library", type=Path, help="the shared library (default target/release/libArmFatigue.so)")
+    parser.add_argument("--library", type=Path, help="the shared library (default target/release/libArmFatigue.so or libarmfatigue.so)")
     parser.add_argument("--output", type=Path, help="the FMU to write (default target/fmu/ArmFatigue.fmu)")
     args = parser.parse_args(argv)
     root = args.root.resolve()
-    library = args.library if args.library is not None else root / "target" / "release" / "libArmFatigue.so"
+    library = args.library if args.library is not None else default_library(root)
     output = args.output if args.output is not None else root / "target" / "fmu" / f"{MODEL_IDENTIFIER}.fmu"
     if not library.is_absolute():
         library = (Path.cwd() / library).resolve()

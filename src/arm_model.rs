@@ -6,7 +6,8 @@
 //! loads Γ = max(0, −τ) of joints 1 (shoulder) and 4 (elbow) against the
 //! strengths Γmax of Sec. 4.5 drive Eq. 1–3 exactly over the step. What
 //! depends only on the inputs (torques, strengths, stress, discomfort, hand
-//! position) is computed once per change of the inputs and cached.
+//! position) is computed once per change of the inputs and cached, and so are
+//! the step's exponentials while the step size and the loads stay the same.
 
 use std::cell::OnceCell;
 
@@ -384,7 +385,7 @@ impl ArmModel {
     /// with the step's exponentials reused while `h` and the exertions stay
     /// the same (an importer's fixed communication step at a constant posture
     /// evaluates none).
-    #[inline]
+    #[inline(always)]
     fn advance(&mut self, exertions: &[Exertion; 2], h: f64) {
         let factors = match &self.step_cache {
             Some(c) if c.dt == h && c.exertions == *exertions => c,
@@ -503,7 +504,7 @@ impl JointView<'_> {
 /// exertions and `dt` evaluated once: e^{−rate·dt} of Eq. 2/3 and, for Eq. 2
 /// (decay to zero), expm1(2·rate·dt) of the exact U increment. The rates and
 /// the recovery mode are the model's, fixed for its lifetime.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 struct StepFactors {
     dt: f64,
     exertions: [Exertion; 2],
@@ -511,6 +512,8 @@ struct StepFactors {
 }
 
 impl StepFactors {
+    #[cold]
+    #[inline(never)]
     fn new(rates: &Rates, mode: RecoveryMode, exertions: &[Exertion; 2], dt: f64) -> Self {
         StepFactors {
             dt,
@@ -520,7 +523,7 @@ impl StepFactors {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 struct JointStep {
     law: fatigue::ExponentialLaw,
     /// Effective load ratio f.
@@ -531,7 +534,7 @@ struct JointStep {
 }
 
 /// The U increment of `ExponentialLaw::fatigue_index_increment`, case by case.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 enum IndexStep {
     /// f = 0 or dt = 0.
     Zero,
@@ -582,4 +585,62 @@ fn check_parameters(p: ArmParameters) -> Result<ArmParameters> {
     p.discomfort.checked()?;
     positive("endurance cap", p.endurance_cap)?;
     Ok(p)
+}
+
+#[cfg(test)]
+mod step_factor_tests {
+    use super::*;
+
+    fn same(a: JointState, b: JointState) -> bool {
+        a.capacity.to_bits() == b.capacity.to_bits() && a.fatigue_index.to_bits() == b.fatigue_index.to_bits()
+    }
+
+    /// The cached factors give `fatigue::step` bit for bit, in every case of
+    /// the U increment and both recovery modes.
+    #[test]
+    fn joint_step_is_fatigue_step_bit_for_bit() {
+        let rates = Rates::paper();
+        for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
+            for load_ratio in [0.0, 1e-9, 0.05, 0.3536, 0.9, 1.0] {
+                for resting in [false, true] {
+                    let e = Exertion { load_ratio, resting };
+                    for dt in [1e-6, 0.01, 0.1, 1.0, 30.0, 600.0] {
+                        let step = JointStep::new(&rates, mode, &e, dt);
+                        for (capacity, u) in [(1.0, 0.0), (0.97, 3.0), (0.5, 120.0), (0.1234, 1e4), (1e-3, 5.0)] {
+                            let s = JointState { capacity, fatigue_index: u };
+                            let want = fatigue::step(&s, &rates, mode, &e, dt);
+                            let got = step.apply(&s, dt);
+                            assert!(same(got, want), "{mode:?} {e:?} dt={dt} {s:?}: {got:?} != {want:?}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    /// `ArmModel::step` over a 30 s / 30 s cycle with an input change in the
+    /// middle equals stepping `fatigue::step` by hand.
+    #[test]
+    fn model_steps_match_fatigue_step() {
+        let mut model = ArmModel::new(ArmParameters::default()).unwrap();
+        model.set_inputs(ArmInputs { load_mass: 3.5, ..ArmInputs::default() }).unwrap();
+        let p = *model.parameters();
+        let mut state = [JointState::FRESH; 2];
+        for i in 0..3000u32 {
+            if i == 1500 {
+                model.set_input(|x| &mut x.load_mass, 1.0);
+            }
+            model.set_resting(i % 600 >= 300);
+            let dt = if i % 7 == 3 { 0.25 } else { 0.1 };
+            let instant = model.instant().unwrap();
+            for j in [SHOULDER, ELBOW] {
+                let e = Exertion { load_ratio: instant.load_ratio(j), resting: model.inputs().resting };
+                state[j] = fatigue::step(&state[j], &p.rates, p.recovery_mode, &e, dt);
+            }
+            model.step(dt, false).unwrap();
+            for j in [SHOULDER, ELBOW] {
+                assert!(same(model.state()[j], state[j]), "step {i}, joint {j}");
+            }
+        }
+    }
 }

@@ -172,7 +172,6 @@ impl ArmFmu {
             _ => {}
         }
     }
-
 }
 
 /// Single-value checks the wrapper cannot know (combinations are checked when

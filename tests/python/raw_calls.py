@@ -349,9 +349,19 @@ def _instantiate(model, lib, instance_name=b"bad", fmu_type=1, guid=MODEL_GUID, 
         0,
         1,
     )
+    works = None
     if c:
+        # an instance that was returned must work (and free cleanly)
+        works = (
+            lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) == 0
+            and lib.fmi2EnterInitializationMode(c) == 0
+            and lib.fmi2ExitInitializationMode(c) == 0
+            and lib.fmi2DoStep(c, 0.0, 1.0, 1) == 0
+            and lib.fmi2DoStep(c, 1.0, -1.0, 1) == fmi2Error  # refused, silently (no logger)
+        )
         lib.fmi2FreeInstance(c)
     return {
+        "works": works,
         "status": None,
         "instance_null": not c,
         "logged_error": any(s >= fmi2Error for s, _ in messages),

@@ -100,3 +100,30 @@ def test_simultaneous_recovery_mode(make_instance, z):
             assert ends[2 * c][f"{joint}.strength"] == pytest.approx(g, rel=1e-9)
             g = ref.recovery_strength(g, gmax, 30.0)
             assert ends[2 * c + 1][f"{joint}.strength"] == pytest.approx(g, rel=1e-9)
+
+
+@pytest.mark.parametrize("load_mass,expect_exhaustion", [(3.5, False), (6.0, True)])
+def test_simultaneous_endurance(make_instance, model, load_mass, expect_exhaustion):
+    """Simultaneous mode: Γcem tends to Γmax R/(kf + R); the joint gives out only if
+    that is below Γ, after ln((1 − a)/(f − a)) / (kf + R), a = R/(kf + R)."""
+    inst = make_instance()
+    inst.initialize(paper_case(load_mass, -2, recovery_mode=2))
+    gmax = ref.strength_max("shoulder", -2)
+    f = inst.get("shoulder.load") / gmax
+    a = ref.R / (ref.K * f + ref.R)
+    assert f < 1.0
+    assert (f > a) == expect_exhaustion
+    endurance = inst.get("shoulder.endurance")
+    if expect_exhaustion:
+        expected = math.log((1 - a) / (f - a)) / (ref.K * f + ref.R)
+        assert endurance == pytest.approx(expected, rel=1e-9)
+        inst.step(expected * (1 - 1e-6))
+        assert inst.get("shoulder.exhausted") is False
+        inst.step(expected * 2e-6)
+        assert inst.get("shoulder.exhausted") is True
+    else:
+        cap = model.variables.get("endurance_cap")
+        assert endurance == (float(cap.start) if cap is not None else endurance) and endurance >= 1e4
+        inst.step(3600.0)
+        assert inst.get("shoulder.strength") == pytest.approx(a * gmax, rel=1e-9)
+        assert inst.get("shoulder.exhausted") is False

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 
 import pytest
 from fmpy.fmi1 import FMICallException
@@ -15,6 +14,11 @@ from armfmu import declared_variables, paper_case, same_bits
 
 fmi2Error = 3
 NAN, INF = math.nan, math.inf
+
+REAL_INPUTS = sorted(
+    {"q1", "q4", "qd2", "qdd5", "load_mass", "thrust", "force_x", "force_y", "force_z"}
+    | {v.name for v in declared_variables() if v.causality == "input" and v.type == "Real"}
+)
 
 
 def status_of(call, *args):
@@ -108,10 +112,6 @@ CONTRACT_PARAMETERS = [
 PARAMETERS = sorted(
     set(CONTRACT_PARAMETERS)
     | {v.name for v in declared_variables() if v.causality == "parameter" and v.type == "Real"}
-)
-REAL_INPUTS = sorted(
-    {"q1", "q4", "qd2", "qdd5", "load_mass", "thrust", "force_x", "force_y", "force_z"}
-    | {v.name for v in declared_variables() if v.causality == "input" and v.type == "Real"}
 )
 
 
@@ -230,11 +230,14 @@ def test_real_vr_as_boolean(stepping, model):
 @pytest.mark.parametrize("h", [0.0, -1.0, NAN, INF, -INF], ids=["zero", "negative", "nan", "inf", "-inf"])
 def test_bad_step_size(stepping, h):
     refused(stepping, stepping.slave.doStep, stepping.time, h)
+    # the instance's time did not move: the next step from it is accepted
+    assert stepping.step(1.0) == 0
 
 
 @pytest.mark.parametrize("offset", [1.0, -1.0, -5.0, 1e-3, NAN], ids=["later", "earlier", "start", "slightly-later", "nan"])
 def test_step_from_the_wrong_time(stepping, offset):
     refused(stepping, stepping.slave.doStep, stepping.time + offset, 1.0)
+    assert stepping.step(1.0) == 0
 
 
 def test_step_before_initialization(make_instance):
@@ -296,9 +299,13 @@ def test_bad_instantiate_returns_null(run_python, fmu_path, name):
     r = run_case(run_python, fmu_path, name)
     if name == "instantiate_model_exchange" and r.get("me_supported"):
         pytest.skip("the FMU declares ModelExchange")
+    if name == "instantiate_null_callbacks":
+        # no callbacks at all: refusing is fine, and so is an instance that
+        # works without logging (the memory callbacks are optional in practice)
+        assert r["instance_null"] is True or r["works"] is True, r
+        return
     assert r["instance_null"] is True, r
-    if name != "instantiate_null_callbacks":
-        assert r["logged_error"], r
+    assert r["logged_error"], r
 
 
 @pytest.mark.parametrize("function", sorted(raw_calls.NULL_INSTANCE_ARGS) + ["fmi2FreeInstance"])

@@ -47,7 +47,7 @@ execution.add_observer(observer=observer)
 assert execution.simulate_until(target_time=int(float(t_end) * ns)), "simulation failed"
 vrs = [variables[n][0] for n in observed]
 print(json.dumps({"values": dict(zip(observed, observer.last_real_values(index, vrs))),
-                  "types": {n: variables[n][1].name for n in ("strength_mode", "recovery_mode", "resting")}}))
+                  "types": {n: variables[n][1].name for n in ("resting", "stop_at_exhaustion")}}))
 """
 
 
@@ -59,13 +59,19 @@ def fmpy_values(make_instance, values, t_end, step):
 
 
 @pytest.mark.parametrize("load_mass,z", [(3.5, 0), (2.5, -2)])
-def test_libcosim_agrees_with_fmpy(make_instance, run_python, fmu_path, load_mass, z):
+def test_libcosim_agrees_with_fmpy(make_instance, run_python, fmu_path, model, load_mass, z):
     try:
         import libcosimpy  # noqa: F401
     except Exception as e:  # pragma: no cover - depends on the platform
         pytest.xfail(f"libcosimpy cannot be imported here: {e}")
     values = paper_case(load_mass, z)
-    proc = run_python(SCRIPT, str(fmu_path), json.dumps(values), json.dumps(OBSERVED), "30", "1", timeout=300)
+    # libcosim does not expose FMI 2.0 Enumeration variables: the paper's case
+    # uses their declared start values (strength_mode = fixed, recovery_mode = paper)
+    cosim_values = dict(values)
+    for name in ("strength_mode", "recovery_mode"):
+        assert int(model.variables[name].start) == values[name], f"{name}: the paper's case is not the default"
+        del cosim_values[name]
+    proc = run_python(SCRIPT, str(fmu_path), json.dumps(cosim_values), json.dumps(OBSERVED), "30", "1", timeout=300)
     assert proc.returncode == 0, f"libcosim run failed (returncode {proc.returncode}):\n{proc.stdout[-2000:]}\n{proc.stderr[-4000:]}"
     result = json.loads(proc.stdout.strip().splitlines()[-1])
     got = result["values"]

@@ -198,3 +198,21 @@ def test_unknown_log_category_refused(make_instance):
     assert e.value.status == 3
     assert inst.errors_logged(n)
 
+
+
+def test_terminated_instance(make_instance):
+    """After fmi2Terminate the values can be read, but not stepped."""
+    from fmpy.fmi1 import FMICallException
+
+    inst = make_instance()
+    inst.initialize(paper_case(2.5, 0))
+    assert inst.step(30.0) == 0
+    before = inst.snapshot()
+    inst.slave.terminate()
+    assert same_bits(inst.snapshot(), before) == []
+    n = len(inst.messages)
+    with pytest.raises(FMICallException) as e:
+        inst.slave.doStep(30.0, 1.0)
+    assert e.value.status == 3
+    assert inst.errors_logged(n)
+    assert same_bits(inst.snapshot(), before) == []

@@ -120,7 +120,9 @@ def test_archive_layout(fmu_path):
         # the model description in the FMU is the repository's, byte for byte
         assert zf.read("modelDescription.xml") == (REPO / "modelDescription.xml").read_bytes()
         # the binary is the one cargo built
-        assert zf.read("binaries/linux64/ArmFatigue.so") == (REPO / "target/release/libArmFatigue.so").read_bytes()
+        built = [REPO / "target/release" / n for n in ("libArmFatigue.so", "libarmfatigue.so")]
+        built = next(p for p in built if p.is_file())
+        assert zf.read("binaries/linux64/ArmFatigue.so") == built.read_bytes()
         html = zf.read("documentation/index.html").decode("utf-8")
         assert html.lstrip().lower().startswith("<!doctype html>")
         assert "ArmFatigue" in html

@@ -261,3 +261,33 @@ def test_rates_scale_endurance_and_recovery(make_instance, model):
     inst.set({"resting": True})
     inst.step(40.0)
     assert inst.get("shoulder.strength") == pytest.approx(ref.recovery_strength(g30, gmax, 40.0, r=r), rel=1e-12)
+
+
+def test_stop_at_exhaustion_when_already_exhausted(make_instance):
+    """A load above Γcem at the start of a step: the exhaustion time is the start
+    of the step, so doStep discards at once and nothing moves."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, stop_at_exhaustion=True))
+    assert inst.step(100.0) == 0  # 100 s < 174.683 s
+    g = inst.get("shoulder.strength")
+    gmax = ref.strength_max("shoulder", 0)
+    assert g == pytest.approx(ref.fatigue_strength(gmax, inst.get("shoulder.load"), gmax, 100.0), rel=1e-12)
+    inst.set({"load_mass": 8.0})  # shoulder load now above Γcem
+    assert inst.get("shoulder.load") > g
+    assert inst.get("shoulder.exhausted") is True
+    assert inst.get("shoulder.endurance") == 0.0
+    assert inst.step(10.0) == 2
+    assert inst.last_successful_time() == 100.0
+    assert inst.get("shoulder.strength") == g
+
+
+def test_endurance_capped_while_resting(make_instance, model):
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, resting=True))
+    cap = model.variables.get("endurance_cap")
+    for joint in ref.JOINTS:
+        endurance = inst.get(f"{joint}.endurance")
+        assert math.isfinite(endurance) and endurance >= 1e4
+        if cap is not None:
+            assert endurance == float(cap.start)
+        assert inst.get(f"{joint}.exhausted") is False

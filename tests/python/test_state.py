@@ -139,3 +139,24 @@ def test_serialized_state_in_a_fresh_process(make_instance, fmu_path, tmp_path, 
     got = [{k: (float.fromhex(v) if isinstance(v, str) else v) for k, v in snap.items()} for snap in got]
     # integers/booleans come back as JSON ints/bools; floats bit for bit
     assert_identical(got, expected)
+
+
+def test_redo_a_discarded_step(make_instance):
+    """FMI 2.0: after fmi2Discard the importer may restore the state saved before
+    the step and retry with a shorter step."""
+    import reference as ref
+
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, stop_at_exhaustion=True))
+    assert inst.step(170.0) == 0
+    state = inst.slave.getFMUstate()
+    at_170 = inst.snapshot()
+    assert inst.step(10.0) == 2
+    t_exhausted = inst.last_successful_time()
+    assert t_exhausted == pytest.approx(ref.ENDURANCE[(3.5, "shoulder")][2], rel=5e-4)
+    inst.slave.setFMUstate(state)
+    inst.time = 170.0
+    assert same_bits(inst.snapshot(), at_170) == []
+    assert inst.step(t_exhausted - 170.0 - 0.5) == 0
+    assert inst.get("shoulder.exhausted") is False
+    inst.slave.freeFMUstate(state)
