@@ -192,11 +192,11 @@ impl ExponentialLaw {
         if b == 0.0 {
             return f * dt / (x0 * x0);
         }
-        let e = (b * dt).exp_m1();
         if a == 0.0 {
             // x = x0 e^{−bt}: ∫ e^{2bt}/x0² dt = expm1(2bt)/(2b x0²).
             return f * (2.0 * b * dt).exp_m1() / (2.0 * b * x0 * x0);
         }
+        let e = (b * dt).exp_m1();
         // x = a + d e^{−bt}, d = x0 − a. With u = e^{bt}:
         // ∫ dt/x² = [ln(a u + d) + d/(a u + d)] / (b a²) between u = 1 and e^{b dt}.
         let d = x0 - a;
