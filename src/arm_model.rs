@@ -392,7 +392,7 @@ impl ArmModel {
             _ => self.step_cache.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
         };
         for j in [SHOULDER, ELBOW] {
-            self.state[j] = factors.joints[j].apply(&self.state[j], h);
+            self.state[j] = factors.joints[j].apply(&self.state[j]);
         }
     }
 
@@ -500,15 +500,13 @@ impl JointView<'_> {
     }
 }
 
-/// [`fatigue::step`] of both joints over `dt` with what depends only on the
-/// exertions and `dt` evaluated once: e^{−rate·dt} of Eq. 2/3 and, for Eq. 2
-/// (decay to zero), expm1(2·rate·dt) of the exact U increment. The rates and
-/// the recovery mode are the model's, fixed for its lifetime.
+/// The step maps of both joints, kept while the step size and the exertions
+/// stay the same (the rates and recovery mode are fixed for the model's life).
 #[derive(Debug, Clone, Copy)]
 struct StepFactors {
     dt: f64,
     exertions: [Exertion; 2],
-    joints: [JointStep; 2],
+    joints: [fatigue::StepMap; 2],
 }
 
 impl StepFactors {
@@ -518,59 +516,10 @@ impl StepFactors {
         StepFactors {
             dt,
             exertions: *exertions,
-            joints: [JointStep::new(rates, mode, &exertions[0], dt), JointStep::new(rates, mode, &exertions[1], dt)],
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy)]
-struct JointStep {
-    law: fatigue::ExponentialLaw,
-    /// Effective load ratio f.
-    f: f64,
-    /// e^{−rate·dt}, as `ExponentialLaw::value` computes it.
-    decay: f64,
-    index: IndexStep,
-}
-
-/// The U increment of `ExponentialLaw::fatigue_index_increment`, case by case.
-#[derive(Debug, Clone, Copy)]
-enum IndexStep {
-    /// f = 0 or dt = 0.
-    Zero,
-    /// Target 0, rate b ≠ 0: f·expm1(2b·dt) / (2b·x0²), numerator `k`, `two_b` = 2b.
-    Decay { k: f64, two_b: f64 },
-    /// Anything else: the law's own function, per step.
-    General,
-}
-
-impl JointStep {
-    fn new(rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> Self {
-        let law = fatigue::ExponentialLaw::new(rates, mode, exertion);
-        let f = exertion.effective_ratio();
-        let (a, b) = (law.target, law.rate);
-        let index = if f == 0.0 || dt == 0.0 {
-            IndexStep::Zero
-        } else if b != 0.0 && a == 0.0 {
-            IndexStep::Decay { k: f * (2.0 * b * dt).exp_m1(), two_b: 2.0 * b }
-        } else {
-            IndexStep::General
-        };
-        JointStep { law, f, decay: (-law.rate * dt).exp(), index }
-    }
-
-    /// `fatigue::step(state, …, dt)`, the same operations in the same order.
-    #[inline]
-    fn apply(&self, state: &JointState, dt: f64) -> JointState {
-        let x0 = state.capacity;
-        let increment = match self.index {
-            IndexStep::Zero => 0.0,
-            IndexStep::Decay { k, two_b } => k / (two_b * x0 * x0),
-            IndexStep::General => self.law.fatigue_index_increment(x0, self.f, dt),
-        };
-        JointState {
-            capacity: (self.law.target + (x0 - self.law.target) * self.decay).min(1.0),
-            fatigue_index: state.fatigue_index + increment,
+            joints: [
+                fatigue::StepMap::new(rates, mode, &exertions[0], dt),
+                fatigue::StepMap::new(rates, mode, &exertions[1], dt),
+            ],
         }
     }
 }
@@ -593,29 +542,6 @@ mod step_factor_tests {
 
     fn same(a: JointState, b: JointState) -> bool {
         a.capacity.to_bits() == b.capacity.to_bits() && a.fatigue_index.to_bits() == b.fatigue_index.to_bits()
-    }
-
-    /// The cached factors give `fatigue::step` bit for bit, in every case of
-    /// the U increment and both recovery modes.
-    #[test]
-    fn joint_step_is_fatigue_step_bit_for_bit() {
-        let rates = Rates::paper();
-        for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
-            for load_ratio in [0.0, 1e-9, 0.05, 0.3536, 0.9, 1.0] {
-                for resting in [false, true] {
-                    let e = Exertion { load_ratio, resting };
-                    for dt in [1e-6, 0.01, 0.1, 1.0, 30.0, 600.0] {
-                        let step = JointStep::new(&rates, mode, &e, dt);
-                        for (capacity, u) in [(1.0, 0.0), (0.97, 3.0), (0.5, 120.0), (0.1234, 1e4), (1e-3, 5.0)] {
-                            let s = JointState { capacity, fatigue_index: u };
-                            let want = fatigue::step(&s, &rates, mode, &e, dt);
-                            let got = step.apply(&s, dt);
-                            assert!(same(got, want), "{mode:?} {e:?} dt={dt} {s:?}: {got:?} != {want:?}");
-                        }
-                    }
-                }
-            }
-        }
     }
 
     /// `ArmModel::step` over a 30 s / 30 s cycle with an input change in the

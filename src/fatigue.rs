@@ -171,18 +171,6 @@ impl ExponentialLaw {
         Some(((x0 - self.target) / (level - self.target)).ln() / self.rate)
     }
 
-    /// Time for x to rise from `x0` to `level`; `Some(0)` if already there,
-    /// `None` if never.
-    pub fn time_to_rise_to(&self, x0: f64, level: f64) -> Option<f64> {
-        if x0 >= level {
-            return Some(0.0);
-        }
-        if self.rate <= 0.0 || self.target <= level {
-            return None;
-        }
-        Some(((self.target - x0) / (self.target - level)).ln() / self.rate)
-    }
-
     /// ∫₀^dt f / x(t)² dt — the growth of U (Eq. 1) over the step, exact.
     pub fn fatigue_index_increment(&self, x0: f64, f: f64, dt: f64) -> f64 {
         if f == 0.0 || dt == 0.0 {
@@ -214,12 +202,65 @@ pub fn step(
     exertion: &Exertion,
     dt: f64,
 ) -> JointState {
-    let law = ExponentialLaw::new(rates, mode, exertion);
-    let f = exertion.effective_ratio();
-    JointState {
-        capacity: law.value(state.capacity, dt).min(1.0),
-        fatigue_index: state.fatigue_index
-            + law.fatigue_index_increment(state.capacity, f, dt),
+    StepMap::new(rates, mode, exertion, dt).apply(state)
+}
+
+/// The exact step over a fixed `dt` under a fixed exertion, with what depends
+/// only on them evaluated once: e^{−b·dt} of the law and, for Eq. 2 (decay to
+/// zero), f·expm1(2b·dt) of the U increment. [`step`] is `StepMap::apply`;
+/// a caller that repeats the same step (an FMU at a constant posture) keeps
+/// the map and evaluates no exponential per step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepMap {
+    law: ExponentialLaw,
+    /// Effective load ratio f.
+    f: f64,
+    dt: f64,
+    /// e^{−b·dt}.
+    decay: f64,
+    index: IndexStep,
+}
+
+/// How [`StepMap`] grows U.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum IndexStep {
+    /// f = 0 or dt = 0.
+    Zero,
+    /// Target 0, rate b ≠ 0: U += numerator / (2b·x0²).
+    Decay { numerator: f64, two_b: f64 },
+    /// Anything else: [`ExponentialLaw::fatigue_index_increment`] per step.
+    General,
+}
+
+impl StepMap {
+    /// The map of one step of `dt` seconds under `exertion`.
+    pub fn new(rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> Self {
+        let law = ExponentialLaw::new(rates, mode, exertion);
+        let f = exertion.effective_ratio();
+        let (a, b) = (law.target, law.rate);
+        let index = if f == 0.0 || dt == 0.0 {
+            IndexStep::Zero
+        } else if b != 0.0 && a == 0.0 {
+            IndexStep::Decay { numerator: f * (2.0 * b * dt).exp_m1(), two_b: 2.0 * b }
+        } else {
+            IndexStep::General
+        };
+        StepMap { law, f, dt, decay: (-b * dt).exp(), index }
+    }
+
+    /// The state after the step.
+    #[inline]
+    pub fn apply(&self, state: &JointState) -> JointState {
+        let x0 = state.capacity;
+        let increment = match self.index {
+            IndexStep::Zero => 0.0,
+            IndexStep::Decay { numerator, two_b } => numerator / (two_b * x0 * x0),
+            IndexStep::General => self.law.fatigue_index_increment(x0, self.f, self.dt),
+        };
+        JointState {
+            capacity: (self.law.target + (x0 - self.law.target) * self.decay).min(1.0),
+            fatigue_index: state.fatigue_index + increment,
+        }
     }
 }
 
