@@ -2,9 +2,8 @@
 
 The fast variant runs once in a subprocess into a temporary directory; its CSV
 files are checked against Ma et al. (2010), Tables 5 and 6 (the printed values
-are typed here again, with the misprints of NOTES.md corrected: Table 6's
-fourth column is +σ, the recovery rows are 3.5 kg shoulder, 3.5 kg elbow,
-2.5 kg shoulder, 2.5 kg elbow).
+come from tests/python/reference.py, typed independently of the study's own
+python/study/paper.py, with the misprints of NOTES.md corrected).
 """
 
 from __future__ import annotations
@@ -22,26 +21,10 @@ SCRIPT = REPO / "python" / "drilling_study.py"
 if str(REPO / "python") not in sys.path:
     sys.path.insert(0, str(REPO / "python"))
 
-Z = (-2.0, -1.0, 0.0, 1.0, 2.0)
-TORQUE = {2.5: {"shoulder": 23.043, "elbow": 7.394}, 3.5: {"shoulder": 26.873, "elbow": 9.672}}
-ENDURANCE = {
-    (2.5, "shoulder"): (60.155, 140.125, 233.984, 338.456, 451.520),
-    (2.5, "elbow"): (509.083, 936.582, 1413.831, 1928.300, 2472.535),
-    (3.5, "shoulder"): (37.623, 100.198, 174.683, 258.268, 349.221),
-    (3.5, "elbow"): (325.501, 621.517, 955.564, 1318.062, 1703.315),
-}
-U30 = {
-    (2.5, "shoulder"): (0.283, 0.198, 0.152, 0.124, 0.104),
-    (2.5, "elbow"): (0.097, 0.065, 0.049, 0.039, 0.033),
-    (3.5, "shoulder"): (0.330, 0.231, 0.178, 0.144, 0.122),
-    (3.5, "elbow"): (0.127, 0.085, 0.064, 0.052, 0.043),
-}
-RECOVERY = {
-    (3.5, "shoulder"): (83.542, 75.758, 69.815, 65.011, 60.981),
-    (3.5, "elbow"): (61.945, 52.576, 45.774, 40.432, 36.033),
-    (2.5, "shoulder"): (80.243, 72.301, 66.270, 61.412, 57.343),
-    (2.5, "elbow"): (55.584, 46.101, 39.240, 33.863, 29.439),
-}
+from reference import ENDURANCE, RECOVERY, TORQUE, U30  # noqa: E402  (the paper's printed numbers)
+from reference import Z_VALUES as ref_z  # noqa: E402
+
+Z = tuple(float(z) for z in ref_z)
 CASES = [(m, j, i) for m in (2.5, 3.5) for j in ("shoulder", "elbow") for i in range(5)]
 FIGURES = [
     "fig05_strength.png",
