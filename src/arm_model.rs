@@ -247,24 +247,10 @@ impl ArmModel {
         Ok(())
     }
 
-    /// Changes some inputs in place; the cached evaluation is dropped only if
-    /// they changed. The caller keeps them valid (see [`ArmInputs::checked`]):
-    /// this is the hot path of an importer setting one input at a time.
-    pub fn update_inputs(&mut self, update: impl FnOnce(&mut ArmInputs)) {
-        let mut inputs = self.inputs;
-        update(&mut inputs);
-        // `resting` changes the fatigue law, not the cached evaluation.
-        let mechanics_changed = ArmInputs { resting: self.inputs.resting, ..inputs } != self.inputs;
-        self.inputs = inputs;
-        if mechanics_changed {
-            self.cache.take();
-        }
-    }
-
     /// Sets one Real input in place: the hot path of an importer setting the
-    /// inputs one value at a time ([`ArmModel::update_inputs`] copies and
-    /// compares all of them). The cached evaluation is dropped only if the
-    /// value changed. The caller keeps it valid (see [`ArmInputs::checked`]).
+    /// inputs one value at a time. The cached evaluation is dropped only if
+    /// the value changed. The caller keeps it valid (see
+    /// [`ArmInputs::checked`]; the FMU's wrapper rejects non-finite values).
     #[inline]
     pub fn set_input(&mut self, input: impl FnOnce(&mut ArmInputs) -> &mut f64, value: f64) {
         let slot = input(&mut self.inputs);
@@ -452,15 +438,10 @@ impl JointView<'_> {
         self.exertion().load_ratio
     }
     pub fn endurance(&self) -> f64 {
+        // No exhaustion while resting or unloaded: the cap.
         let p = &self.model.params;
-        if self.model.inputs.resting {
-            p.endurance_cap
-        } else {
-            match fatigue::time_to_exhaustion(&self.state(), &p.rates, p.recovery_mode, &self.exertion()) {
-                Some(t) => t.min(p.endurance_cap),
-                None => p.endurance_cap,
-            }
-        }
+        fatigue::time_to_exhaustion(&self.state(), &p.rates, p.recovery_mode, &self.exertion())
+            .map_or(p.endurance_cap, |t| t.min(p.endurance_cap))
     }
     #[inline]
     pub fn exhausted(&self) -> bool {

@@ -249,7 +249,7 @@ impl StepMap {
     }
 
     /// The state after the step.
-    #[inline]
+    #[inline(always)]
     pub fn apply(&self, state: &JointState) -> JointState {
         let x0 = state.capacity;
         let increment = match self.index {

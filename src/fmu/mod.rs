@@ -81,10 +81,7 @@ impl ArmFmu {
     /// an invalid combination keeps the previous model (checked again when
     /// initialization ends).
     fn rebuild(&mut self) -> Result<(), String> {
-        let mut model = ArmModel::new(self.settings.parameters()).map_err(|e| e.to_string())?;
-        model.update_inputs(|i| *i = *self.model.inputs());
-        model.set_state(self.model.state()).map_err(|e| e.to_string())?;
-        self.model = model;
+        self.model = model_from(&self.settings, self.model.inputs(), self.model.state()).map_err(|e| e.to_string())?;
         Ok(())
     }
 
@@ -172,6 +169,14 @@ impl ArmFmu {
             _ => {}
         }
     }
+}
+
+/// A model with these settings, inputs and fatigue state.
+fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; 2]) -> crate::Result<ArmModel> {
+    let mut model = ArmModel::new(settings.parameters())?;
+    model.set_inputs(*inputs)?;
+    model.set_state(state)?;
+    Ok(model)
 }
 
 /// Single-value checks the wrapper cannot know (combinations are checked when
@@ -311,13 +316,13 @@ impl CoSimModel for ArmFmu {
         Snapshot { settings: self.settings, inputs: *self.model.inputs(), state: self.model.state() }
     }
 
+    /// A snapshot made by `snapshot` always restores; one that does not fit
+    /// the model (impossible through the checksummed format) leaves the
+    /// instance unchanged.
     fn restore(&mut self, snapshot: &Snapshot) {
-        self.settings = snapshot.settings;
-        if let Ok(mut model) = ArmModel::new(self.settings.parameters()) {
-            model.update_inputs(|i| *i = snapshot.inputs);
-            if model.set_state(snapshot.state).is_ok() {
-                self.model = model;
-            }
+        if let Ok(model) = model_from(&snapshot.settings, &snapshot.inputs, snapshot.state) {
+            self.settings = snapshot.settings;
+            self.model = model;
         }
     }
 }
