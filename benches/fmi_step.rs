@@ -170,7 +170,7 @@ impl Importer {
     /// inverse dynamics and everything else derived from the posture are recomputed.
     #[inline(always)]
     fn step_moving(&mut self) {
-        self.inputs[0] = -0.5235987755982988 + if self.step % 2 == 0 { 1e-6 } else { -1e-6 };
+        self.inputs[0] = -0.5235987755982988 + if self.step.is_multiple_of(2) { 1e-6 } else { -1e-6 };
         self.step();
     }
 }
@@ -239,7 +239,7 @@ fn main() {
     });
     let mut i: u64 = 0;
     bench("  fmi2DoStep 0.1 s (30/30 cycle, resting set at phase changes)", || unsafe {
-        if i % 300 == 0 {
+        if i.is_multiple_of(300) {
             let resting = (i % 600 >= 300) as c_int;
             assert_eq!(sb(c, &resting_vr, 1, &resting), Status::Ok);
         }

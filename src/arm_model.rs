@@ -276,7 +276,11 @@ impl ArmModel {
     pub fn set_state(&mut self, state: [JointState; 2]) -> Result<()> {
         for s in &state {
             if !(s.capacity > 0.0 && s.capacity <= 1.0) {
-                return Err(Error::InvalidParameter { name: "capacity Γcem/Γmax", value: s.capacity, expected: "0 < x <= 1" });
+                return Err(Error::InvalidParameter {
+                    name: "capacity Γcem/Γmax",
+                    value: s.capacity,
+                    expected: "0 < x <= 1",
+                });
             }
             non_negative("fatigue index U", s.fatigue_index)?;
         }

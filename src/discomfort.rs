@@ -40,15 +40,25 @@ impl JointRange {
 
     /// Validates the range.
     pub fn checked(self) -> Result<Self> {
-        for (name, v) in [("joint lower limit", self.lower), ("joint upper limit", self.upper), ("neutral position", self.neutral)] {
+        for (name, v) in
+            [("joint lower limit", self.lower), ("joint upper limit", self.upper), ("neutral position", self.neutral)]
+        {
             finite(name, v)?;
         }
         non_negative("discomfort weight γ", self.weight)?;
         if self.lower >= self.upper {
-            return Err(Error::InvalidParameter { name: "joint upper limit", value: self.upper, expected: "upper > lower" });
+            return Err(Error::InvalidParameter {
+                name: "joint upper limit",
+                value: self.upper,
+                expected: "upper > lower",
+            });
         }
         if self.neutral < self.lower || self.neutral > self.upper {
-            return Err(Error::InvalidParameter { name: "neutral position", value: self.neutral, expected: "lower <= neutral <= upper" });
+            return Err(Error::InvalidParameter {
+                name: "neutral position",
+                value: self.neutral,
+                expected: "lower <= neutral <= upper",
+            });
         }
         Ok(self)
     }
@@ -151,7 +161,14 @@ impl DiscomfortParameters {
 }
 
 /// Eq. 10: w1·fatigue/max(fatigue) + w2·discomfort/max(discomfort).
-pub fn combined_objective(w1: f64, fatigue: f64, max_fatigue: f64, w2: f64, discomfort: f64, max_discomfort: f64) -> f64 {
+pub fn combined_objective(
+    w1: f64,
+    fatigue: f64,
+    max_fatigue: f64,
+    w2: f64,
+    discomfort: f64,
+    max_discomfort: f64,
+) -> f64 {
     let part = |w: f64, v: f64, m: f64| if m > 0.0 { w * v / m } else { 0.0 };
     part(w1, fatigue, max_fatigue) + part(w2, discomfort, max_discomfort)
 }

@@ -44,12 +44,7 @@ pub struct ExternalLoads {
 impl Default for ExternalLoads {
     /// No tool (offset 0.02 m as in Table 5), no thrust, no hand force.
     fn default() -> Self {
-        ExternalLoads {
-            tool_mass: 0.0,
-            tool_offset: 0.02,
-            thrust: 0.0,
-            hand_force: Vector3::zeros(),
-        }
+        ExternalLoads { tool_mass: 0.0, tool_offset: 0.02, thrust: 0.0, hand_force: Vector3::zeros() }
     }
 }
 
@@ -144,13 +139,8 @@ impl ArmDynamics {
         // ω̇_j = R_jᵀ ω̇_{j-1} + q̈_j z + (R_jᵀ ω_{j-1}) × q̇_j z,
         // v̇_j = R_jᵀ (v̇_{j-1} + ω̇_{j-1} × P_j + ω_{j-1} × (ω_{j-1} × P_j)).
         // The hand force is carried along into frame 5 coordinates.
-        let mut motion: [Motion; N_JOINTS] =
-            [(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); N_JOINTS];
-        let (mut w, mut wd, mut vd) = (
-            Vector3::zeros(),
-            Vector3::zeros(),
-            Vector3::new(0.0, 0.0, self.gravity),
-        );
+        let mut motion: [Motion; N_JOINTS] = [(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); N_JOINTS];
+        let (mut w, mut wd, mut vd) = (Vector3::zeros(), Vector3::zeros(), Vector3::new(0.0, 0.0, self.gravity));
         let mut hand_force = loads.hand_force;
         for (j, LinkTransform { rot, pos }) in links.iter().enumerate() {
             let rt = rot.transpose();
@@ -164,23 +154,13 @@ impl ArmDynamics {
 
         // Link 3: the upper arm, centre of mass at o3 + (h_u − com_u) z3.
         let u = &self.segments.upper_arm;
-        let upper = body_wrench(
-            u.mass,
-            &Vector3::new(0.0, 0.0, u.length - u.com),
-            &u.inertia,
-            &motion[2],
-        );
+        let upper = body_wrench(u.mass, &Vector3::new(0.0, 0.0, u.length - u.com), &u.inertia, &motion[2]);
 
         // Link 5: forearm, tool, and the forces at the hand o5 − h_f z5.
         let fa = &self.segments.forearm;
         let hand = Vector3::new(0.0, 0.0, -fa.length);
         let tool = Vector3::new(0.0, 0.0, -(fa.length + loads.tool_offset));
-        let (ff, nf) = body_wrench(
-            fa.mass,
-            &Vector3::new(0.0, 0.0, -fa.com),
-            &fa.inertia,
-            &motion[4],
-        );
+        let (ff, nf) = body_wrench(fa.mass, &Vector3::new(0.0, 0.0, -fa.com), &fa.inertia, &motion[4]);
         let (ft, nt) = point_wrench(loads.tool_mass, &tool, &motion[4]);
         let f_hand = hand_force + loads.thrust * z;
         let forearm = (ff + ft - f_hand, nf + nt - hand.cross(&f_hand));

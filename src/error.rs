@@ -7,11 +7,7 @@ use std::fmt;
 pub enum Error {
     /// A parameter or input is outside its documented domain
     /// (`name`, offending value, what is allowed).
-    InvalidParameter {
-        name: &'static str,
-        value: f64,
-        expected: &'static str,
-    },
+    InvalidParameter { name: &'static str, value: f64, expected: &'static str },
     /// Data (for example a strength coefficient file) could not be read.
     InvalidData(String),
 }

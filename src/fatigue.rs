@@ -35,10 +35,7 @@ pub struct Rates {
 impl Rates {
     /// Rates per second; both must be finite and > 0.
     pub fn new(fatigue: f64, recovery: f64) -> Result<Self> {
-        Ok(Rates {
-            fatigue: positive("fatigue rate k", fatigue)?,
-            recovery: positive("recovery rate R", recovery)?,
-        })
+        Ok(Rates { fatigue: positive("fatigue rate k", fatigue)?, recovery: positive("recovery rate R", recovery)? })
     }
 
     /// Rates as the paper states them, per minute (Table 1).
@@ -195,13 +192,7 @@ impl ExponentialLaw {
 }
 
 /// Advances a joint over `dt` seconds under constant `exertion`, exactly.
-pub fn step(
-    state: &JointState,
-    rates: &Rates,
-    mode: RecoveryMode,
-    exertion: &Exertion,
-    dt: f64,
-) -> JointState {
+pub fn step(state: &JointState, rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> JointState {
     StepMap::new(rates, mode, exertion, dt).apply(state)
 }
 
@@ -268,12 +259,7 @@ impl StepMap {
 /// `exertion`: `Some(0)` when already exhausted, `None` when it never does
 /// (resting, unloaded, or — simultaneous mode — when recovery balances the load
 /// above Γ).
-pub fn time_to_exhaustion(
-    state: &JointState,
-    rates: &Rates,
-    mode: RecoveryMode,
-    exertion: &Exertion,
-) -> Option<f64> {
+pub fn time_to_exhaustion(state: &JointState, rates: &Rates, mode: RecoveryMode, exertion: &Exertion) -> Option<f64> {
     if exertion.resting || exertion.load_ratio == 0.0 {
         return None;
     }
@@ -282,13 +268,7 @@ pub fn time_to_exhaustion(
 
 /// Explicit Euler for the same equations with step `h` — what the paper used
 /// for its recovery rows of Table 6 (h = 1 s). For comparison only.
-pub fn step_euler(
-    state: &JointState,
-    rates: &Rates,
-    mode: RecoveryMode,
-    exertion: &Exertion,
-    h: f64,
-) -> JointState {
+pub fn step_euler(state: &JointState, rates: &Rates, mode: RecoveryMode, exertion: &Exertion, h: f64) -> JointState {
     let law = ExponentialLaw::new(rates, mode, exertion);
     let f = exertion.effective_ratio();
     let x = state.capacity;

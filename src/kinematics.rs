@@ -21,13 +21,7 @@ pub const N_JOINTS: usize = 5;
 
 /// `(sin α_j, cos α_j)` of Table 3 (α = −π/2 four times, then +π/2), exact,
 /// so the hot path evaluates only the joint angles' trigonometry.
-const SIN_COS_ALPHA: [(f64, f64); N_JOINTS] = [
-    (-1.0, 0.0),
-    (-1.0, 0.0),
-    (-1.0, 0.0),
-    (-1.0, 0.0),
-    (1.0, 0.0),
-];
+const SIN_COS_ALPHA: [(f64, f64); N_JOINTS] = [(-1.0, 0.0), (-1.0, 0.0), (-1.0, 0.0), (-1.0, 0.0), (1.0, 0.0)];
 
 /// One row of Table 3 (all `σ = 0`: every joint is revolute).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -101,20 +95,12 @@ impl ArmChain {
 
     /// The chain of the segments' lengths.
     pub fn from_segments(segments: &BodySegments) -> ArmChain {
-        ArmChain {
-            upper_arm_length: segments.upper_arm.length,
-            forearm_length: segments.forearm.length,
-        }
+        ArmChain { upper_arm_length: segments.upper_arm.length, forearm_length: segments.forearm.length }
     }
 
     /// Table 3 with `RL3` = the upper arm length.
     pub fn dh_table(&self) -> [DhRow; N_JOINTS] {
-        let row = |alpha, r, theta_ini| DhRow {
-            alpha,
-            d: 0.0,
-            r,
-            theta_ini,
-        };
+        let row = |alpha, r, theta_ini| DhRow { alpha, d: 0.0, r, theta_ini };
         [
             row(-FRAC_PI_2, 0.0, -FRAC_PI_2),
             row(-FRAC_PI_2, 0.0, -FRAC_PI_2),
@@ -170,8 +156,7 @@ impl ArmChain {
         let mut jac = SMatrix::<f64, 6, N_JOINTS>::zeros();
         for i in 0..N_JOINTS {
             let z = f.rot[i].column(2).into_owned();
-            jac.fixed_view_mut::<3, 1>(0, i)
-                .copy_from(&z.cross(&(p - f.pos[i])));
+            jac.fixed_view_mut::<3, 1>(0, i).copy_from(&z.cross(&(p - f.pos[i])));
             jac.fixed_view_mut::<3, 1>(3, i).copy_from(&z);
         }
         jac

@@ -12,18 +12,18 @@
 pub mod error;
 pub mod units;
 
-pub mod fatigue;
-pub mod segments;
-pub mod kinematics;
-pub mod dynamics;
-pub mod strength;
-pub mod endurance;
-pub mod schedule;
 pub mod discomfort;
+pub mod dynamics;
+pub mod endurance;
+pub mod fatigue;
+pub mod kinematics;
 pub mod posture;
+pub mod schedule;
+pub mod segments;
+pub mod strength;
 
 pub mod arm_model;
-pub mod fmu;
 pub mod capi;
+pub mod fmu;
 
 pub use error::{Error, Result};

@@ -56,7 +56,11 @@ pub fn posture_at(upper_arm: f64, forearm: f64, geometry: &HoleGeometry, distanc
     let (x, z) = (distance, geometry.hole_height);
     let c = (x * x + z * z - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
     if !(-1.0..=1.0).contains(&c) {
-        return Err(Error::InvalidParameter { name: "working distance", value: distance, expected: "a hole the arm can reach" });
+        return Err(Error::InvalidParameter {
+            name: "working distance",
+            value: distance,
+            expected: "a hole the arm can reach",
+        });
     }
     let elbow = c.acos();
     // Segment directions are (sin φ, −cos φ) with φ measured from hanging down.

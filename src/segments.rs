@@ -45,11 +45,7 @@ impl Segment {
             length: h,
             radius: r,
             com: h / 2.0,
-            inertia: Matrix3::from_diagonal(&nalgebra::Vector3::new(
-                transverse,
-                transverse,
-                m * r * r / 2.0,
-            )),
+            inertia: Matrix3::from_diagonal(&nalgebra::Vector3::new(transverse, transverse, m * r * r / 2.0)),
         })
     }
 
@@ -61,11 +57,7 @@ impl Segment {
         positive("segment radius", self.radius)?;
         finite("segment centre of mass", self.com)?;
         match self.inertia.iter().find(|v| !v.is_finite()) {
-            Some(&value) => Err(Error::InvalidParameter {
-                name: "segment inertia",
-                value,
-                expected: "finite entries",
-            }),
+            Some(&value) => Err(Error::InvalidParameter { name: "segment inertia", value, expected: "finite entries" }),
             None => Ok(()),
         }
     }
@@ -90,18 +82,10 @@ impl BodySegments {
         let mass = positive("body mass", body_mass)?;
         let height = positive("body height", body_height)?;
         if mass > MAX_BODY_MASS {
-            return Err(Error::InvalidParameter {
-                name: "body mass",
-                value: mass,
-                expected: "at most 500 kg",
-            });
+            return Err(Error::InvalidParameter { name: "body mass", value: mass, expected: "at most 500 kg" });
         }
         if height > MAX_BODY_HEIGHT {
-            return Err(Error::InvalidParameter {
-                name: "body height",
-                value: height,
-                expected: "at most 3 m",
-            });
+            return Err(Error::InvalidParameter { name: "body height", value: height, expected: "at most 3 m" });
         }
         let arm_mass = 0.051 * mass;
         let (h_f, h_u) = (0.146 * height, 0.186 * height);

@@ -89,10 +89,7 @@ impl Default for AngleMap {
 impl AngleMap {
     /// Chaffin's angles for shoulder flexion q1 and elbow flexion q4 [rad].
     pub fn angles(&self, q1: f64, q4: f64) -> ChaffinAngles {
-        ChaffinAngles {
-            elbow: 180.0 + q4.to_degrees(),
-            shoulder: self.shoulder_offset_deg - q1.to_degrees(),
-        }
+        ChaffinAngles { elbow: 180.0 + q4.to_degrees(), shoulder: self.shoulder_offset_deg - q1.to_degrees() }
     }
 }
 
@@ -134,8 +131,7 @@ impl StrengthCoefficients {
     /// Parses coefficients from JSON text (the format of
     /// `resources/strength_coefficients.json`).
     pub fn from_json(text: &str) -> Result<Self> {
-        let c: StrengthCoefficients =
-            serde_json::from_str(text).map_err(|e| Error::InvalidData(e.to_string()))?;
+        let c: StrengthCoefficients = serde_json::from_str(text).map_err(|e| Error::InvalidData(e.to_string()))?;
         for r in [&c.shoulder, &c.elbow] {
             for v in [r.intercept, r.elbow, r.elbow_squared, r.shoulder, r.shoulder_squared] {
                 finite("regression coefficient", v)?;
@@ -151,8 +147,7 @@ impl StrengthCoefficients {
 
     /// Reads [`StrengthCoefficients::from_json`] from a file.
     pub fn from_file(path: &std::path::Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| Error::InvalidData(format!("{}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|e| Error::InvalidData(format!("{}: {e}", path.display())))?;
         Self::from_json(&text)
     }
 

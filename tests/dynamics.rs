@@ -13,12 +13,12 @@
 #![allow(clippy::needless_range_loop)]
 
 use approx::assert_relative_eq;
-use nalgebra::Vector3;
-use std::f64::consts::FRAC_PI_2;
-use std::ops::{Add, Mul, Neg, Sub};
 use armfatigue::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::kinematics::{ArmChain, N_JOINTS};
 use armfatigue::segments::{BodySegments, Segment};
+use nalgebra::Vector3;
+use std::f64::consts::FRAC_PI_2;
+use std::ops::{Add, Mul, Neg, Sub};
 
 const G: f64 = 9.81;
 const BODY_MASS: f64 = 70.0;
@@ -28,9 +28,7 @@ const STEP: f64 = 1e-30;
 // ---------------------------------------------------------------- scalars
 
 /// What the test kinematics needs of a number.
-trait Num:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
-{
+trait Num: Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self> {
     fn of(x: f64) -> Self;
     fn sin(self) -> Self;
     fn cos(self) -> Self;
@@ -58,37 +56,25 @@ struct Cx {
 impl Add for Cx {
     type Output = Cx;
     fn add(self, o: Cx) -> Cx {
-        Cx {
-            re: self.re + o.re,
-            im: self.im + o.im,
-        }
+        Cx { re: self.re + o.re, im: self.im + o.im }
     }
 }
 impl Sub for Cx {
     type Output = Cx;
     fn sub(self, o: Cx) -> Cx {
-        Cx {
-            re: self.re - o.re,
-            im: self.im - o.im,
-        }
+        Cx { re: self.re - o.re, im: self.im - o.im }
     }
 }
 impl Mul for Cx {
     type Output = Cx;
     fn mul(self, o: Cx) -> Cx {
-        Cx {
-            re: self.re * o.re - self.im * o.im,
-            im: self.re * o.im + self.im * o.re,
-        }
+        Cx { re: self.re * o.re - self.im * o.im, im: self.re * o.im + self.im * o.re }
     }
 }
 impl Neg for Cx {
     type Output = Cx;
     fn neg(self) -> Cx {
-        Cx {
-            re: -self.re,
-            im: -self.im,
-        }
+        Cx { re: -self.re, im: -self.im }
     }
 }
 impl Num for Cx {
@@ -96,25 +82,16 @@ impl Num for Cx {
         Cx { re: x, im: 0.0 }
     }
     fn sin(self) -> Self {
-        Cx {
-            re: self.re.sin() * self.im.cosh(),
-            im: self.re.cos() * self.im.sinh(),
-        }
+        Cx { re: self.re.sin() * self.im.cosh(), im: self.re.cos() * self.im.sinh() }
     }
     fn cos(self) -> Self {
-        Cx {
-            re: self.re.cos() * self.im.cosh(),
-            im: -self.re.sin() * self.im.sinh(),
-        }
+        Cx { re: self.re.cos() * self.im.cosh(), im: -self.re.sin() * self.im.sinh() }
     }
 }
 
 /// `q + i h dir`.
 fn perturbed(q: &[f64; 5], dir: &[f64; 5]) -> [Cx; 5] {
-    std::array::from_fn(|k| Cx {
-        re: q[k],
-        im: STEP * dir[k],
-    })
+    std::array::from_fn(|k| Cx { re: q[k], im: STEP * dir[k] })
 }
 
 fn unit(k: usize) -> [f64; 5] {
@@ -132,9 +109,7 @@ fn mat4<T: Num>(rows: [[f64; 4]; 4]) -> M4<T> {
 }
 
 fn mul4<T: Num>(a: &M4<T>, b: &M4<T>) -> M4<T> {
-    std::array::from_fn(|i| {
-        std::array::from_fn(|j| (0..4).fold(T::of(0.0), |s, k| s + a[i][k] * b[k][j]))
-    })
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..4).fold(T::of(0.0), |s, k| s + a[i][k] * b[k][j])))
 }
 
 fn rot_x<T: Num>(a: T) -> M4<T> {
@@ -148,12 +123,7 @@ fn rot_z<T: Num>(a: T) -> M4<T> {
 }
 
 fn trans<T: Num>(x: f64, z: f64) -> M4<T> {
-    mat4([
-        [1.0, 0.0, 0.0, x],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, z],
-        [0.0, 0.0, 0.0, 1.0],
-    ])
+    mat4([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, z], [0.0, 0.0, 0.0, 1.0]])
 }
 
 /// The arm of the paper, retyped from Eq. 7–8 and Table 3.
@@ -168,14 +138,7 @@ struct Arm {
 
 fn arm() -> Arm {
     let (h_u, h_f) = (0.186 * BODY_HEIGHT, 0.146 * BODY_HEIGHT);
-    Arm {
-        m_u: 0.549 * 0.051 * BODY_MASS,
-        m_f: 0.451 * 0.051 * BODY_MASS,
-        h_u,
-        h_f,
-        r_u: 0.125 * h_u,
-        r_f: 0.125 * h_f,
-    }
+    Arm { m_u: 0.549 * 0.051 * BODY_MASS, m_f: 0.451 * 0.051 * BODY_MASS, h_u, h_f, r_u: 0.125 * h_u, r_f: 0.125 * h_f }
 }
 
 /// Frames 1..5 in base coordinates: `T_0j = Π Rx(α) Tx(d) Rz(q + θ_ini) Tz(r)`.
@@ -183,12 +146,7 @@ fn test_frames<T: Num>(arm: &Arm, q: &[T; 5]) -> [M4<T>; 5] {
     let alpha = [-FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, FRAC_PI_2];
     let r = [0.0, 0.0, -arm.h_u, 0.0, 0.0];
     let theta_ini = [-FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, 0.0, 0.0];
-    let mut t: M4<T> = mat4([
-        [1.0, 0.0, 0.0, 0.0],
-        [0.0, 1.0, 0.0, 0.0],
-        [0.0, 0.0, 1.0, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]);
+    let mut t: M4<T> = mat4([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]);
     std::array::from_fn(|j| {
         let step = mul4(&rot_x(T::of(alpha[j])), &trans(0.0, 0.0));
         let step = mul4(&step, &rot_z(q[j] + T::of(theta_ini[j])));
@@ -213,11 +171,7 @@ fn minus<T: Num>(a: V3<T>, b: V3<T>) -> V3<T> {
     std::array::from_fn(|i| a[i] - b[i])
 }
 fn cross<T: Num>(a: V3<T>, b: V3<T>) -> V3<T> {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 fn dot<T: Num>(a: V3<T>, b: V3<T>) -> T {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -309,22 +263,14 @@ fn mass_matrix<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64) -> [[T; 5]
                 [T::of(0.0); 3]
             }
         });
-        let jw: [V3<T>; 5] = std::array::from_fn(|k| {
-            if k <= b.link {
-                z_axis(&f[k])
-            } else {
-                [T::of(0.0); 3]
-            }
-        });
+        let jw: [V3<T>; 5] = std::array::from_fn(|k| if k <= b.link { z_axis(&f[k]) } else { [T::of(0.0); 3] });
         // Angular Jacobian in body axes: Rᵀ z_k; then I is diagonal.
         let jb: [V3<T>; 5] = std::array::from_fn(|k| {
             std::array::from_fn(|a| (0..3).fold(T::of(0.0), |s, i| s + b.axes[i][a] * jw[k][i]))
         });
         for r in 0..5 {
             for c in 0..5 {
-                let rot_part = (0..3).fold(T::of(0.0), |s, a| {
-                    s + T::of(b.inertia[a]) * jb[r][a] * jb[c][a]
-                });
+                let rot_part = (0..3).fold(T::of(0.0), |s, a| s + T::of(b.inertia[a]) * jb[r][a] * jb[c][a]);
                 m[r][c] = m[r][c] + T::of(b.mass) * dot(jv[r], jv[c]) + rot_part;
             }
         }
@@ -333,19 +279,11 @@ fn mass_matrix<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64) -> [[T; 5]
 }
 
 fn potential<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64, g: f64) -> T {
-    bodies(arm, q, tool, offset)
-        .iter()
-        .fold(T::of(0.0), |v, b| v + T::of(b.mass * g) * b.com[2])
+    bodies(arm, q, tool, offset).iter().fold(T::of(0.0), |v, b| v + T::of(b.mass * g) * b.com[2])
 }
 
 /// `τ = M q̈ + (Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q) + ∂V/∂q − J_handᵀ F_hand`.
-fn euler_lagrange(
-    q: &[f64; 5],
-    qd: &[f64; 5],
-    qdd: &[f64; 5],
-    loads: &ExternalLoads,
-    g: f64,
-) -> [f64; 5] {
+fn euler_lagrange(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5], loads: &ExternalLoads, g: f64) -> [f64; 5] {
     let a = arm();
     let (tool, off) = (loads.tool_mass, loads.tool_offset);
     let m = mass_matrix(&a, &q.map(f64::of), tool, off);
@@ -358,12 +296,9 @@ fn euler_lagrange(
     }
     for k in 0..5 {
         let mk = mass_matrix(&a, &perturbed(q, &unit(k)), tool, off);
-        let quad: f64 = (0..5)
-            .flat_map(|r| (0..5).map(move |c| (r, c)))
-            .map(|(r, c)| qd[r] * mk[r][c].im * qd[c])
-            .sum();
-        tau[k] +=
-            -0.5 * quad / STEP + potential(&a, &perturbed(q, &unit(k)), tool, off, g).im / STEP;
+        let quad: f64 =
+            (0..5).flat_map(|r| (0..5).map(move |c| (r, c))).map(|(r, c)| qd[r] * mk[r][c].im * qd[c]).sum();
+        tau[k] += -0.5 * quad / STEP + potential(&a, &perturbed(q, &unit(k)), tool, off, g).im / STEP;
     }
     let f5 = test_frames(&a, &q.map(f64::of));
     let z5 = z_axis(&f5[4]);
@@ -393,11 +328,7 @@ impl Rng {
             tool_mass: self.next(0.0, 5.0),
             tool_offset: self.next(0.0, 0.1),
             thrust: self.next(-50.0, 50.0),
-            hand_force: Vector3::new(
-                self.next(-30.0, 30.0),
-                self.next(-30.0, 30.0),
-                self.next(-30.0, 30.0),
-            ),
+            hand_force: Vector3::new(self.next(-30.0, 30.0), self.next(-30.0, 30.0), self.next(-30.0, 30.0)),
         }
     }
 }
@@ -410,10 +341,7 @@ fn dynamics() -> ArmDynamics {
 /// since single components pass through zero.
 fn rel_err(a: &[f64; 5], b: &[f64; 5]) -> f64 {
     let scale = b.iter().fold(1.0_f64, |s, v| s.max(v.abs()));
-    a.iter()
-        .zip(b)
-        .fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()))
-        / scale
+    a.iter().zip(b).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs())) / scale
 }
 
 fn paper_posture() -> [f64; 5] {
@@ -421,12 +349,7 @@ fn paper_posture() -> [f64; 5] {
 }
 
 fn drilling(tool_mass: f64) -> ExternalLoads {
-    ExternalLoads {
-        tool_mass,
-        tool_offset: 0.02,
-        thrust: 24.525,
-        hand_force: Vector3::zeros(),
-    }
+    ExternalLoads { tool_mass, tool_offset: 0.02, thrust: 24.525, hand_force: Vector3::zeros() }
 }
 
 // -------------------------------------------------------------- tests
@@ -462,11 +385,7 @@ fn arm_hangs_down_at_zero() {
     let h = chain.hand_position(&q);
     assert_relative_eq!(e, Vector3::new(0.0, 0.0, -0.3162), epsilon = 1e-15);
     assert_relative_eq!(h, Vector3::new(0.0, 0.0, -0.5644), epsilon = 1e-15);
-    assert_relative_eq!(
-        chain.forearm_axis(&q),
-        Vector3::new(0.0, 0.0, -1.0),
-        epsilon = 1e-15
-    );
+    assert_relative_eq!(chain.forearm_axis(&q), Vector3::new(0.0, 0.0, -1.0), epsilon = 1e-15);
     let f = chain.frames(&q);
     assert_relative_eq!(f.pos[0], Vector3::zeros(), epsilon = 1e-15);
     assert_relative_eq!(f.pos[1], Vector3::zeros(), epsilon = 1e-15);
@@ -485,17 +404,9 @@ fn paper_posture_by_trigonometry() {
     let elbow = Vector3::new(0.3162 * sn, 0.0, -0.3162 * c);
     let axis = Vector3::new(c, 0.0, sn);
     assert_relative_eq!(chain.elbow_position(&q), elbow, epsilon = 1e-15);
-    assert_relative_eq!(
-        chain.elbow_position(&q),
-        Vector3::new(0.1581, 0.0, -0.273_837),
-        epsilon = 1e-6
-    );
+    assert_relative_eq!(chain.elbow_position(&q), Vector3::new(0.1581, 0.0, -0.273_837), epsilon = 1e-6);
     assert_relative_eq!(chain.forearm_axis(&q), axis, epsilon = 1e-15);
-    assert_relative_eq!(
-        chain.hand_position(&q),
-        elbow + 0.2482 * axis,
-        epsilon = 1e-15
-    );
+    assert_relative_eq!(chain.hand_position(&q), elbow + 0.2482 * axis, epsilon = 1e-15);
 }
 
 #[test]
@@ -518,13 +429,8 @@ fn kinematics_match_test_frames_and_complex_step() {
         // Jacobian of a point 0.1 m down the forearm, against ∂p/∂q and ω from Ṙ Rᵀ.
         let jac = chain.jacobian(&q, 0.1);
         let f = test_frames(&a, &q);
-        let numeric = point_jacobian(&q, |q| {
-            along(
-                origin(&test_frames(&a, q)[2]),
-                -0.1,
-                z_axis(&test_frames(&a, q)[4]),
-            )
-        });
+        let numeric =
+            point_jacobian(&q, |q| along(origin(&test_frames(&a, q)[2]), -0.1, z_axis(&test_frames(&a, q)[4])));
         for k in 0..5 {
             let dr = test_frames(&a, &perturbed(&q, &unit(k)))[4].map(|r| r.map(|x| x.im / STEP));
             // ω̂ = (∂R/∂q_k) Rᵀ; ω = (ω̂32, ω̂13, ω̂21).
@@ -551,9 +457,7 @@ fn table_5_torques() {
         // the thrust along the forearm acts at RL3 from the shoulder, 0 from the elbow.
         let x_elbow = a.h_u * s;
         let shoulder = G
-            * (a.m_u * x_elbow / 2.0
-                + a.m_f * (x_elbow + a.h_f / 2.0 * c)
-                + tool * (x_elbow + (a.h_f + 0.02) * c))
+            * (a.m_u * x_elbow / 2.0 + a.m_f * (x_elbow + a.h_f / 2.0 * c) + tool * (x_elbow + (a.h_f + 0.02) * c))
             + 24.525 * a.h_u;
         let elbow = G * (a.m_f * a.h_f / 2.0 * c + tool * (a.h_f + 0.02) * c);
         // Loads extend the arm (positive q); the actuators hold in flexion: τ < 0.
@@ -582,19 +486,13 @@ fn statics_equal_sum_of_jacobian_transpose_forces() {
         let lib = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &loads);
         let mut expected = [0.0; 5];
         for b in 0..3 {
-            let jac = point_jacobian(&q, |q| {
-                bodies(&a, q, loads.tool_mass, loads.tool_offset)[b].com
-            });
+            let jac = point_jacobian(&q, |q| bodies(&a, q, loads.tool_mass, loads.tool_offset)[b].com);
             let mass = bodies(&a, &q, loads.tool_mass, loads.tool_offset)[b].mass;
             add_generalized(&mut expected, &jac, [0.0, 0.0, -mass * G]);
         }
         let z5 = z_axis(&test_frames(&a, &q)[4]);
         let hand_force = std::array::from_fn(|i| loads.thrust * z5[i] + loads.hand_force[i]);
-        add_generalized(
-            &mut expected,
-            &point_jacobian(&q, |q| hand(&a, q)),
-            hand_force,
-        );
+        add_generalized(&mut expected, &point_jacobian(&q, |q| hand(&a, q)), hand_force);
         worst = worst.max(rel_err(&lib, &expected));
     }
     eprintln!("statics: worst relative error {worst:e}");
@@ -607,35 +505,20 @@ fn full_dynamics_equal_euler_lagrange() {
     let mut rng = Rng(42);
     let mut worst: f64 = 0.0;
     for _ in 0..100 {
-        let (q, qd, qdd) = (
-            rng.array(-3.2, 3.2),
-            rng.array(-4.0, 4.0),
-            rng.array(-20.0, 20.0),
-        );
+        let (q, qd, qdd) = (rng.array(-3.2, 3.2), rng.array(-4.0, 4.0), rng.array(-20.0, 20.0));
         let loads = rng.loads();
         let lib = dynamics.joint_torques(&q, &qd, &qdd, &loads);
         worst = worst.max(rel_err(&lib, &euler_lagrange(&q, &qd, &qdd, &loads, G)));
     }
     // Pure velocity terms (q̈ = 0, no gravity, no loads) are small: check them alone.
-    let no_gravity = ArmDynamics::new(
-        BodySegments::from_body(BODY_MASS, BODY_HEIGHT).unwrap(),
-        0.0,
-    )
-    .unwrap();
+    let no_gravity = ArmDynamics::new(BodySegments::from_body(BODY_MASS, BODY_HEIGHT).unwrap(), 0.0).unwrap();
     for _ in 0..50 {
         let (q, qd) = (rng.array(-3.2, 3.2), rng.array(-4.0, 4.0));
-        let loads = ExternalLoads {
-            tool_mass: rng.next(0.0, 5.0),
-            ..ExternalLoads::default()
-        };
+        let loads = ExternalLoads { tool_mass: rng.next(0.0, 5.0), ..ExternalLoads::default() };
         let lib = no_gravity.joint_torques(&q, &qd, &[0.0; 5], &loads);
         let el = euler_lagrange(&q, &qd, &[0.0; 5], &loads, 0.0);
         let scale = el.iter().fold(1e-3_f64, |s, v| s.max(v.abs()));
-        let err = lib
-            .iter()
-            .zip(&el)
-            .fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()))
-            / scale;
+        let err = lib.iter().zip(&el).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs())) / scale;
         worst = worst.max(err);
     }
     eprintln!("Euler–Lagrange: worst relative error {worst:e}");
@@ -654,10 +537,7 @@ fn bad_parameters_are_errors() {
         (70.0, 3.5),
         (70.0, f64::INFINITY),
     ] {
-        assert!(
-            BodySegments::from_body(m, h).is_err(),
-            "from_body({m}, {h})"
-        );
+        assert!(BodySegments::from_body(m, h).is_err(), "from_body({m}, {h})");
     }
     let s = BodySegments::from_body(BODY_MASS, BODY_HEIGHT).unwrap();
     for g in [f64::NAN, f64::INFINITY, -9.81] {
@@ -672,18 +552,8 @@ fn bad_parameters_are_errors() {
     assert!(Segment::cylinder(1.0, -0.3, 0.04).is_err());
     assert!(ArmChain::new(f64::NAN, 0.25).is_err());
     assert!(ArmChain::new(0.3, 0.0).is_err());
-    assert!(ExternalLoads {
-        thrust: f64::NAN,
-        ..ExternalLoads::default()
-    }
-    .validate()
-    .is_err());
-    assert!(ExternalLoads {
-        tool_mass: -1.0,
-        ..ExternalLoads::default()
-    }
-    .validate()
-    .is_err());
+    assert!(ExternalLoads { thrust: f64::NAN, ..ExternalLoads::default() }.validate().is_err());
+    assert!(ExternalLoads { tool_mass: -1.0, ..ExternalLoads::default() }.validate().is_err());
     assert!(drilling(2.5).validate().is_ok());
     // Non-finite joint values do not panic; they give non-finite torques.
     let tau = dynamics().joint_torques(&[f64::NAN; 5], &[0.0; 5], &[0.0; 5], &drilling(2.5));

@@ -76,7 +76,8 @@ fn simultaneous_mode_equals_its_closed_form_and_quadrature() {
             let a = r.recovery / b;
             let x = |t: f64| a + (x0 - a) * (-b * t).exp();
             for h in STEPS {
-                let s = step(&JointState { capacity: x0, fatigue_index: 0.0 }, &r, RecoveryMode::Simultaneous, &work(f), h);
+                let s =
+                    step(&JointState { capacity: x0, fatigue_index: 0.0 }, &r, RecoveryMode::Simultaneous, &work(f), h);
                 assert!(rel(s.capacity, x(h)) < 1e-12);
                 // U: independent quadrature of dU/dt = f / x².
                 let u = simpson(|t| f / (x(t) * x(t)), h, 20_000);

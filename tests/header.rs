@@ -28,7 +28,11 @@ fn header_matches_the_c_api() {
     let committed = std::fs::read(&path).unwrap_or_default();
     if committed != generated {
         let (old, new) = (String::from_utf8_lossy(&committed), String::from_utf8_lossy(&generated));
-        let line = old.lines().zip(new.lines()).position(|(a, b)| a != b).unwrap_or(old.lines().count().min(new.lines().count()));
+        let line = old
+            .lines()
+            .zip(new.lines())
+            .position(|(a, b)| a != b)
+            .unwrap_or(old.lines().count().min(new.lines().count()));
         panic!(
             "include/arm_fatigue.h is out of date with src/capi/ (first difference at line {}).\n\
              Refresh it with: UPDATE_HEADER=1 cargo test --test header",

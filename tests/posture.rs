@@ -20,7 +20,11 @@ fn eq_13_to_15_by_hand() {
     assert_relative_eq!(j.lower_penalty(q, PenaltyForm::VanishingInside), vanishing, max_relative = 1e-12);
     // At the limit the vanishing form is exactly 1, and the printed one 1.5^100.
     assert_relative_eq!(j.upper_penalty(150f64.to_radians(), PenaltyForm::VanishingInside), 1.0, max_relative = 1e-12);
-    assert_relative_eq!(j.upper_penalty(150f64.to_radians(), PenaltyForm::AsPrinted), 1.5f64.powi(100), max_relative = 1e-12);
+    assert_relative_eq!(
+        j.upper_penalty(150f64.to_radians(), PenaltyForm::AsPrinted),
+        1.5f64.powi(100),
+        max_relative = 1e-12
+    );
     // Eq. 12 for one joint.
     let d = j.discomfort(q, PenaltyForm::VanishingInside);
     let expected = 2.0 * 0.04 / G + j.upper_penalty(q, PenaltyForm::VanishingInside) + vanishing;
@@ -58,7 +62,12 @@ fn the_sweep_normalises_eq_10_and_finds_its_minimum() {
     let p = m.parameters();
     let study = PostureStudy {
         dynamics: m.dynamics(),
-        loads: ExternalLoads { tool_mass: 2.5, tool_offset: 0.02, thrust: PAPER_THRUST, hand_force: Default::default() },
+        loads: ExternalLoads {
+            tool_mass: 2.5,
+            tool_offset: 0.02,
+            thrust: PAPER_THRUST,
+            hand_force: Default::default(),
+        },
         strength: &p.strength,
         strength_z: 0.0,
         discomfort: DiscomfortParameters::default(),
@@ -68,7 +77,11 @@ fn the_sweep_normalises_eq_10_and_finds_its_minimum() {
     let max_stress = s.points.iter().map(|p| p.stress).fold(0.0, f64::max);
     let max_disc = s.points.iter().map(|p| p.discomfort.total).fold(0.0, f64::max);
     for pt in &s.points {
-        assert_relative_eq!(pt.objective, pt.stress / max_stress + pt.discomfort.total / max_disc, max_relative = 1e-14);
+        assert_relative_eq!(
+            pt.objective,
+            pt.stress / max_stress + pt.discomfort.total / max_disc,
+            max_relative = 1e-14
+        );
         assert!(s.points[s.optimum].objective <= pt.objective);
     }
     // The longer the distance, the more stress (Sec. 5.1.3, Fig. 12).

@@ -44,7 +44,8 @@ fn elbow_strength_peaks_near_91_degrees_included_angle() {
 
 #[test]
 fn the_shipped_coefficient_file_is_the_default() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/strength_coefficients.json")).unwrap();
+    let text =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/strength_coefficients.json")).unwrap();
     let c = StrengthCoefficients::from_json(&text).unwrap();
     let d = StrengthCoefficients::stobbe_scaled_to_table5();
     for (a, b) in [(c.shoulder, d.shoulder), (c.elbow, d.elbow)] {

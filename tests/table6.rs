@@ -19,13 +19,38 @@ fn model_loads(mass: f64) -> (f64, f64) {
     (i.loads[SHOULDER], i.loads[ELBOW])
 }
 
-/// For each (mass, joint): load, strength mean/SD, printed endurance, U30, recovery.
-fn cases() -> Vec<(f64, f64, f64, [f64; 5], [f64; 5], [f64; 5])> {
+/// One (tool mass, joint) row group of Table 6.
+struct Case {
+    /// The model's flexion load [N·m].
+    load: f64,
+    mean: f64,
+    sd: f64,
+    endurance: [f64; 5],
+    u30: [f64; 5],
+    recovery: [f64; 5],
+}
+
+fn cases() -> Vec<Case> {
     let mut v = Vec::new();
     for t in &TABLE6 {
         let (ls, le) = model_loads(t.mass);
-        v.push((ls, TABLE5_SHOULDER.mean, TABLE5_SHOULDER.sd, t.shoulder_endurance, t.shoulder_u30, t.shoulder_recovery));
-        v.push((le, TABLE5_ELBOW.mean, TABLE5_ELBOW.sd, t.elbow_endurance, t.elbow_u30, t.elbow_recovery));
+        let (s, e) = (TABLE5_SHOULDER, TABLE5_ELBOW);
+        v.push(Case {
+            load: ls,
+            mean: s.mean,
+            sd: s.sd,
+            endurance: t.shoulder_endurance,
+            u30: t.shoulder_u30,
+            recovery: t.shoulder_recovery,
+        });
+        v.push(Case {
+            load: le,
+            mean: e.mean,
+            sd: e.sd,
+            endurance: t.elbow_endurance,
+            u30: t.elbow_u30,
+            recovery: t.elbow_recovery,
+        });
     }
     v
 }
@@ -34,7 +59,7 @@ fn cases() -> Vec<(f64, f64, f64, [f64; 5], [f64; 5], [f64; 5])> {
 fn endurance_times_within_0_05_percent() {
     let k = Rates::paper().fatigue;
     let mut worst: f64 = 0.0;
-    for (load, mean, sd, printed, _, _) in cases() {
+    for Case { load, mean, sd, endurance: printed, .. } in cases() {
         for (n, z) in Z.iter().enumerate() {
             let et = endurance_time(load / (mean + z * sd), k);
             worst = worst.max(rel(et, printed[n]));
@@ -48,7 +73,7 @@ fn endurance_times_within_0_05_percent() {
 fn endurance_equals_the_exact_stepper_reaching_the_load() {
     // Integrate Eq. 2 exactly to the printed endurance time: Γcem must equal Γ.
     let rates = Rates::paper();
-    for (load, mean, sd, printed, _, _) in cases() {
+    for Case { load, mean, sd, endurance: printed, .. } in cases() {
         for (n, z) in Z.iter().enumerate() {
             let gmax = mean + z * sd;
             let e = Exertion::new(load, gmax, false).unwrap();
@@ -61,7 +86,7 @@ fn endurance_equals_the_exact_stepper_reaching_the_load() {
 #[test]
 fn u_of_30_s_is_the_fatigue_level_within_0_001() {
     let rates = Rates::paper();
-    for (load, mean, sd, _, printed, _) in cases() {
+    for Case { load, mean, sd, u30: printed, .. } in cases() {
         for (n, z) in Z.iter().enumerate() {
             let e = Exertion::new(load, mean + z * sd, false).unwrap();
             let s = step(&JointState::FRESH, &rates, RecoveryMode::Paper, &e, 30.0);
@@ -75,13 +100,19 @@ fn u_of_30_s_is_the_fatigue_level_within_0_001() {
 fn recovery_times_with_the_papers_euler_within_0_02_percent_and_exact_beside() {
     let rates = Rates::paper();
     let mut worst_exact: f64 = 0.0;
-    for (load, mean, sd, _, _, printed) in cases() {
+    for Case { load, mean, sd, recovery: printed, .. } in cases() {
         for (n, z) in Z.iter().enumerate() {
             let f = load / (mean + z * sd);
             let euler = capacity_after_work_euler(f, rates.fatigue, 30.0, 1.0);
             let t_euler = recovery_time(euler, 0.99, rates.recovery);
             assert!(rel(t_euler, printed[n]) < 2e-4, "recovery {t_euler} vs printed {}", printed[n]);
-            let exact = step(&JointState::FRESH, &rates, RecoveryMode::Paper, &Exertion { load_ratio: f, resting: false }, 30.0);
+            let exact = step(
+                &JointState::FRESH,
+                &rates,
+                RecoveryMode::Paper,
+                &Exertion { load_ratio: f, resting: false },
+                30.0,
+            );
             let t_exact = recovery_time(exact.capacity, 0.99, rates.recovery);
             // NOTES.md: the exact exponential gives values up to 0.14 % lower.
             assert!(t_exact < t_euler && rel(t_exact, printed[n]) < 1.5e-3);
@@ -94,10 +125,11 @@ fn recovery_times_with_the_papers_euler_within_0_02_percent_and_exact_beside() {
 #[test]
 fn exact_recovery_from_the_exact_30_s_state_reaches_99_percent() {
     let rates = Rates::paper();
-    for (load, mean, sd, _, _, _) in cases() {
+    for Case { load, mean, sd, .. } in cases() {
         for z in Z {
             let gmax = mean + z * sd;
-            let worked = step(&JointState::FRESH, &rates, RecoveryMode::Paper, &Exertion::new(load, gmax, false).unwrap(), 30.0);
+            let worked =
+                step(&JointState::FRESH, &rates, RecoveryMode::Paper, &Exertion::new(load, gmax, false).unwrap(), 30.0);
             let t = recovery_time(worked.capacity, 0.99, rates.recovery);
             let rested = step(&worked, &rates, RecoveryMode::Paper, &Exertion::new(load, gmax, true).unwrap(), t);
             assert!(rel(rested.capacity, 0.99) < 1e-12);

@@ -20,10 +20,7 @@ pub struct LogCategory {
 
 impl LogCategory {
     pub fn new(name: impl Into<String>, description: impl Into<String>) -> Self {
-        LogCategory {
-            name: name.into(),
-            description: description.into(),
-        }
+        LogCategory { name: name.into(), description: description.into() }
     }
 }
 
@@ -45,18 +42,7 @@ pub struct BaseUnit {
 
 impl Default for BaseUnit {
     fn default() -> Self {
-        BaseUnit {
-            kg: 0,
-            m: 0,
-            s: 0,
-            a: 0,
-            k: 0,
-            mol: 0,
-            cd: 0,
-            rad: 0,
-            factor: 1.0,
-            offset: 0.0,
-        }
+        BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 }
     }
 }
 
@@ -78,19 +64,11 @@ pub struct Unit {
 
 impl Unit {
     pub fn new(name: impl Into<String>, base_unit: BaseUnit) -> Self {
-        Unit {
-            name: name.into(),
-            base_unit: Some(base_unit),
-            display_units: Vec::new(),
-        }
+        Unit { name: name.into(), base_unit: Some(base_unit), display_units: Vec::new() }
     }
     /// Adds a display unit (`display = factor * value + offset`).
     pub fn display(mut self, name: impl Into<String>, factor: f64, offset: f64) -> Self {
-        self.display_units.push(DisplayUnit {
-            name: name.into(),
-            factor,
-            offset,
-        });
+        self.display_units.push(DisplayUnit { name: name.into(), factor, offset });
         self
     }
 }
@@ -113,23 +91,10 @@ pub struct EnumType {
 
 impl EnumType {
     pub fn new(name: impl Into<String>, description: impl Into<String>) -> Self {
-        EnumType {
-            name: name.into(),
-            description: description.into(),
-            items: Vec::new(),
-        }
+        EnumType { name: name.into(), description: description.into(), items: Vec::new() }
     }
-    pub fn item(
-        mut self,
-        name: impl Into<String>,
-        value: i32,
-        description: impl Into<String>,
-    ) -> Self {
-        self.items.push(EnumItem {
-            name: name.into(),
-            value,
-            description: description.into(),
-        });
+    pub fn item(mut self, name: impl Into<String>, value: i32, description: impl Into<String>) -> Self {
+        self.items.push(EnumItem { name: name.into(), value, description: description.into() });
         self
     }
 }
@@ -360,11 +325,7 @@ pub struct Variable {
 /// panic: that is a bug in the model's description, found by its first test.
 impl Variable {
     fn with_kind(name: impl Into<String>, value_reference: u32, kind: Kind) -> Self {
-        let variability = if let Kind::Real(_) = kind {
-            Variability::Continuous
-        } else {
-            Variability::Discrete
-        };
+        let variability = if let Kind::Real(_) = kind { Variability::Continuous } else { Variability::Discrete };
         Variable {
             name: name.into(),
             value_reference,
@@ -384,18 +345,11 @@ impl Variable {
     pub fn boolean(name: impl Into<String>, value_reference: u32) -> Self {
         Self::with_kind(name, value_reference, Kind::Boolean(Boolean::default()))
     }
-    pub fn enumeration(
-        name: impl Into<String>,
-        value_reference: u32,
-        type_name: impl Into<String>,
-    ) -> Self {
+    pub fn enumeration(name: impl Into<String>, value_reference: u32, type_name: impl Into<String>) -> Self {
         Self::with_kind(
             name,
             value_reference,
-            Kind::Enumeration(Enumeration {
-                type_name: type_name.into(),
-                start: None,
-            }),
+            Kind::Enumeration(Enumeration { type_name: type_name.into(), start: None }),
         )
     }
     pub fn description(mut self, text: impl Into<String>) -> Self {
@@ -416,9 +370,7 @@ impl Variable {
     }
     /// Shorthand: `causality = parameter`, the given variability, start value.
     pub fn parameter(self, variability: Variability, start: impl Into<Start>) -> Self {
-        self.causality(Causality::Parameter)
-            .variability(variability)
-            .start(start)
+        self.causality(Causality::Parameter).variability(variability).start(start)
     }
     /// Shorthand: `causality = input`, start value.
     pub fn input(self, start: impl Into<Start>) -> Self {
@@ -437,12 +389,9 @@ impl Variable {
             (Kind::Integer(i), Start::Integer(v)) => i.start = Some(v),
             (Kind::Enumeration(e), Start::Integer(v)) => e.start = Some(v),
             (Kind::Boolean(b), Start::Boolean(v)) => b.start = Some(v),
-            (kind, value) => panic!(
-                "variable '{}': start {:?} does not fit a {} variable",
-                self.name,
-                value,
-                kind.type_name()
-            ),
+            (kind, value) => {
+                panic!("variable '{}': start {:?} does not fit a {} variable", self.name, value, kind.type_name())
+            }
         }
         self
     }
@@ -452,12 +401,9 @@ impl Variable {
             (Kind::Real(r), Start::Real(v)) => r.min = Some(v),
             (Kind::Real(r), Start::Integer(v)) => r.min = Some(v as f64),
             (Kind::Integer(i), Start::Integer(v)) => i.min = Some(v),
-            (kind, value) => panic!(
-                "variable '{}': min {:?} does not fit a {} variable",
-                self.name,
-                value,
-                kind.type_name()
-            ),
+            (kind, value) => {
+                panic!("variable '{}': min {:?} does not fit a {} variable", self.name, value, kind.type_name())
+            }
         }
         self
     }
@@ -467,24 +413,16 @@ impl Variable {
             (Kind::Real(r), Start::Real(v)) => r.max = Some(v),
             (Kind::Real(r), Start::Integer(v)) => r.max = Some(v as f64),
             (Kind::Integer(i), Start::Integer(v)) => i.max = Some(v),
-            (kind, value) => panic!(
-                "variable '{}': max {:?} does not fit a {} variable",
-                self.name,
-                value,
-                kind.type_name()
-            ),
+            (kind, value) => {
+                panic!("variable '{}': max {:?} does not fit a {} variable", self.name, value, kind.type_name())
+            }
         }
         self
     }
     fn real_mut(&mut self, what: &str) -> &mut Real {
         match &mut self.kind {
             Kind::Real(r) => r,
-            kind => panic!(
-                "variable '{}': {} needs a Real variable, not {}",
-                self.name,
-                what,
-                kind.type_name()
-            ),
+            kind => panic!("variable '{}': {} needs a Real variable, not {}", self.name, what, kind.type_name()),
         }
     }
     pub fn unit(mut self, unit: impl Into<String>) -> Self {
@@ -499,11 +437,9 @@ impl Variable {
         match &mut self.kind {
             Kind::Real(r) => r.quantity = Some(quantity.into()),
             Kind::Integer(i) => i.quantity = Some(quantity.into()),
-            kind => panic!(
-                "variable '{}': quantity needs a Real or Integer variable, not {}",
-                self.name,
-                kind.type_name()
-            ),
+            kind => {
+                panic!("variable '{}': quantity needs a Real or Integer variable, not {}", self.name, kind.type_name())
+            }
         }
         self
     }
@@ -524,13 +460,10 @@ impl Variable {
     pub fn effective_initial(&self) -> Option<Initial> {
         match self.causality {
             Causality::Input | Causality::Independent => None,
-            _ => Some(
-                self.initial
-                    .unwrap_or(match (self.causality, self.variability) {
-                        (_, Variability::Constant) | (Causality::Parameter, _) => Initial::Exact,
-                        _ => Initial::Calculated,
-                    }),
-            ),
+            _ => Some(self.initial.unwrap_or(match (self.causality, self.variability) {
+                (_, Variability::Constant) | (Causality::Parameter, _) => Initial::Exact,
+                _ => Initial::Calculated,
+            })),
         }
     }
 
@@ -542,10 +475,7 @@ impl Variable {
 /// The allowed values of `initial` for a causality/variability combination
 /// (FMI 2.0, section 2.2.7, the two tables). `None`: the combination is not
 /// allowed at all. `Some(&[])`: allowed, but `initial` must not be given.
-pub fn allowed_initials(
-    causality: Causality,
-    variability: Variability,
-) -> Option<&'static [Initial]> {
+pub fn allowed_initials(causality: Causality, variability: Variability) -> Option<&'static [Initial]> {
     use Causality as C;
     use Initial::*;
     use Variability as V;
@@ -584,11 +514,7 @@ pub struct ModelDescription {
 }
 
 impl ModelDescription {
-    pub fn new(
-        model_name: impl Into<String>,
-        model_identifier: impl Into<String>,
-        guid: impl Into<String>,
-    ) -> Self {
+    pub fn new(model_name: impl Into<String>, model_identifier: impl Into<String>, guid: impl Into<String>) -> Self {
         ModelDescription {
             model_name: model_name.into(),
             model_identifier: model_identifier.into(),
@@ -601,9 +527,7 @@ impl ModelDescription {
     /// The variable of the given base type and value reference (linear search:
     /// for set-up code; the wrapper's hot path uses a precomputed table).
     pub fn variable(&self, base_type: BaseType, value_reference: u32) -> Option<&Variable> {
-        self.variables
-            .iter()
-            .find(|v| v.base_type() == base_type && v.value_reference == value_reference)
+        self.variables.iter().find(|v| v.base_type() == base_type && v.value_reference == value_reference)
     }
 
     /// The variable with the given name.
@@ -613,9 +537,7 @@ impl ModelDescription {
 
     /// 0-based position of the Real variable with this value reference.
     pub(crate) fn real_position(&self, value_reference: u32) -> Option<usize> {
-        self.variables
-            .iter()
-            .position(|v| matches!(v.kind, Kind::Real(_)) && v.value_reference == value_reference)
+        self.variables.iter().position(|v| matches!(v.kind, Kind::Real(_)) && v.value_reference == value_reference)
     }
 
     /// `<ModelStructure><Outputs>`: 1-based indices of all variables with causality output.
@@ -642,24 +564,13 @@ impl ModelDescription {
     /// outputs with initial approx/calculated, all calculated parameters, and the
     /// continuous states and state derivatives with initial approx/calculated.
     pub fn initial_unknowns(&self) -> Vec<usize> {
-        let not_exact = |v: &Variable| {
-            matches!(
-                v.effective_initial(),
-                Some(Initial::Approx | Initial::Calculated)
-            )
-        };
+        let not_exact = |v: &Variable| matches!(v.effective_initial(), Some(Initial::Approx | Initial::Calculated));
         let mut set = vec![false; self.variables.len()];
         for (i, v) in self.variables.iter().enumerate() {
-            if (v.causality == Causality::Output && not_exact(v))
-                || v.causality == Causality::CalculatedParameter
-            {
+            if (v.causality == Causality::Output && not_exact(v)) || v.causality == Causality::CalculatedParameter {
                 set[i] = true;
             }
-            if let Kind::Real(Real {
-                derivative: Some(state_vr),
-                ..
-            }) = &v.kind
-            {
+            if let Kind::Real(Real { derivative: Some(state_vr), .. }) = &v.kind {
                 if not_exact(v) {
                     set[i] = true;
                 }
@@ -670,10 +581,6 @@ impl ModelDescription {
                 }
             }
         }
-        set.iter()
-            .enumerate()
-            .filter(|(_, &b)| b)
-            .map(|(i, _)| i + 1)
-            .collect()
+        set.iter().enumerate().filter(|(_, &b)| b).map(|(i, _)| i + 1).collect()
     }
 }

@@ -85,23 +85,17 @@ macro_rules! export_fmi2 {
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterInitializationMode(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2EnterInitializationMode(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::enter_initialization_mode::<$model>(c)
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2ExitInitializationMode(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2ExitInitializationMode(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::exit_initialization_mode::<$model>(c)
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2Terminate(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2Terminate(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::terminate::<$model>(c)
         }
         #[unsafe(no_mangle)]
@@ -263,9 +257,7 @@ macro_rules! export_fmi2 {
         // ----- model exchange (not provided: refuse) -----
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterEventMode(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2EnterEventMode(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::model_exchange_only::<$model>(c, "fmi2EnterEventMode")
         }
         #[unsafe(no_mangle)]
@@ -278,9 +270,7 @@ macro_rules! export_fmi2 {
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::model_exchange_only::<$model>(c, "fmi2EnterContinuousTimeMode")
         }
         #[unsafe(no_mangle)]
@@ -295,10 +285,7 @@ macro_rules! export_fmi2 {
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2SetTime(
-            c: $crate::types::Component,
-            _time: f64,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2SetTime(c: $crate::types::Component, _time: f64) -> $crate::types::Status {
             $crate::ffi::model_exchange_only::<$model>(c, "fmi2SetTime")
         }
         #[unsafe(no_mangle)]
@@ -357,11 +344,7 @@ macro_rules! export_fmi2 {
             _order: *const ::std::os::raw::c_int,
             _value: *const f64,
         ) -> $crate::types::Status {
-            $crate::ffi::unsupported::<$model>(
-                c,
-                "fmi2SetRealInputDerivatives",
-                "canInterpolateInputs=\"false\"",
-            )
+            $crate::ffi::unsupported::<$model>(c, "fmi2SetRealInputDerivatives", "canInterpolateInputs=\"false\"")
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
@@ -372,11 +355,7 @@ macro_rules! export_fmi2 {
             _order: *const ::std::os::raw::c_int,
             _value: *mut f64,
         ) -> $crate::types::Status {
-            $crate::ffi::unsupported::<$model>(
-                c,
-                "fmi2GetRealOutputDerivatives",
-                "maxOutputDerivativeOrder=\"0\"",
-            )
+            $crate::ffi::unsupported::<$model>(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=\"0\"")
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
@@ -395,9 +374,7 @@ macro_rules! export_fmi2 {
         }
         #[unsafe(no_mangle)]
         #[allow(non_snake_case, clippy::missing_safety_doc)]
-        pub unsafe extern "C" fn fmi2CancelStep(
-            c: $crate::types::Component,
-        ) -> $crate::types::Status {
+        pub unsafe extern "C" fn fmi2CancelStep(c: $crate::types::Component) -> $crate::types::Status {
             $crate::ffi::cancel_step::<$model>(c)
         }
         #[unsafe(no_mangle)]

@@ -117,21 +117,15 @@ pub unsafe fn instantiate<M: CoSimModel>(
     visible: c_int,
     logging_on: c_int,
 ) -> Component {
-    let callbacks = if functions.is_null() {
-        CallbackFunctions::default()
-    } else {
-        *functions
-    };
+    let callbacks = if functions.is_null() { CallbackFunctions::default() } else { *functions };
     let name = (!instance_name.is_null()).then(|| CStr::from_ptr(instance_name));
     let result = catch_unwind(AssertUnwindSafe(|| {
         let Some(name) = name else {
-            Log::bare(&callbacks, CString::default())
-                .error(format_args!("fmi2Instantiate: instanceName is NULL"));
+            Log::bare(&callbacks, CString::default()).error(format_args!("fmi2Instantiate: instanceName is NULL"));
             return ptr::null_mut();
         };
         if guid.is_null() {
-            Log::bare(&callbacks, name.to_owned())
-                .error(format_args!("fmi2Instantiate: fmuGUID is NULL"));
+            Log::bare(&callbacks, name.to_owned()).error(format_args!("fmi2Instantiate: fmuGUID is NULL"));
             return ptr::null_mut();
         }
         let resources = (!resource_location.is_null()).then(|| CStr::from_ptr(resource_location));
@@ -151,10 +145,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
     result.unwrap_or_else(|payload| {
         let _ = catch_unwind(AssertUnwindSafe(|| {
             let name = name.map(CStr::to_owned).unwrap_or_default();
-            Log::bare(&callbacks, name).error(format_args!(
-                "fmi2Instantiate: panic: {}",
-                panic_message(&*payload)
-            ));
+            Log::bare(&callbacks, name).error(format_args!("fmi2Instantiate: panic: {}", panic_message(&*payload)));
         }));
         ptr::null_mut()
     })
@@ -163,9 +154,7 @@ pub unsafe fn instantiate<M: CoSimModel>(
 /// `fmi2FreeInstance` (NULL is ignored; allowed in every state).
 pub unsafe fn free_instance<M: CoSimModel>(c: Component) {
     if !c.is_null() {
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            drop(Box::from_raw(c as *mut Instance<M>))
-        }));
+        let _ = catch_unwind(AssertUnwindSafe(|| drop(Box::from_raw(c as *mut Instance<M>))));
     }
 }
 
@@ -187,15 +176,11 @@ pub unsafe fn setup_experiment<M: CoSimModel>(
 }
 
 pub unsafe fn enter_initialization_mode<M: CoSimModel>(c: Component) -> Status {
-    with::<M>(c, "fmi2EnterInitializationMode", |inst| {
-        inst.enter_initialization_mode()
-    })
+    with::<M>(c, "fmi2EnterInitializationMode", |inst| inst.enter_initialization_mode())
 }
 
 pub unsafe fn exit_initialization_mode<M: CoSimModel>(c: Component) -> Status {
-    with::<M>(c, "fmi2ExitInitializationMode", |inst| {
-        inst.exit_initialization_mode()
-    })
+    with::<M>(c, "fmi2ExitInitializationMode", |inst| inst.exit_initialization_mode())
 }
 
 pub unsafe fn terminate<M: CoSimModel>(c: Component) -> Status {
@@ -208,18 +193,11 @@ pub unsafe fn reset<M: CoSimModel>(c: Component) -> Status {
 
 macro_rules! getter {
     ($name:ident, $method:ident, $t:ty, $fname:literal) => {
-        pub unsafe fn $name<M: CoSimModel>(
-            c: Component,
-            vr: *const u32,
-            nvr: usize,
-            value: *mut $t,
-        ) -> Status {
-            with::<M>(c, $fname, |inst| {
-                match (slice(vr, nvr), slice_mut(value, nvr)) {
-                    (Some(vrs), Some(values)) => inst.$method(vrs, values),
-                    (None, _) => inst.null_argument($fname, "vr"),
-                    (_, None) => inst.null_argument($fname, "value"),
-                }
+        pub unsafe fn $name<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *mut $t) -> Status {
+            with::<M>(c, $fname, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
+                (Some(vrs), Some(values)) => inst.$method(vrs, values),
+                (None, _) => inst.null_argument($fname, "vr"),
+                (_, None) => inst.null_argument($fname, "value"),
             })
         }
     };
@@ -227,18 +205,11 @@ macro_rules! getter {
 
 macro_rules! setter {
     ($name:ident, $method:ident, $t:ty, $fname:literal) => {
-        pub unsafe fn $name<M: CoSimModel>(
-            c: Component,
-            vr: *const u32,
-            nvr: usize,
-            value: *const $t,
-        ) -> Status {
-            with::<M>(c, $fname, |inst| {
-                match (slice(vr, nvr), slice(value, nvr)) {
-                    (Some(vrs), Some(values)) => inst.$method(vrs, values),
-                    (None, _) => inst.null_argument($fname, "vr"),
-                    (_, None) => inst.null_argument($fname, "value"),
-                }
+        pub unsafe fn $name<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *const $t) -> Status {
+            with::<M>(c, $fname, |inst| match (slice(vr, nvr), slice(value, nvr)) {
+                (Some(vrs), Some(values)) => inst.$method(vrs, values),
+                (None, _) => inst.null_argument($fname, "vr"),
+                (_, None) => inst.null_argument($fname, "value"),
             })
         }
     };
@@ -251,12 +222,7 @@ setter!(set_real, set_real, f64, "fmi2SetReal");
 setter!(set_integer, set_integer, c_int, "fmi2SetInteger");
 setter!(set_boolean, set_boolean, c_int, "fmi2SetBoolean");
 
-pub unsafe fn get_string<M: CoSimModel>(
-    c: Component,
-    vr: *const u32,
-    nvr: usize,
-    value: *mut *const c_char,
-) -> Status {
+pub unsafe fn get_string<M: CoSimModel>(c: Component, vr: *const u32, nvr: usize, value: *mut *const c_char) -> Status {
     const F: &str = "fmi2GetString";
     with::<M>(c, F, |inst| match (slice(vr, nvr), slice_mut(value, nvr)) {
         (Some(vrs), Some(_)) => inst.get_string(vrs),
@@ -295,9 +261,7 @@ unsafe fn store_state<M: CoSimModel>(
         *existing = new;
         Status::Ok
     } else {
-        inst.fail(format_args!(
-            "{function}: *FMUstate is neither NULL nor an FMU state of this model"
-        ))
+        inst.fail(format_args!("{function}: *FMUstate is neither NULL nor an FMU state of this model"))
     }
 }
 
@@ -347,11 +311,7 @@ pub unsafe fn free_fmu_state<M: CoSimModel>(c: Component, state: *mut FmuStatePt
     })
 }
 
-pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(
-    c: Component,
-    state: FmuStatePtr,
-    size: *mut usize,
-) -> Status {
+pub unsafe fn serialized_fmu_state_size<M: CoSimModel>(c: Component, state: FmuStatePtr, size: *mut usize) -> Status {
     const F: &str = "fmi2SerializedFMUstateSize";
     with::<M>(c, F, |inst| {
         if let Err(status) = inst.check_op(Op::SerializedFmuStateSize) {
@@ -391,10 +351,7 @@ pub unsafe fn serialize_fmu_state<M: CoSimModel>(
             Err(status) => return status,
         };
         if size < bytes.len() {
-            return inst.fail(format_args!(
-                "{F}: the buffer has {size} bytes, {} are needed",
-                bytes.len()
-            ));
+            return inst.fail(format_args!("{F}: the buffer has {size} bytes, {} are needed", bytes.len()));
         }
         let Some(out) = slice_mut(buffer as *mut u8, bytes.len()) else {
             return inst.null_argument(F, "serializedState");
@@ -427,11 +384,7 @@ pub unsafe fn deserialize_fmu_state<M: CoSimModel>(
 }
 
 /// Refuses a function this wrapper does not provide (logged, `fmi2Error`).
-pub unsafe fn unsupported<M: CoSimModel>(
-    c: Component,
-    function: &'static str,
-    why: &'static str,
-) -> Status {
+pub unsafe fn unsupported<M: CoSimModel>(c: Component, function: &'static str, why: &'static str) -> Status {
     with::<M>(c, function, |inst| inst.unsupported(function, why))
 }
 
@@ -447,9 +400,7 @@ pub unsafe fn do_step<M: CoSimModel>(
     step: f64,
     no_set_fmu_state_prior: c_int,
 ) -> Status {
-    with::<M>(c, "fmi2DoStep", |inst| {
-        inst.do_step(current_time, step, no_set_fmu_state_prior != 0)
-    })
+    with::<M>(c, "fmi2DoStep", |inst| inst.do_step(current_time, step, no_set_fmu_state_prior != 0))
 }
 
 pub unsafe fn cancel_step<M: CoSimModel>(c: Component) -> Status {
@@ -472,11 +423,7 @@ pub unsafe fn get_real_status<M: CoSimModel>(c: Component, kind: c_int, value: *
     })
 }
 
-pub unsafe fn get_integer_status<M: CoSimModel>(
-    c: Component,
-    kind: c_int,
-    value: *mut c_int,
-) -> Status {
+pub unsafe fn get_integer_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut c_int) -> Status {
     const F: &str = "fmi2GetIntegerStatus";
     with::<M>(c, F, |inst| match value.as_mut() {
         Some(v) => inst.get_integer_status(kind, v),
@@ -484,11 +431,7 @@ pub unsafe fn get_integer_status<M: CoSimModel>(
     })
 }
 
-pub unsafe fn get_boolean_status<M: CoSimModel>(
-    c: Component,
-    kind: c_int,
-    value: *mut c_int,
-) -> Status {
+pub unsafe fn get_boolean_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut c_int) -> Status {
     const F: &str = "fmi2GetBooleanStatus";
     with::<M>(c, F, |inst| match value.as_mut() {
         Some(v) => inst.get_boolean_status(kind, v),
@@ -496,11 +439,7 @@ pub unsafe fn get_boolean_status<M: CoSimModel>(
     })
 }
 
-pub unsafe fn get_string_status<M: CoSimModel>(
-    c: Component,
-    kind: c_int,
-    value: *mut *const c_char,
-) -> Status {
+pub unsafe fn get_string_status<M: CoSimModel>(c: Component, kind: c_int, value: *mut *const c_char) -> Status {
     const F: &str = "fmi2GetStringStatus";
     with::<M>(c, F, |inst| {
         if value.is_null() {

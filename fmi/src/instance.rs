@@ -152,38 +152,24 @@ impl<M: CoSimModel> Instance<M> {
             log.error(format_args!("fmi2Instantiate: {args}"));
         };
         if fmu_type != CO_SIMULATION {
-            let what = if fmu_type == MODEL_EXCHANGE {
-                "model exchange".to_string()
-            } else {
-                format!("fmuType {fmu_type}")
-            };
-            refuse(format_args!(
-                "{what} is not supported; this FMU supports co-simulation (fmi2CoSimulation) only"
-            ));
+            let what =
+                if fmu_type == MODEL_EXCHANGE { "model exchange".to_string() } else { format!("fmuType {fmu_type}") };
+            refuse(format_args!("{what} is not supported; this FMU supports co-simulation (fmi2CoSimulation) only"));
             return None;
         }
         if guid.to_bytes() != desc.guid.as_bytes() {
-            refuse(format_args!(
-                "GUID '{}' does not match the model's GUID '{}'",
-                guid.to_string_lossy(),
-                desc.guid
-            ));
+            refuse(format_args!("GUID '{}' does not match the model's GUID '{}'", guid.to_string_lossy(), desc.guid));
             return None;
         }
         if let Err(problems) = desc.validate() {
-            refuse(format_args!(
-                "the model description is invalid: {}",
-                problems.join("; ")
-            ));
+            refuse(format_args!("the model description is invalid: {}", problems.join("; ")));
             return None;
         }
         let location = resource_location.map(|c| c.to_string_lossy());
         let resource_dir = match resource_path(location.as_deref()) {
             Ok(dir) => dir,
             Err(msg) => {
-                log.warning(format_args!(
-                    "fmi2Instantiate: ignoring the resource location: {msg}"
-                ));
+                log.warning(format_args!("fmi2Instantiate: ignoring the resource location: {msg}"));
                 None
             }
         };
@@ -246,11 +232,7 @@ impl<M: CoSimModel> Instance<M> {
     #[cold]
     #[inline(never)]
     pub(crate) fn wrong_state(&self, op: Op) -> Status {
-        self.fail(format_args!(
-            "{}: not allowed in state {}",
-            op.name(),
-            self.w.state.name()
-        ))
+        self.fail(format_args!("{}: not allowed in state {}", op.name(), self.w.state.name()))
     }
 
     #[inline]
@@ -277,11 +259,7 @@ impl<M: CoSimModel> Instance<M> {
     #[cold]
     #[inline(never)]
     pub(crate) fn unknown_vr(&self, op: Op, t: BaseType, vr: u32) -> Status {
-        self.fail(format_args!(
-            "{}: unknown {} value reference {vr}",
-            op.name(),
-            t.as_str()
-        ))
+        self.fail(format_args!("{}: unknown {} value reference {vr}", op.name(), t.as_str()))
     }
 
     #[cold]
@@ -324,25 +302,13 @@ impl<M: CoSimModel> Instance<M> {
             _ => (Some(info.lo), Some(info.hi)),
         };
         let show = |b: Option<f64>| b.map_or("unbounded".to_string(), |b| b.to_string());
-        self.refuse_var(
-            op,
-            info,
-            format_args!(
-                "{value} is outside [min, max] = [{}, {}]",
-                show(min),
-                show(max)
-            ),
-        )
+        self.refuse_var(op, info, format_args!("{value} is outside [min, max] = [{}, {}]", show(min), show(max)))
     }
 
     #[cold]
     #[inline(never)]
     pub(crate) fn no_value(&self, op: Op, t: BaseType, vr: u32) -> Status {
-        self.fail(format_args!(
-            "{}: the model has no value for {} value reference {vr}",
-            op.name(),
-            t.as_str()
-        ))
+        self.fail(format_args!("{}: the model has no value for {} value reference {vr}", op.name(), t.as_str()))
     }
 
     /// A panic caught at the C boundary: the instance goes to the error state.
@@ -365,33 +331,22 @@ impl<M: CoSimModel> Instance<M> {
         }
         match self.log.set_debug_logging(on, categories) {
             Ok(()) => Status::Ok,
-            Err(msg) => self.fail(format_args!(
-                "fmi2SetDebugLogging: {msg}; nothing was changed"
-            )),
+            Err(msg) => self.fail(format_args!("fmi2SetDebugLogging: {msg}; nothing was changed")),
         }
     }
 
     /// `fmi2SetupExperiment`: stores the start time (which becomes the instance's
     /// time) and the stop time (recorded, not enforced); the tolerance is ignored.
-    pub fn setup_experiment(
-        &mut self,
-        _tolerance: Option<f64>,
-        start_time: f64,
-        stop_time: Option<f64>,
-    ) -> Status {
+    pub fn setup_experiment(&mut self, _tolerance: Option<f64>, start_time: f64, stop_time: Option<f64>) -> Status {
         if let Err(s) = self.check(Op::SetupExperiment) {
             return s;
         }
         if !start_time.is_finite() {
-            return self.fail(format_args!(
-                "fmi2SetupExperiment: startTime = {start_time} is not finite"
-            ));
+            return self.fail(format_args!("fmi2SetupExperiment: startTime = {start_time} is not finite"));
         }
         if let Some(stop) = stop_time {
             if stop.is_nan() || stop < start_time {
-                return self.fail(format_args!(
-                    "fmi2SetupExperiment: stopTime = {stop} < startTime = {start_time}"
-                ));
+                return self.fail(format_args!("fmi2SetupExperiment: stopTime = {stop} < startTime = {start_time}"));
             }
         }
         self.w.start_time = start_time;
@@ -430,9 +385,7 @@ impl<M: CoSimModel> Instance<M> {
             }
             Err(msg) => {
                 self.model.restore(&before);
-                self.fail(format_args!(
-                    "fmi2ExitInitializationMode: {msg}; still in initializationMode"
-                ))
+                self.fail(format_args!("fmi2ExitInitializationMode: {msg}; still in initializationMode"))
             }
         }
     }
@@ -461,11 +414,7 @@ impl<M: CoSimModel> Instance<M> {
     /// `fmi2GetFMUstate`: a copy of the complete state.
     pub fn get_fmu_state(&self) -> Result<FmuState<M>, Status> {
         self.check(Op::GetFmuState)?;
-        Ok(FmuState {
-            tag: self.tag,
-            wrapper: self.w,
-            snapshot: self.model.snapshot(),
-        })
+        Ok(FmuState { tag: self.tag, wrapper: self.w, snapshot: self.model.snapshot() })
     }
 
     /// `fmi2SetFMUstate`: back to a saved state, including time and state-machine state.
@@ -474,9 +423,7 @@ impl<M: CoSimModel> Instance<M> {
             return s;
         }
         if !saved.tag_ok(self.tag) {
-            return self.fail(format_args!(
-                "fmi2SetFMUstate: the FMU state does not belong to this model"
-            ));
+            return self.fail(format_args!("fmi2SetFMUstate: the FMU state does not belong to this model"));
         }
         self.model.restore(&saved.snapshot);
         self.w = saved.wrapper;
@@ -495,9 +442,7 @@ impl<M: CoSimModel> Instance<M> {
 
     pub(crate) fn encode_state(&self, saved: &FmuState<M>) -> Result<Vec<u8>, Status> {
         if !saved.tag_ok(self.tag) {
-            return Err(self.fail(format_args!(
-                "fmi2SerializeFMUstate: the FMU state does not belong to this model"
-            )));
+            return Err(self.fail(format_args!("fmi2SerializeFMUstate: the FMU state does not belong to this model")));
         }
         encode(&self.desc.guid, &(&saved.wrapper, &saved.snapshot))
             .map_err(|msg| self.fail(format_args!("fmi2SerializeFMUstate: {msg}")))
@@ -506,18 +451,12 @@ impl<M: CoSimModel> Instance<M> {
     /// `fmi2DeSerializeFMUstate`.
     pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState<M>, Status> {
         self.check(Op::DeSerializeFmuState)?;
-        let (wrapper, snapshot): (WrapperState, M::Snapshot) = decode(&self.desc.guid, bytes)
-            .map_err(|msg| self.fail(format_args!("fmi2DeSerializeFMUstate: {msg}")))?;
+        let (wrapper, snapshot): (WrapperState, M::Snapshot) =
+            decode(&self.desc.guid, bytes).map_err(|msg| self.fail(format_args!("fmi2DeSerializeFMUstate: {msg}")))?;
         if !wrapper.plausible() {
-            return Err(self.fail(format_args!(
-                "fmi2DeSerializeFMUstate: the serialized wrapper state is implausible"
-            )));
+            return Err(self.fail(format_args!("fmi2DeSerializeFMUstate: the serialized wrapper state is implausible")));
         }
-        Ok(FmuState {
-            tag: self.tag,
-            wrapper,
-            snapshot,
-        })
+        Ok(FmuState { tag: self.tag, wrapper, snapshot })
     }
 
     // ---------- co-simulation ----------
@@ -525,21 +464,14 @@ impl<M: CoSimModel> Instance<M> {
     /// `fmi2DoStep` (synchronous: never returns `fmi2Pending`).
     /// `noSetFMUStatePriorToCurrentPoint` is accepted and ignored.
     #[allow(clippy::neg_cmp_op_on_partial_ord)] // deliberate: NaN must fail the checks
-    pub fn do_step(
-        &mut self,
-        current_time: f64,
-        step: f64,
-        _no_set_fmu_state_prior: bool,
-    ) -> Status {
+    pub fn do_step(&mut self, current_time: f64, step: f64, _no_set_fmu_state_prior: bool) -> Status {
         const OP: Op = Op::DoStep;
         if !OP.allowed_in(self.w.state) {
             return self.wrong_state(OP);
         }
         // two comparisons: false for 0, negative, NaN and +∞
         if !(step > 0.0 && step <= f64::MAX) {
-            return self.fail(format_args!(
-                "fmi2DoStep: communicationStepSize = {step} must be positive and finite"
-            ));
+            return self.fail(format_args!("fmi2DoStep: communicationStepSize = {step} must be positive and finite"));
         }
         let now = self.w.time;
         // `now` is finite, so NaN and ±∞ fail this comparison too
@@ -557,11 +489,7 @@ impl<M: CoSimModel> Instance<M> {
                 Status::Ok
             }
             StepOutcome::Discard { end_time } => {
-                let reached = if end_time.is_nan() {
-                    current_time
-                } else {
-                    end_time.clamp(current_time, end)
-                };
+                let reached = if end_time.is_nan() { current_time } else { end_time.clamp(current_time, end) };
                 self.w.time = reached;
                 self.w.last_successful_time = reached;
                 self.w.terminated = true;
@@ -575,9 +503,7 @@ impl<M: CoSimModel> Instance<M> {
             StepOutcome::Error(msg) => {
                 self.w.state = State::Error;
                 self.w.last_status = Status::Error;
-                self.fail(format_args!(
-                    "fmi2DoStep: step from t = {current_time} by {step} failed: {msg}"
-                ))
+                self.fail(format_args!("fmi2DoStep: step from t = {current_time} by {step} failed: {msg}"))
             }
         }
     }
@@ -595,11 +521,7 @@ impl<M: CoSimModel> Instance<M> {
     fn status_unavailable(&self, op: Op, kind: c_int) -> Status {
         match StatusKind::from_c(kind) {
             Some(k) => {
-                self.log.discard(format_args!(
-                    "{}: {} is not available from this function",
-                    op.name(),
-                    k.name()
-                ));
+                self.log.discard(format_args!("{}: {} is not available from this function", op.name(), k.name()));
                 Status::Discard
             }
             None => self.fail(format_args!("{}: unknown fmi2StatusKind {kind}", op.name())),

@@ -98,9 +98,8 @@ mod values;
 mod xml;
 
 pub use description::{
-    BaseUnit, Boolean, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Enumeration,
-    Initial, Integer, Kind, LogCategory, ModelDescription, NamingConvention, Real, Start, Unit,
-    Variability, Variable,
+    BaseUnit, Boolean, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Enumeration, Initial, Integer,
+    Kind, LogCategory, ModelDescription, NamingConvention, Real, Start, Unit, Variability, Variable,
 };
 pub use instance::{FmuState, Instance, TIME_TOLERANCE};
 pub use logging::Log;

@@ -28,14 +28,8 @@ pub const LOG_ALL: &str = "logAll";
 pub const BUILTIN_CATEGORIES: &[(&str, &str)] = &[
     (LOG_STATUS_WARNING, "Messages with status fmi2Warning"),
     (LOG_STATUS_DISCARD, "Messages with status fmi2Discard"),
-    (
-        LOG_STATUS_ERROR,
-        "Messages with status fmi2Error (always logged)",
-    ),
-    (
-        LOG_STATUS_FATAL,
-        "Messages with status fmi2Fatal (always logged)",
-    ),
+    (LOG_STATUS_ERROR, "Messages with status fmi2Error (always logged)"),
+    (LOG_STATUS_FATAL, "Messages with status fmi2Fatal (always logged)"),
     (LOG_ALL, "Switches all categories at once"),
 ];
 
@@ -101,21 +95,10 @@ impl Log {
     ) -> Log {
         let categories = all_categories(desc)
             .into_iter()
-            .map(|(n, _)| {
-                (
-                    CString::new(n.replace('\0', "?")).unwrap_or_default(),
-                    logging_on,
-                )
-            })
+            .map(|(n, _)| (CString::new(n.replace('\0', "?")).unwrap_or_default(), logging_on))
             .collect();
         let any_enabled = logging_on && callbacks.logger.is_some();
-        Log {
-            logger: callbacks.logger,
-            env: callbacks.component_environment,
-            instance_name,
-            categories,
-            any_enabled,
-        }
+        Log { logger: callbacks.logger, env: callbacks.component_environment, instance_name, categories, any_enabled }
     }
 
     /// A logger that knows no categories (used before an instance exists).
@@ -134,9 +117,7 @@ impl Log {
     }
 
     fn find(&self, category: &str) -> Option<usize> {
-        self.categories
-            .iter()
-            .position(|(n, _)| n.as_bytes() == category.as_bytes())
+        self.categories.iter().position(|(n, _)| n.as_bytes() == category.as_bytes())
     }
 
     /// Whether a message of `status` in `category` would reach the importer
@@ -166,9 +147,7 @@ impl Log {
                 self.emit(logger, status, self.categories[i].0.as_ptr(), message)
             }
             Some(_) => {}
-            None if status >= Status::Error => {
-                with_c_str(category, |c| self.emit(logger, status, c, message))
-            }
+            None if status >= Status::Error => with_c_str(category, |c| self.emit(logger, status, c, message)),
             None => {}
         }
     }
@@ -191,14 +170,7 @@ impl Log {
 
     fn emit(&self, logger: CallbackLogger, status: Status, category: *const c_char, message: &str) {
         with_c_str(message, |m| unsafe {
-            logger(
-                self.env,
-                self.instance_name.as_ptr(),
-                status,
-                category,
-                c"%s".as_ptr(),
-                m,
-            )
+            logger(self.env, self.instance_name.as_ptr(), status, category, c"%s".as_ptr(), m)
         })
     }
 
@@ -222,18 +194,10 @@ impl Log {
             if *name == LOG_ALL.as_bytes() {
                 picked.extend(0..self.categories.len());
             } else {
-                match self
-                    .categories
-                    .iter()
-                    .position(|(n, _)| n.as_bytes() == *name)
-                {
+                match self.categories.iter().position(|(n, _)| n.as_bytes() == *name) {
                     Some(i) => picked.push(i),
                     None => {
-                        let known: Vec<_> = self
-                            .categories
-                            .iter()
-                            .map(|(n, _)| n.to_string_lossy())
-                            .collect();
+                        let known: Vec<_> = self.categories.iter().map(|(n, _)| n.to_string_lossy()).collect();
                         return Err(format!(
                             "unknown log category '{}' (known: {})",
                             String::from_utf8_lossy(name),

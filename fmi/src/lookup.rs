@@ -26,14 +26,7 @@ pub(crate) struct VarInfo {
 pub(crate) const NONE: u32 = u32::MAX;
 pub(crate) const NO_ENUM: u16 = u16::MAX;
 
-const EMPTY: VarInfo = VarInfo {
-    lo: 0.0,
-    hi: 0.0,
-    index: NONE,
-    enum_type: NO_ENUM,
-    settable: 0,
-    independent: false,
-};
+const EMPTY: VarInfo = VarInfo { lo: 0.0, hi: 0.0, index: NONE, enum_type: NO_ENUM, settable: 0, independent: false };
 
 /// Dense: indexed by value reference (holes are `EMPTY`); sparse: sorted by it.
 pub(crate) enum Table {
@@ -79,32 +72,15 @@ impl Lookup {
         let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
         for (i, v) in desc.variables.iter().enumerate() {
             let (lo, hi, enum_type) = match &v.kind {
-                Kind::Real(r) => (
-                    r.min.unwrap_or(-f64::MAX),
-                    r.max.unwrap_or(f64::MAX),
-                    NO_ENUM,
-                ),
-                Kind::Integer(n) => (
-                    n.min.unwrap_or(i32::MIN) as f64,
-                    n.max.unwrap_or(i32::MAX) as f64,
-                    NO_ENUM,
-                ),
+                Kind::Real(r) => (r.min.unwrap_or(-f64::MAX), r.max.unwrap_or(f64::MAX), NO_ENUM),
+                Kind::Integer(n) => (n.min.unwrap_or(i32::MIN) as f64, n.max.unwrap_or(i32::MAX) as f64, NO_ENUM),
                 Kind::Boolean(_) => (0.0, 1.0, NO_ENUM),
                 Kind::Enumeration(e) => {
-                    let t = desc
-                        .type_definitions
-                        .iter()
-                        .position(|t| t.name == e.type_name);
-                    let items = t
-                        .map(|t| &desc.type_definitions[t].items[..])
-                        .unwrap_or(&[]);
+                    let t = desc.type_definitions.iter().position(|t| t.name == e.type_name);
+                    let items = t.map(|t| &desc.type_definitions[t].items[..]).unwrap_or(&[]);
                     let lo = items.iter().map(|it| it.value).min().unwrap_or(i32::MIN);
                     let hi = items.iter().map(|it| it.value).max().unwrap_or(i32::MAX);
-                    (
-                        lo as f64,
-                        hi as f64,
-                        t.map_or(NO_ENUM, |t| t.min(NO_ENUM as usize - 1) as u16),
-                    )
+                    (lo as f64, hi as f64, t.map_or(NO_ENUM, |t| t.min(NO_ENUM as usize - 1) as u16))
                 }
             };
             let info = VarInfo {
@@ -122,10 +98,6 @@ impl Lookup {
                 BaseType::Boolean => boolean.push(item),
             }
         }
-        Lookup {
-            real: Table::build(real),
-            integer: Table::build(integer),
-            boolean: Table::build(boolean),
-        }
+        Lookup { real: Table::build(real), integer: Table::build(integer), boolean: Table::build(boolean) }
     }
 }

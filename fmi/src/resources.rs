@@ -26,10 +26,7 @@ pub fn percent_decode(s: &str) -> Result<Vec<u8>, String> {
     let mut i = 0;
     while i < b.len() {
         if b[i] == b'%' {
-            match (
-                b.get(i + 1).copied().and_then(hex),
-                b.get(i + 2).copied().and_then(hex),
-            ) {
+            match (b.get(i + 1).copied().and_then(hex), b.get(i + 2).copied().and_then(hex)) {
                 (Some(h), Some(l)) => out.push(h << 4 | l),
                 _ => return Err(format!("bad percent escape at byte {i} of '{s}'")),
             }
@@ -50,9 +47,7 @@ fn to_path(bytes: Vec<u8>) -> Result<PathBuf, String> {
 
 #[cfg(not(unix))]
 fn to_path(bytes: Vec<u8>) -> Result<PathBuf, String> {
-    String::from_utf8(bytes)
-        .map(PathBuf::from)
-        .map_err(|_| "the path is not UTF-8".to_string())
+    String::from_utf8(bytes).map(PathBuf::from).map_err(|_| "the path is not UTF-8".to_string())
 }
 
 /// Parses a resource location; see the module documentation.
@@ -69,9 +64,7 @@ pub fn resource_path(location: Option<&str>) -> Result<Option<PathBuf>, String> 
                 // file://host/path
                 let (host, tail) = after.split_at(after.find('/').unwrap_or(after.len()));
                 if !host.eq_ignore_ascii_case("localhost") {
-                    return Err(format!(
-                        "resource location '{loc}': host '{host}' is not supported"
-                    ));
+                    return Err(format!("resource location '{loc}': host '{host}' is not supported"));
                 }
                 if tail.is_empty() {
                     "/"
@@ -82,34 +75,20 @@ pub fn resource_path(location: Option<&str>) -> Result<Option<PathBuf>, String> 
         } else {
             rest
         }
-    } else if let Some(colon) = loc.find(':').filter(|&c| {
-        c > 1
-            && loc[..c]
-                .bytes()
-                .all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(&b))
-    }) {
-        return Err(format!(
-            "resource location '{loc}': scheme '{}' is not supported",
-            &loc[..colon]
-        ));
+    } else if let Some(colon) =
+        loc.find(':').filter(|&c| c > 1 && loc[..c].bytes().all(|b| b.is_ascii_alphanumeric() || b"+-.".contains(&b)))
+    {
+        return Err(format!("resource location '{loc}': scheme '{}' is not supported", &loc[..colon]));
     } else {
         loc
     };
     let mut bytes = percent_decode(path)?;
     // Windows drive letter: /C:/dir -> C:/dir
-    if cfg!(windows)
-        && bytes.len() >= 3
-        && bytes[0] == b'/'
-        && bytes[1].is_ascii_alphabetic()
-        && bytes[2] == b':'
-    {
+    if cfg!(windows) && bytes.len() >= 3 && bytes[0] == b'/' && bytes[1].is_ascii_alphabetic() && bytes[2] == b':' {
         bytes.remove(0);
     }
     let absolute = bytes.first() == Some(&b'/')
-        || (cfg!(windows)
-            && bytes.len() >= 2
-            && bytes[0].is_ascii_alphabetic()
-            && bytes[1] == b':');
+        || (cfg!(windows) && bytes.len() >= 2 && bytes[0].is_ascii_alphabetic() && bytes[1] == b':');
     if !absolute {
         return Err(format!("resource location '{loc}' is not an absolute path"));
     }

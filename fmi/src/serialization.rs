@@ -32,12 +32,10 @@ pub fn fnv1a64(bytes: &[u8]) -> u64 {
 
 /// Encodes `value` (postcard) with the header, identity and checksum.
 pub fn encode<T: Serialize>(identity: &str, value: &T) -> Result<Vec<u8>, String> {
-    let body =
-        postcard::to_stdvec(value).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
+    let body = postcard::to_stdvec(value).map_err(|e| format!("cannot serialize the FMU state: {e}"))?;
     let id = identity.as_bytes();
     let id_len = u32::try_from(id.len()).map_err(|_| "identity too long".to_string())?;
-    let body_len =
-        u32::try_from(body.len()).map_err(|_| "FMU state too large (> 4 GiB)".to_string())?;
+    let body_len = u32::try_from(body.len()).map_err(|_| "FMU state too large (> 4 GiB)".to_string())?;
     let mut out = Vec::with_capacity(HEADER + 4 + id.len() + 4 + body.len() + CHECKSUM);
     out.extend_from_slice(MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
@@ -61,26 +59,18 @@ pub fn decode<T: DeserializeOwned>(identity: &str, bytes: &[u8]) -> Result<T, St
     }
     let version = u16::from_le_bytes([bytes[6], bytes[7]]);
     if version != FORMAT_VERSION {
-        return Err(format!(
-            "serialized FMU state has format version {version}, expected {FORMAT_VERSION}"
-        ));
+        return Err(format!("serialized FMU state has format version {version}, expected {FORMAT_VERSION}"));
     }
     let truncated = || format!("serialized FMU state is truncated ({} bytes)", bytes.len());
     let id_len = read_u32(bytes, HEADER).ok_or_else(truncated)? as usize;
     let body_at = HEADER + 4 + id_len;
     let body_len = read_u32(bytes, body_at).ok_or_else(truncated)? as usize;
-    let expected = (body_at + 4)
-        .checked_add(body_len)
-        .and_then(|n| n.checked_add(CHECKSUM))
-        .ok_or_else(truncated)?;
+    let expected = (body_at + 4).checked_add(body_len).and_then(|n| n.checked_add(CHECKSUM)).ok_or_else(truncated)?;
     if bytes.len() < expected {
         return Err(truncated());
     }
     if bytes.len() > expected {
-        return Err(format!(
-            "serialized FMU state has {} trailing bytes",
-            bytes.len() - expected
-        ));
+        return Err(format!("serialized FMU state has {} trailing bytes", bytes.len() - expected));
     }
     let (content, sum) = bytes.split_at(expected - CHECKSUM);
     if fnv1a64(content) != u64::from_le_bytes(sum.try_into().unwrap()) {
@@ -96,10 +86,7 @@ pub fn decode<T: DeserializeOwned>(identity: &str, bytes: &[u8]) -> Result<T, St
     let body = &bytes[body_at + 4..body_at + 4 + body_len];
     match postcard::take_from_bytes::<T>(body) {
         Ok((value, [])) => Ok(value),
-        Ok((_, rest)) => Err(format!(
-            "serialized FMU state body has {} unread bytes",
-            rest.len()
-        )),
+        Ok((_, rest)) => Err(format!("serialized FMU state body has {} unread bytes", rest.len())),
         Err(e) => Err(format!("serialized FMU state body cannot be decoded: {e}")),
     }
 }
@@ -122,9 +109,7 @@ mod tests {
         assert!(decode::<(f64, i32, String)>("h", &b).is_err());
         let mut longer = b.clone();
         longer.push(0);
-        assert!(decode::<(f64, i32, String)>("g", &longer)
-            .unwrap_err()
-            .contains("trailing"));
+        assert!(decode::<(f64, i32, String)>("g", &longer).unwrap_err().contains("trailing"));
         for n in 0..b.len() {
             assert!(decode::<(f64, i32, String)>("g", &b[..n]).is_err());
         }

@@ -236,16 +236,7 @@ mod tests {
     #[test]
     fn nothing_is_allowed_in_fatal() {
         use Op::*;
-        for op in [
-            SetDebugLogging,
-            Reset,
-            GetReal,
-            SetReal,
-            GetFmuState,
-            DoStep,
-            GetStatus,
-            Terminate,
-        ] {
+        for op in [SetDebugLogging, Reset, GetReal, SetReal, GetFmuState, DoStep, GetStatus, Terminate] {
             assert!(!op.allowed_in(State::Fatal), "{op:?}");
         }
     }

@@ -88,14 +88,8 @@ impl StatusKind {
 ///
 /// The message is printf-like; the wrapper always passes `"%s"` as `message` and
 /// the real text as the single variadic argument, so `%` in a text is harmless.
-pub type CallbackLogger = unsafe extern "C" fn(
-    ComponentEnvironment,
-    *const c_char,
-    Status,
-    *const c_char,
-    *const c_char,
-    ...
-);
+pub type CallbackLogger =
+    unsafe extern "C" fn(ComponentEnvironment, *const c_char, Status, *const c_char, *const c_char, ...);
 /// `fmi2CallbackAllocateMemory` (never called by this wrapper).
 pub type CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 /// `fmi2CallbackFreeMemory` (never called by this wrapper).

@@ -11,9 +11,7 @@ fn bad_xml_char(c: char) -> bool {
 
 fn check_text(problems: &mut Vec<String>, what: &str, text: &str) {
     if text.chars().any(bad_xml_char) {
-        problems.push(format!(
-            "{what} contains a character that XML 1.0 cannot represent"
-        ));
+        problems.push(format!("{what} contains a character that XML 1.0 cannot represent"));
     }
 }
 
@@ -21,14 +19,8 @@ fn check_text(problems: &mut Vec<String>, what: &str, text: &str) {
 fn check_name(problems: &mut Vec<String>, what: &str, text: &str) {
     if text.is_empty() {
         problems.push(format!("{what} is empty"));
-    } else if text
-        .chars()
-        .any(|c| bad_xml_char(c) || matches!(c, '\t' | '\n' | '\r'))
-    {
-        problems.push(format!(
-            "{what} '{}' contains a control character",
-            text.escape_debug()
-        ));
+    } else if text.chars().any(|c| bad_xml_char(c) || matches!(c, '\t' | '\n' | '\r')) {
+        problems.push(format!("{what} '{}' contains a control character", text.escape_debug()));
     }
 }
 
@@ -63,20 +55,10 @@ impl ModelDescription {
         }
         check_text(&mut p, "modelName", &self.model_name);
         check_name(&mut p, "guid", &self.guid);
-        let id_ok = self
-            .model_identifier
-            .chars()
-            .next()
-            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-            && self
-                .model_identifier
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '_');
+        let id_ok = self.model_identifier.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && self.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !id_ok {
-            p.push(format!(
-                "modelIdentifier '{}' is not a C identifier",
-                self.model_identifier.escape_debug()
-            ));
+            p.push(format!("modelIdentifier '{}' is not a C identifier", self.model_identifier.escape_debug()));
         }
         for (what, text) in [
             ("description", &self.description),
@@ -86,10 +68,7 @@ impl ModelDescription {
         ] {
             check_text(&mut p, what, text);
         }
-        for (what, text) in [
-            ("version", &self.version),
-            ("generationTool", &self.generation_tool),
-        ] {
+        for (what, text) in [("version", &self.version), ("generationTool", &self.generation_tool)] {
             if !text.is_empty() {
                 check_name(&mut p, what, text);
             }
@@ -121,21 +100,10 @@ impl ModelDescription {
             for d in &u.display_units {
                 check_name(&mut p, "display unit name", &d.name);
                 if !names.insert(d.name.as_str()) {
-                    p.push(format!(
-                        "unit '{}': display unit '{}' is defined twice",
-                        u.name, d.name
-                    ));
+                    p.push(format!("unit '{}': display unit '{}' is defined twice", u.name, d.name));
                 }
-                finite(
-                    &mut p,
-                    &format!("display unit '{}' factor", d.name),
-                    Some(d.factor),
-                );
-                finite(
-                    &mut p,
-                    &format!("display unit '{}' offset", d.name),
-                    Some(d.offset),
-                );
+                finite(&mut p, &format!("display unit '{}' factor", d.name), Some(d.factor));
+                finite(&mut p, &format!("display unit '{}' offset", d.name), Some(d.offset));
                 if d.factor == 0.0 {
                     p.push(format!("display unit '{}': factor is 0", d.name));
                 }
@@ -157,16 +125,10 @@ impl ModelDescription {
                 check_name(&mut p, "enumeration item name", &it.name);
                 check_text(&mut p, "enumeration item description", &it.description);
                 if !names.insert(it.name.as_str()) {
-                    p.push(format!(
-                        "enumeration type '{}': item '{}' is defined twice",
-                        t.name, it.name
-                    ));
+                    p.push(format!("enumeration type '{}': item '{}' is defined twice", t.name, it.name));
                 }
                 if !values.insert(it.value) {
-                    p.push(format!(
-                        "enumeration type '{}': value {} is used twice",
-                        t.name, it.value
-                    ));
+                    p.push(format!("enumeration type '{}': value {} is used twice", t.name, it.value));
                 }
             }
         }
@@ -207,12 +169,8 @@ impl ModelDescription {
             if !names.insert(v.name.as_str()) {
                 p.push(format!("{me}: the name is not unique"));
             }
-            if self.variable_naming_convention == NamingConvention::Structured
-                && !structured_name_ok(&v.name)
-            {
-                p.push(format!(
-                    "{me}: not a legal name for variableNamingConvention=\"structured\""
-                ));
+            if self.variable_naming_convention == NamingConvention::Structured && !structured_name_ok(&v.name) {
+                p.push(format!("{me}: not a legal name for variableNamingConvention=\"structured\""));
             }
             if let Some(other) = vrs.insert((v.base_type(), v.value_reference), &v.name) {
                 p.push(format!(
@@ -252,17 +210,13 @@ impl ModelDescription {
                 }
             }
             let init = v.effective_initial();
-            let needs_start = matches!(init, Some(Initial::Exact | Initial::Approx))
-                || v.causality == Causality::Input;
-            let forbids_start =
-                init == Some(Initial::Calculated) || v.causality == Causality::Independent;
+            let needs_start = matches!(init, Some(Initial::Exact | Initial::Approx)) || v.causality == Causality::Input;
+            let forbids_start = init == Some(Initial::Calculated) || v.causality == Causality::Independent;
             if needs_start && !v.kind.has_start() {
                 p.push(format!("{me}: a start value is required"));
             }
             if forbids_start && v.kind.has_start() {
-                p.push(format!(
-                    "{me}: must not have a start value (initial calculated or independent)"
-                ));
+                p.push(format!("{me}: must not have a start value (initial calculated or independent)"));
             }
             match &v.kind {
                 Kind::Real(r) => {
@@ -279,9 +233,7 @@ impl ModelDescription {
                     }
                     match (&r.unit, &r.display_unit) {
                         (Some(u), d) => match units.get(u.as_str()) {
-                            None => p.push(format!(
-                                "{me}: unit '{u}' is not defined in UnitDefinitions"
-                            )),
+                            None => p.push(format!("{me}: unit '{u}' is not defined in UnitDefinitions")),
                             Some(unit) => {
                                 if let Some(d) = d {
                                     if !unit.display_units.iter().any(|x| &x.name == d) {
@@ -290,9 +242,7 @@ impl ModelDescription {
                                 }
                             }
                         },
-                        (None, Some(d)) => {
-                            p.push(format!("{me}: display unit '{d}' without a unit"))
-                        }
+                        (None, Some(d)) => p.push(format!("{me}: display unit '{d}' without a unit")),
                         (None, None) => {}
                     }
                     if let Some(state_vr) = r.derivative {
@@ -300,7 +250,9 @@ impl ModelDescription {
                             p.push(format!("{me}: a derivative must be continuous"));
                         }
                         match self.real_position(state_vr) {
-                            None => p.push(format!("{me}: derivative refers to Real value reference {state_vr}, which does not exist")),
+                            None => p.push(format!(
+                                "{me}: derivative refers to Real value reference {state_vr}, which does not exist"
+                            )),
                             Some(s) => {
                                 let state = &self.variables[s];
                                 if state.value_reference == v.value_reference {
@@ -313,30 +265,24 @@ impl ModelDescription {
                                     p.push(format!("{me}: the state '{}' must be local or output", state.name));
                                 }
                                 if let Some(other) = states_seen.insert(state_vr, &v.name) {
-                                    p.push(format!("{me}: the state '{}' already has the derivative '{other}'", state.name));
+                                    p.push(format!(
+                                        "{me}: the state '{}' already has the derivative '{other}'",
+                                        state.name
+                                    ));
                                 }
                             }
                         }
                     }
                 }
                 Kind::Integer(n) => {
-                    range_check(
-                        &mut p,
-                        &me,
-                        n.start.map(f64::from),
-                        n.min.map(f64::from),
-                        n.max.map(f64::from),
-                    );
+                    range_check(&mut p, &me, n.start.map(f64::from), n.min.map(f64::from), n.max.map(f64::from));
                     if let Some(q) = &n.quantity {
                         check_name(&mut p, &format!("{me}: quantity"), q);
                     }
                 }
                 Kind::Boolean(_) => {}
                 Kind::Enumeration(e) => match types.get(e.type_name.as_str()) {
-                    None => p.push(format!(
-                        "{me}: enumeration type '{}' is not defined",
-                        e.type_name
-                    )),
+                    None => p.push(format!("{me}: enumeration type '{}' is not defined", e.type_name)),
                     Some(t) => {
                         if let Some(s) = e.start {
                             if !t.items.iter().any(|it| it.value == s) {
@@ -358,13 +304,7 @@ impl ModelDescription {
     }
 }
 
-fn range_check(
-    p: &mut Vec<String>,
-    me: &str,
-    start: Option<f64>,
-    min: Option<f64>,
-    max: Option<f64>,
-) {
+fn range_check(p: &mut Vec<String>, me: &str, start: Option<f64>, min: Option<f64>, max: Option<f64>) {
     if let (Some(lo), Some(hi)) = (min, max) {
         if lo > hi {
             p.push(format!("{me}: min > max"));
@@ -437,9 +377,7 @@ fn bname(b: &[u8], i: &mut usize) -> bool {
                 }
                 return false;
             }
-            let ok = c.is_ascii_alphanumeric()
-                || c == b'_'
-                || b"!#$%&()*+,-./:;<>=?@[]^{}|~ ".contains(&c);
+            let ok = c.is_ascii_alphanumeric() || c == b'_' || b"!#$%&()*+,-./:;<>=?@[]^{}|~ ".contains(&c);
             if !ok {
                 return false;
             }
@@ -486,32 +424,12 @@ mod tests {
 
     #[test]
     fn structured_names() {
-        for good in [
-            "x",
-            "_a1",
-            "a.b",
-            "a[1].b[2,3]",
-            "der(x)",
-            "der(a.b[1],2)",
-            "'quoted name'",
-            "a.'b c'.d",
-            "'it\\'s'",
-        ] {
+        for good in
+            ["x", "_a1", "a.b", "a[1].b[2,3]", "der(x)", "der(a.b[1],2)", "'quoted name'", "a.'b c'.d", "'it\\'s'"]
+        {
             assert!(ok(good), "{good}");
         }
-        for bad in [
-            "",
-            "1x",
-            "a.",
-            "a[]",
-            "a[x]",
-            "der(x",
-            "der()",
-            "a b",
-            "''",
-            "'unterminated",
-            "x)",
-        ] {
+        for bad in ["", "1x", "a.", "a[]", "a[x]", "der(x", "der()", "a b", "''", "'unterminated", "x)"] {
             assert!(!ok(bad), "{bad}");
         }
     }

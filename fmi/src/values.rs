@@ -129,7 +129,9 @@ impl<M: CoSimModel> Instance<M> {
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => self.fail(format_args!("fmi2GetString: unknown String value reference {vr} (the model has no String variables)")),
+            Some(vr) => self.fail(format_args!(
+                "fmi2GetString: unknown String value reference {vr} (the model has no String variables)"
+            )),
         }
     }
 
@@ -168,16 +170,9 @@ impl<M: CoSimModel> Instance<M> {
             return Err(self.out_of_range(OP, info, v as f64));
         }
         if info.enum_type != NO_ENUM
-            && !self.desc.type_definitions[info.enum_type as usize]
-                .items
-                .iter()
-                .any(|it| it.value == v)
+            && !self.desc.type_definitions[info.enum_type as usize].items.iter().any(|it| it.value == v)
         {
-            return Err(self.refuse_var(
-                OP,
-                info,
-                format_args!("{v} is not an item of its enumeration type"),
-            ));
+            return Err(self.refuse_var(OP, info, format_args!("{v} is not an item of its enumeration type")));
         }
         match self.model.check_integer(vr, v) {
             Ok(()) => Ok(()),
@@ -201,37 +196,17 @@ impl<M: CoSimModel> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        set_values!(
-            self,
-            Op::SetReal,
-            check_real_one,
-            vrs,
-            values,
-            |m: &mut M, vr, v| m.set_real(vr, v)
-        )
+        set_values!(self, Op::SetReal, check_real_one, vrs, values, |m: &mut M, vr, v| m.set_real(vr, v))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(
-            self,
-            Op::SetInteger,
-            check_integer_one,
-            vrs,
-            values,
-            |m: &mut M, vr, v| m.set_integer(vr, v)
-        )
+        set_values!(self, Op::SetInteger, check_integer_one, vrs, values, |m: &mut M, vr, v| m.set_integer(vr, v))
     }
 
     /// Booleans as `fmi2Boolean`; any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(
-            self,
-            Op::SetBoolean,
-            check_boolean_one,
-            vrs,
-            values,
-            |m: &mut M, vr, v: c_int| m.set_boolean(vr, v != 0)
-        )
+        set_values!(self, Op::SetBoolean, check_boolean_one, vrs, values, |m: &mut M, vr, v: c_int| m
+            .set_boolean(vr, v != 0))
     }
 
     pub fn set_string(&mut self, vrs: &[u32]) -> Status {
@@ -240,7 +215,9 @@ impl<M: CoSimModel> Instance<M> {
         }
         match vrs.first() {
             None => Status::Ok,
-            Some(vr) => self.fail(format_args!("fmi2SetString: unknown String value reference {vr} (the model has no String variables)")),
+            Some(vr) => self.fail(format_args!(
+                "fmi2SetString: unknown String value reference {vr} (the model has no String variables)"
+            )),
         }
     }
 }

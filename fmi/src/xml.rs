@@ -131,30 +131,13 @@ impl ModelDescription {
                         .i("mol", nz(b.mol))
                         .i("cd", nz(b.cd))
                         .i("rad", nz(b.rad))
-                        .f(
-                            "factor",
-                            if b.factor != 1.0 {
-                                Some(b.factor)
-                            } else {
-                                None
-                            },
-                        )
-                        .f(
-                            "offset",
-                            if b.offset != 0.0 {
-                                Some(b.offset)
-                            } else {
-                                None
-                            },
-                        );
+                        .f("factor", if b.factor != 1.0 { Some(b.factor) } else { None })
+                        .f("offset", if b.offset != 0.0 { Some(b.offset) } else { None });
                     x.push_str("/>\n");
                 }
                 for d in &u.display_units {
                     x.push_str("      <DisplayUnit");
-                    Attrs(&mut x)
-                        .s("name", &d.name)
-                        .f("factor", Some(d.factor))
-                        .f("offset", Some(d.offset));
+                    Attrs(&mut x).s("name", &d.name).f("factor", Some(d.factor)).f("offset", Some(d.offset));
                     x.push_str("/>\n");
                 }
                 x.push_str("    </Unit>\n");
@@ -166,9 +149,7 @@ impl ModelDescription {
             x.push_str("  <TypeDefinitions>\n");
             for t in &self.type_definitions {
                 x.push_str("    <SimpleType");
-                Attrs(&mut x)
-                    .s("name", &t.name)
-                    .opt_s("description", &t.description);
+                Attrs(&mut x).s("name", &t.name).opt_s("description", &t.description);
                 x.push_str(">\n      <Enumeration>\n");
                 for it in &t.items {
                     x.push_str("        <Item");
@@ -186,9 +167,7 @@ impl ModelDescription {
         x.push_str("  <LogCategories>\n");
         for (name, description) in all_categories(self) {
             x.push_str("    <Category");
-            Attrs(&mut x)
-                .s("name", name)
-                .opt_s("description", description);
+            Attrs(&mut x).s("name", name).opt_s("description", description);
             x.push_str("/>\n");
         }
         x.push_str("  </LogCategories>\n");
@@ -222,10 +201,7 @@ impl ModelDescription {
             match &v.kind {
                 Kind::Real(r) => {
                     x.push_str("<Real");
-                    let derivative = r
-                        .derivative
-                        .and_then(|vr| self.real_position(vr))
-                        .map(|p| p as i64 + 1);
+                    let derivative = r.derivative.and_then(|vr| self.real_position(vr)).map(|p| p as i64 + 1);
                     Attrs(&mut x)
                         .opt("quantity", r.quantity.as_ref())
                         .opt("unit", r.unit.as_ref())
@@ -252,9 +228,7 @@ impl ModelDescription {
                 }
                 Kind::Enumeration(e) => {
                     x.push_str("<Enumeration");
-                    Attrs(&mut x)
-                        .s("declaredType", &e.type_name)
-                        .i("start", e.start.map(i64::from));
+                    Attrs(&mut x).s("declaredType", &e.type_name).i("start", e.start.map(i64::from));
                 }
             }
             x.push_str("/>\n    </ScalarVariable>\n");
@@ -292,17 +266,7 @@ mod tests {
 
     #[test]
     fn doubles_round_trip() {
-        for v in [
-            0.0,
-            -0.0,
-            1.0,
-            0.1,
-            1e-7,
-            1e300,
-            f64::MAX,
-            f64::MIN_POSITIVE,
-            123456.789,
-        ] {
+        for v in [0.0, -0.0, 1.0, 0.1, 1e-7, 1e300, f64::MAX, f64::MIN_POSITIVE, 123456.789] {
             assert_eq!(double(v).parse::<f64>().unwrap().to_bits(), v.to_bits());
         }
         assert_eq!(double(f64::INFINITY), "INF");

@@ -65,12 +65,7 @@ fn setup(f: &Fmu, start: f64) -> Status {
 fn init(f: &Fmu) {
     assert_eq!(setup(f, 0.0), Status::Ok);
     assert_eq!(unsafe { fmi2EnterInitializationMode(f.c) }, Status::Ok);
-    assert_eq!(
-        unsafe { fmi2ExitInitializationMode(f.c) },
-        Status::Ok,
-        "{}",
-        f.last_error()
-    );
+    assert_eq!(unsafe { fmi2ExitInitializationMode(f.c) }, Status::Ok, "{}", f.last_error());
 }
 fn step(f: &Fmu, h: f64) -> Status {
     unsafe { fmi2DoStep(f.c, time(f), h, 1) }
@@ -98,10 +93,7 @@ fn assert_refused(f: &Fmu, needle: &str, call: impl FnOnce() -> Status) {
     f.clear();
     assert_eq!(call(), Status::Error);
     let msg = f.last_error();
-    assert!(
-        msg.contains(needle),
-        "message {msg:?} should mention {needle:?}"
-    );
+    assert!(msg.contains(needle), "message {msg:?} should mention {needle:?}");
     assert_eq!(state(f), state_before);
     assert_eq!(f.bytes(), before, "a refused call changed the instance");
 }
@@ -111,28 +103,17 @@ fn assert_refused(f: &Fmu, needle: &str, call: impl FnOnce() -> Status) {
 #[test]
 fn version_and_platform() {
     unsafe {
-        assert_eq!(
-            std::ffi::CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(),
-            "2.0"
-        );
-        assert_eq!(
-            std::ffi::CStr::from_ptr(fmi2GetTypesPlatform())
-                .to_str()
-                .unwrap(),
-            "default"
-        );
+        assert_eq!(std::ffi::CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
+        assert_eq!(std::ffi::CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
     }
 }
 
 #[test]
 fn instantiate_refuses_wrong_guid_type_and_nulls() {
-    let rec = Fmu::try_new("x", "{not-the-guid}", None, false)
-        .err()
-        .expect("wrong GUID must give NULL");
+    let rec = Fmu::try_new("x", "{not-the-guid}", None, false).err().expect("wrong GUID must give NULL");
     let msgs = rec.records.lock().unwrap().clone();
     assert!(
-        msgs.iter()
-            .any(|r| r.status == Status::Error && r.message.contains("GUID") && r.instance == "x"),
+        msgs.iter().any(|r| r.status == Status::Error && r.message.contains("GUID") && r.instance == "x"),
         "{msgs:?}"
     );
 
@@ -143,35 +124,14 @@ fn instantiate_refuses_wrong_guid_type_and_nulls() {
     unsafe {
         // model exchange
         assert!(fmi2Instantiate(name.as_ptr(), 0, guid.as_ptr(), null(), &cb, 0, 0).is_null());
-        assert!(rec
-            .records
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .message
-            .contains("model exchange"));
+        assert!(rec.records.lock().unwrap().last().unwrap().message.contains("model exchange"));
         // unknown type
         assert!(fmi2Instantiate(name.as_ptr(), 7, guid.as_ptr(), null(), &cb, 0, 0).is_null());
         // NULL name, NULL GUID
         assert!(fmi2Instantiate(null(), 1, guid.as_ptr(), null(), &cb, 0, 0).is_null());
-        assert!(rec
-            .records
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .message
-            .contains("instanceName"));
+        assert!(rec.records.lock().unwrap().last().unwrap().message.contains("instanceName"));
         assert!(fmi2Instantiate(name.as_ptr(), 1, null(), null(), &cb, 0, 0).is_null());
-        assert!(rec
-            .records
-            .lock()
-            .unwrap()
-            .last()
-            .unwrap()
-            .message
-            .contains("fmuGUID"));
+        assert!(rec.records.lock().unwrap().last().unwrap().message.contains("fmuGUID"));
         // NULL callbacks / NULL logger / NULL environment are fine
         let c = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 1);
         assert!(!c.is_null());
@@ -215,20 +175,11 @@ fn resource_locations() {
     assert_eq!(inst(&f).resource_dir(), None);
     let f = Fmu::try_new("r", GUID, Some(""), true).unwrap();
     assert_eq!(inst(&f).resource_dir(), None);
-    for bad in [
-        "http://example.org/res",
-        "file://otherhost/res",
-        "file:///bad%zzescape",
-        "relative/path",
-    ] {
+    for bad in ["http://example.org/res", "file://otherhost/res", "file:///bad%zzescape", "relative/path"] {
         let f = Fmu::try_new("r", GUID, Some(bad), true).unwrap();
         assert_eq!(inst(&f).resource_dir(), None, "{bad}");
         let r = f.records();
-        assert!(
-            r.iter()
-                .any(|r| r.status == Status::Warning && r.category == "logStatusWarning"),
-            "{bad}: {r:?}"
-        );
+        assert!(r.iter().any(|r| r.status == Status::Warning && r.category == "logStatusWarning"), "{bad}: {r:?}");
     }
 }
 
@@ -300,21 +251,11 @@ fn calls() -> Vec<(&'static str, Vec<S>, Call)> {
     let get_states = vec![Init, Done, Failed, Term, Err];
     let status_states = vec![Done, Failed, Term];
     vec![
-        ("fmi2SetupExperiment", vec![Inst], |f| unsafe {
-            fmi2SetupExperiment(f.c, 1, 1e-6, 0.0, 1, 5.0)
-        }),
-        ("fmi2EnterInitializationMode", vec![Inst], |f| unsafe {
-            fmi2EnterInitializationMode(f.c)
-        }),
-        ("fmi2ExitInitializationMode", vec![Init], |f| unsafe {
-            fmi2ExitInitializationMode(f.c)
-        }),
-        ("fmi2Terminate", vec![Done, Failed], |f| unsafe {
-            fmi2Terminate(f.c)
-        }),
-        ("fmi2DoStep", vec![Done], |f| unsafe {
-            fmi2DoStep(f.c, time(f), 0.1, 0)
-        }),
+        ("fmi2SetupExperiment", vec![Inst], |f| unsafe { fmi2SetupExperiment(f.c, 1, 1e-6, 0.0, 1, 5.0) }),
+        ("fmi2EnterInitializationMode", vec![Inst], |f| unsafe { fmi2EnterInitializationMode(f.c) }),
+        ("fmi2ExitInitializationMode", vec![Init], |f| unsafe { fmi2ExitInitializationMode(f.c) }),
+        ("fmi2Terminate", vec![Done, Failed], |f| unsafe { fmi2Terminate(f.c) }),
+        ("fmi2DoStep", vec![Done], |f| unsafe { fmi2DoStep(f.c, time(f), 0.1, 0) }),
         ("fmi2CancelStep", vec![], |f| unsafe { fmi2CancelStep(f.c) }),
         ("fmi2GetReal", get_states.clone(), |f| try_get_r(f, vr::Y).0),
         ("fmi2GetInteger", get_states.clone(), |f| unsafe {
@@ -325,31 +266,17 @@ fn calls() -> Vec<(&'static str, Vec<S>, Call)> {
             let mut x = 0;
             fmi2GetBoolean(f.c, &vr::SMALL, 1, &mut x)
         }),
-        ("fmi2GetString", get_states, |f| unsafe {
-            fmi2GetString(f.c, null(), 0, null_mut())
-        }),
-        ("fmi2SetReal", vec![Inst, Init, Done], |f| {
-            set_r(f, vr::U, 0.5)
-        }),
-        ("fmi2SetInteger", vec![Inst, Init], |f| {
-            set_i(f, vr::METHOD, EULER)
-        }),
-        ("fmi2SetBoolean", vec![Inst, Init, Done], |f| {
-            set_b(f, vr::ENABLE, false)
-        }),
-        ("fmi2SetString", vec![Inst, Init, Done], |f| unsafe {
-            fmi2SetString(f.c, null(), 0, null())
-        }),
+        ("fmi2GetString", get_states, |f| unsafe { fmi2GetString(f.c, null(), 0, null_mut()) }),
+        ("fmi2SetReal", vec![Inst, Init, Done], |f| set_r(f, vr::U, 0.5)),
+        ("fmi2SetInteger", vec![Inst, Init], |f| set_i(f, vr::METHOD, EULER)),
+        ("fmi2SetBoolean", vec![Inst, Init, Done], |f| set_b(f, vr::ENABLE, false)),
+        ("fmi2SetString", vec![Inst, Init, Done], |f| unsafe { fmi2SetString(f.c, null(), 0, null()) }),
         ("fmi2GetStatus", status_states.clone(), |f| unsafe {
             let mut s = Status::Fatal;
             fmi2GetStatus(f.c, DO_STEP_STATUS, &mut s)
         }),
-        ("fmi2GetRealStatus", status_states.clone(), |f| {
-            real_status(f, LAST_SUCCESSFUL_TIME).0
-        }),
-        ("fmi2GetBooleanStatus", status_states, |f| {
-            bool_status(f, TERMINATED).0
-        }),
+        ("fmi2GetRealStatus", status_states.clone(), |f| real_status(f, LAST_SUCCESSFUL_TIME).0),
+        ("fmi2GetBooleanStatus", status_states, |f| bool_status(f, TERMINATED).0),
     ]
 }
 
@@ -361,19 +288,12 @@ fn state_machine_refuses_wrong_state_and_changes_nothing() {
             let f = reach(s);
             if allowed.contains(&s) {
                 let st = call(&f);
-                assert!(
-                    st == Status::Ok,
-                    "{name} in {s:?} should be allowed, got {st:?}: {}",
-                    f.last_error()
-                );
+                assert!(st == Status::Ok, "{name} in {s:?} should be allowed, got {st:?}: {}", f.last_error());
             } else {
                 let before = f.bytes();
                 assert_eq!(call(&f), Status::Error, "{name} in {s:?} must be refused");
                 let msg = f.last_error();
-                assert!(
-                    msg.contains(name) && msg.contains(state_name(s)),
-                    "{name} in {s:?}: message {msg:?}"
-                );
+                assert!(msg.contains(name) && msg.contains(state_name(s)), "{name} in {s:?}: message {msg:?}");
                 let rec = f.errors();
                 assert_eq!(rec.last().unwrap().category, "logStatusError");
                 assert_eq!(f.bytes(), before, "{name} in {s:?} changed the instance");
@@ -382,10 +302,7 @@ fn state_machine_refuses_wrong_state_and_changes_nothing() {
         }
         // always allowed: reset, set debug logging, FMU state functions (used by bytes())
         let f = reach(s);
-        assert_eq!(
-            unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) },
-            Status::Ok
-        );
+        assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) }, Status::Ok);
         assert_eq!(unsafe { fmi2Reset(f.c) }, Status::Ok);
         assert_eq!(state(&f), State::Instantiated);
     }
@@ -410,12 +327,7 @@ fn variable_rules_per_state() {
             let f = reach(s);
             let value = 0.25;
             if settable[i] {
-                assert_eq!(
-                    set_r(&f, v, value),
-                    Status::Ok,
-                    "vr {v} in {s:?}: {}",
-                    f.last_error()
-                );
+                assert_eq!(set_r(&f, v, value), Status::Ok, "vr {v} in {s:?}: {}", f.last_error());
             } else {
                 assert_refused(&f, "fmi2SetReal", || set_r(&f, v, value));
                 assert!(f.last_error().contains(state_name(s)));
@@ -453,12 +365,8 @@ fn non_finite_values_refused() {
 fn range_and_model_checks() {
     let f = reach(S::Inst);
     assert_refused(&f, "outside", || set_r(&f, vr::A, -1.0)); // min = 0
-    assert_refused(&f, "a must be positive (got 0; 100% sure)", || {
-        set_r(&f, vr::A, 0.0)
-    }); // model check
-    assert_refused(&f, "7 is outside [min, max] = [1, 3]", || {
-        set_i(&f, vr::METHOD, 7)
-    }); // enumeration items 1, 3
+    assert_refused(&f, "a must be positive (got 0; 100% sure)", || set_r(&f, vr::A, 0.0)); // model check
+    assert_refused(&f, "7 is outside [min, max] = [1, 3]", || set_i(&f, vr::METHOD, 7)); // enumeration items 1, 3
     assert_refused(&f, "0 is outside", || set_i(&f, vr::METHOD, 0));
     assert_refused(&f, "2 is not an item", || set_i(&f, vr::METHOD, 2));
     assert_eq!(set_r(&f, vr::A, 3.0), Status::Ok);
@@ -473,9 +381,7 @@ fn unknown_value_references_refused() {
     assert!(f.last_error().contains("unknown Real value reference 99"));
     assert_refused(&f, "unknown Real value reference 10", || set_r(&f, 10, 1.0));
     assert_refused(&f, "unknown Integer value reference 2", || set_i(&f, 2, 1));
-    assert_refused(&f, "unknown Boolean value reference 5", || {
-        set_b(&f, 5, true)
-    });
+    assert_refused(&f, "unknown Boolean value reference 5", || set_b(&f, 5, true));
     unsafe {
         let mut x = 0;
         assert_eq!(fmi2GetInteger(f.c, &77, 1, &mut x), Status::Error);
@@ -496,18 +402,12 @@ fn batch_set_is_all_or_nothing() {
     unsafe {
         let vrs = [vr::U, vr::K, 99];
         let vals = [5.0, 2.0, 1.0];
-        assert_refused(&f, "99", || {
-            fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr())
-        });
+        assert_refused(&f, "99", || fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr()));
         let vals = [5.0, f64::NAN, 1.0];
-        assert_refused(&f, "finite", || {
-            fmi2SetReal(f.c, vrs.as_ptr(), 2, vals.as_ptr())
-        });
+        assert_refused(&f, "finite", || fmi2SetReal(f.c, vrs.as_ptr(), 2, vals.as_ptr()));
         let vrs = [vr::U, vr::K, vr::A]; // a is fixed: not in stepComplete
         let vals = [5.0, 2.0, 3.0];
-        assert_refused(&f, "'a'", || {
-            fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr())
-        });
+        assert_refused(&f, "'a'", || fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr()));
         assert_eq!(get_r(&f, vr::U), 0.0);
         assert_eq!(get_r(&f, vr::K), 1.0);
         assert_eq!(fmi2SetReal(f.c, vrs.as_ptr(), 2, vals.as_ptr()), Status::Ok);
@@ -517,19 +417,13 @@ fn batch_set_is_all_or_nothing() {
     unsafe {
         let vrs = [vr::A, vr::X, vr::A];
         let vals = [2.0, 3.0, 0.0]; // last one refused by the model's check
-        assert_refused(&f, "a must be positive", || {
-            fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr())
-        });
+        assert_refused(&f, "a must be positive", || fmi2SetReal(f.c, vrs.as_ptr(), 3, vals.as_ptr()));
         let ivrs = [vr::METHOD, vr::METHOD];
         let ivals = [EULER, 2];
-        assert_refused(&f, "not an item", || {
-            fmi2SetInteger(f.c, ivrs.as_ptr(), 2, ivals.as_ptr())
-        });
+        assert_refused(&f, "not an item", || fmi2SetInteger(f.c, ivrs.as_ptr(), 2, ivals.as_ptr()));
         let bvrs = [vr::ENABLE, 9];
         let bvals = [0, 1];
-        assert_refused(&f, "9", || {
-            fmi2SetBoolean(f.c, bvrs.as_ptr(), 2, bvals.as_ptr())
-        });
+        assert_refused(&f, "9", || fmi2SetBoolean(f.c, bvrs.as_ptr(), 2, bvals.as_ptr()));
         fmi2EnterInitializationMode(f.c);
         assert_eq!(get_r(&f, vr::A), 1.0);
         assert_eq!(get_r(&f, vr::X), 1.0);
@@ -558,12 +452,8 @@ fn null_arrays_and_null_instance() {
         assert_refused(&f, "NULL", || fmi2SetDebugLogging(f.c, 1, 1, cats.as_ptr()));
         assert_refused(&f, "NULL", || fmi2GetFMUstate(f.c, null_mut()));
         assert_refused(&f, "NULL", || fmi2SetFMUstate(f.c, null_mut()));
-        assert_refused(&f, "NULL", || {
-            fmi2GetRealStatus(f.c, LAST_SUCCESSFUL_TIME, null_mut())
-        });
-        assert_refused(&f, "NULL", || {
-            fmi2GetStatus(f.c, DO_STEP_STATUS, null_mut())
-        });
+        assert_refused(&f, "NULL", || fmi2GetRealStatus(f.c, LAST_SUCCESSFUL_TIME, null_mut()));
+        assert_refused(&f, "NULL", || fmi2GetStatus(f.c, DO_STEP_STATUS, null_mut()));
         // nvr = 0 with NULL arrays: fine
         assert_eq!(fmi2GetReal(f.c, null(), 0, null_mut()), Status::Ok);
         assert_eq!(fmi2SetReal(f.c, null(), 0, null()), Status::Ok);
@@ -631,21 +521,11 @@ fn do_step_argument_checks() {
     unsafe {
         assert_refused(&f, "communicationStepSize", || fmi2DoStep(f.c, t, 0.0, 0));
         assert_refused(&f, "communicationStepSize", || fmi2DoStep(f.c, t, -0.1, 0));
-        assert_refused(&f, "communicationStepSize", || {
-            fmi2DoStep(f.c, t, f64::NAN, 0)
-        });
-        assert_refused(&f, "communicationStepSize", || {
-            fmi2DoStep(f.c, t, f64::INFINITY, 0)
-        });
-        assert_refused(&f, "currentCommunicationPoint", || {
-            fmi2DoStep(f.c, t + 0.1, 0.1, 0)
-        });
-        assert_refused(&f, "currentCommunicationPoint", || {
-            fmi2DoStep(f.c, t - 1e-6, 0.1, 0)
-        });
-        assert_refused(&f, "currentCommunicationPoint", || {
-            fmi2DoStep(f.c, f64::NAN, 0.1, 0)
-        });
+        assert_refused(&f, "communicationStepSize", || fmi2DoStep(f.c, t, f64::NAN, 0));
+        assert_refused(&f, "communicationStepSize", || fmi2DoStep(f.c, t, f64::INFINITY, 0));
+        assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, t + 0.1, 0.1, 0));
+        assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, t - 1e-6, 0.1, 0));
+        assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, f64::NAN, 0.1, 0));
         assert_eq!(state(&f), State::StepComplete);
         // within the documented tolerance (1e-9 relative, max(1, |t|))
         assert_eq!(fmi2DoStep(f.c, t + 1e-12, 0.25, 0), Status::Ok);
@@ -666,10 +546,7 @@ fn discard_path_and_status_queries() {
     assert_eq!(set_r(&f, vr::U, 100.0), Status::Ok);
     assert_eq!(step(&f, 0.5), Status::Discard);
     assert_eq!(state(&f), State::StepFailed);
-    assert!(
-        f.records().is_empty(),
-        "logging is off: the discard message is not delivered"
-    );
+    assert!(f.records().is_empty(), "logging is off: the discard message is not delivered");
     assert_eq!(real_status(&f, LAST_SUCCESSFUL_TIME), (Status::Ok, 1.0));
     assert_eq!(bool_status(&f, TERMINATED), (Status::Ok, 1));
     unsafe {
@@ -679,15 +556,9 @@ fn discard_path_and_status_queries() {
         // kinds that do not apply: fmi2Discard
         assert_eq!(fmi2GetStatus(f.c, PENDING_STATUS, &mut s), Status::Discard);
         let mut i = 0;
-        assert_eq!(
-            fmi2GetIntegerStatus(f.c, DO_STEP_STATUS, &mut i),
-            Status::Discard
-        );
+        assert_eq!(fmi2GetIntegerStatus(f.c, DO_STEP_STATUS, &mut i), Status::Discard);
         let mut cs: *const c_char = null();
-        assert_eq!(
-            fmi2GetStringStatus(f.c, PENDING_STATUS, &mut cs),
-            Status::Discard
-        );
+        assert_eq!(fmi2GetStringStatus(f.c, PENDING_STATUS, &mut cs), Status::Discard);
         assert_eq!(real_status(&f, TERMINATED).0, Status::Discard);
         assert_eq!(bool_status(&f, LAST_SUCCESSFUL_TIME).0, Status::Discard);
         // an unknown kind: fmi2Error
@@ -707,10 +578,7 @@ fn discard_message_is_logged_when_enabled() {
     init(&f);
     assert_eq!(set_r(&f, vr::U, 100.0), Status::Ok);
     assert_eq!(step(&f, 0.5), Status::Discard);
-    assert!(f
-        .records()
-        .iter()
-        .any(|r| r.status == Status::Discard && r.category == "logStatusDiscard"));
+    assert!(f.records().iter().any(|r| r.status == Status::Discard && r.category == "logStatusDiscard"));
 }
 
 #[test]
@@ -733,11 +601,7 @@ fn model_error_then_reset() {
     init(&g);
     assert_eq!(set_r(&g, vr::U, f64::MAX), Status::Ok);
     assert_eq!(step(&g, 10.0), Status::Error);
-    assert!(
-        g.last_error().contains("x became inf"),
-        "{}",
-        g.last_error()
-    );
+    assert!(g.last_error().contains("x became inf"), "{}", g.last_error());
 }
 
 #[test]
@@ -759,25 +623,16 @@ fn exit_initialization_refusal_keeps_initialization_mode() {
 #[test]
 fn setup_experiment_and_reset() {
     let f = fmu();
-    assert_refused(&f, "startTime", || unsafe {
-        fmi2SetupExperiment(f.c, 0, 0.0, f64::NAN, 0, 0.0)
-    });
-    assert_refused(&f, "stopTime", || unsafe {
-        fmi2SetupExperiment(f.c, 0, 0.0, 5.0, 1, 4.0)
-    });
-    assert_eq!(
-        unsafe { fmi2SetupExperiment(f.c, 1, 1e-4, 5.0, 1, 6.0) },
-        Status::Ok
-    );
+    assert_refused(&f, "startTime", || unsafe { fmi2SetupExperiment(f.c, 0, 0.0, f64::NAN, 0, 0.0) });
+    assert_refused(&f, "stopTime", || unsafe { fmi2SetupExperiment(f.c, 0, 0.0, 5.0, 1, 4.0) });
+    assert_eq!(unsafe { fmi2SetupExperiment(f.c, 1, 1e-4, 5.0, 1, 6.0) }, Status::Ok);
     assert_eq!(inst(&f).stop_time(), Some(6.0));
     unsafe {
         fmi2EnterInitializationMode(f.c);
         fmi2ExitInitializationMode(f.c);
     }
     assert_eq!(real_status(&f, LAST_SUCCESSFUL_TIME), (Status::Ok, 5.0));
-    assert_refused(&f, "currentCommunicationPoint", || unsafe {
-        fmi2DoStep(f.c, 0.0, 0.1, 0)
-    });
+    assert_refused(&f, "currentCommunicationPoint", || unsafe { fmi2DoStep(f.c, 0.0, 0.1, 0) });
     assert_eq!(unsafe { fmi2DoStep(f.c, 5.0, 0.1, 0) }, Status::Ok);
     assert_eq!(unsafe { fmi2Reset(f.c) }, Status::Ok);
     assert_eq!((state(&f), time(&f)), (State::Instantiated, 0.0));
@@ -814,24 +669,13 @@ fn fmu_state_round_trip_is_bit_identical() {
         let mut n = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(f.c, s, &mut n), Status::Ok);
         let mut blob = vec![0u8; n];
-        assert_refused(&f, "bytes", || {
-            fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, n - 1)
-        });
-        assert_eq!(
-            fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, n),
-            Status::Ok
-        );
+        assert_refused(&f, "bytes", || fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, n - 1));
+        assert_eq!(fmi2SerializeFMUstate(f.c, s, blob.as_mut_ptr() as *mut c_char, n), Status::Ok);
         assert_eq!(&blob[..6], b"FMI2ST");
         let mut s2: FmuStatePtr = null_mut();
-        assert_eq!(
-            fmi2DeSerializeFMUstate(f.c, blob.as_ptr() as *const c_char, n, &mut s2),
-            Status::Ok
-        );
+        assert_eq!(fmi2DeSerializeFMUstate(f.c, blob.as_ptr() as *const c_char, n, &mut s2), Status::Ok);
         let mut blob2 = vec![0u8; n];
-        assert_eq!(
-            fmi2SerializeFMUstate(f.c, s2, blob2.as_mut_ptr() as *mut c_char, n),
-            Status::Ok
-        );
+        assert_eq!(fmi2SerializeFMUstate(f.c, s2, blob2.as_mut_ptr() as *mut c_char, n), Status::Ok);
         assert_eq!(blob, blob2);
         assert_eq!(fmi2SetFMUstate(f.c, s2), Status::Ok);
         assert_eq!(run(&f, 5), reference);
@@ -839,10 +683,7 @@ fn fmu_state_round_trip_is_bit_identical() {
         // another instance (even one still in `instantiated`) can take the state over
         let g = fmu();
         let mut s3: FmuStatePtr = null_mut();
-        assert_eq!(
-            fmi2DeSerializeFMUstate(g.c, blob.as_ptr() as *const c_char, n, &mut s3),
-            Status::Ok
-        );
+        assert_eq!(fmi2DeSerializeFMUstate(g.c, blob.as_ptr() as *const c_char, n, &mut s3), Status::Ok);
         assert_eq!(fmi2SetFMUstate(g.c, s3), Status::Ok);
         assert_eq!(state(&g), State::StepComplete);
         assert_eq!(run(&g, 5), reference);
@@ -908,20 +749,12 @@ fn corrupted_blobs_are_refused() {
             let mut b = blob.clone();
             b[i] ^= mask;
             f.clear();
-            assert_eq!(
-                deser(&b),
-                Status::Error,
-                "flip {mask:#x} of byte {i} accepted"
-            );
+            assert_eq!(deser(&b), Status::Error, "flip {mask:#x} of byte {i} accepted");
             assert!(f.last_error().contains("fmi2DeSerializeFMUstate"));
         }
     }
     for n in 0..blob.len() {
-        assert_eq!(
-            deser(&blob[..n]),
-            Status::Error,
-            "truncation to {n} bytes accepted"
-        );
+        assert_eq!(deser(&blob[..n]), Status::Error, "truncation to {n} bytes accepted");
     }
     let mut longer = blob.clone();
     longer.push(0);
@@ -950,10 +783,7 @@ fn corrupted_blobs_are_refused() {
     assert_eq!(deser(&[]), Status::Error);
     unsafe {
         let mut s: FmuStatePtr = null_mut();
-        assert_eq!(
-            fmi2DeSerializeFMUstate(f.c, null(), 10, &mut s),
-            Status::Error
-        );
+        assert_eq!(fmi2DeSerializeFMUstate(f.c, null(), 10, &mut s), Status::Error);
         assert!(s.is_null());
     }
 }
@@ -972,17 +802,10 @@ fn percent_signs_are_delivered_intact() {
     assert_eq!(r[0].category, "logStep");
     assert_eq!(r[0].format, "%s");
     assert_eq!(r[0].status, Status::Ok);
-    assert!(
-        r[0].message.ends_with("(100% done, %s %n %d)"),
-        "{:?}",
-        r[0].message
-    );
+    assert!(r[0].message.ends_with("(100% done, %s %n %d)"), "{:?}", r[0].message);
     let g = Fmu::try_new("inst%s%n%d", GUID, None, false).unwrap();
     assert_refused(&g, "(got 0; 100% sure)", || set_r(&g, vr::A, 0.0));
-    assert!(g
-        .errors()
-        .iter()
-        .all(|e| e.format == "%s" && e.instance == "inst%s%n%d"));
+    assert!(g.errors().iter().all(|e| e.format == "%s" && e.instance == "inst%s%n%d"));
 }
 
 #[test]
@@ -993,35 +816,20 @@ fn debug_logging_categories() {
     assert_eq!(step(&f, 0.1), Status::Ok);
     assert!(f.records().is_empty(), "logging is off");
     let bogus = [c"logStep".as_ptr(), c"noSuchCategory".as_ptr()];
-    assert_eq!(
-        unsafe { fmi2SetDebugLogging(f.c, 1, 2, bogus.as_ptr()) },
-        Status::Error
-    );
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 2, bogus.as_ptr()) }, Status::Error);
     assert!(f.last_error().contains("noSuchCategory")); // errors are logged even with logging off
     f.clear();
     assert_eq!(step(&f, 0.1), Status::Ok);
-    assert!(
-        f.records().is_empty(),
-        "a refused fmi2SetDebugLogging changed nothing"
-    );
+    assert!(f.records().is_empty(), "a refused fmi2SetDebugLogging changed nothing");
     let all = [c"logAll".as_ptr()];
-    assert_eq!(
-        unsafe { fmi2SetDebugLogging(f.c, 1, 1, all.as_ptr()) },
-        Status::Ok
-    );
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 1, all.as_ptr()) }, Status::Ok);
     assert_eq!(step(&f, 0.1), Status::Ok);
     assert_eq!(f.records().len(), 1);
-    assert_eq!(
-        unsafe { fmi2SetDebugLogging(f.c, 0, 0, null()) },
-        Status::Ok
-    ); // all off
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 0, 0, null()) }, Status::Ok); // all off
     f.clear();
     assert_eq!(step(&f, 0.1), Status::Ok);
     assert!(f.records().is_empty());
-    assert_eq!(
-        unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) },
-        Status::Ok
-    ); // all on
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) }, Status::Ok); // all on
     assert_eq!(step(&f, 0.1), Status::Ok);
     assert_eq!(f.records().len(), 1);
     // instantiated with loggingOn = true: on from the start
@@ -1041,56 +849,24 @@ fn unsupported_functions_refuse_with_a_message() {
         assert_refused(&f, "fmi2GetDirectionalDerivative", || {
             fmi2GetDirectionalDerivative(f.c, &v, 1, &vr::U, 1, &1.0, &mut x)
         });
-        assert_refused(&f, "fmi2SetRealInputDerivatives", || {
-            fmi2SetRealInputDerivatives(f.c, &vr::U, 1, &order, &1.0)
-        });
-        assert_refused(&f, "fmi2GetRealOutputDerivatives", || {
-            fmi2GetRealOutputDerivatives(f.c, &v, 1, &order, &mut x)
-        });
+        assert_refused(&f, "fmi2SetRealInputDerivatives", || fmi2SetRealInputDerivatives(f.c, &vr::U, 1, &order, &1.0));
+        assert_refused(&f, "fmi2GetRealOutputDerivatives", || fmi2GetRealOutputDerivatives(f.c, &v, 1, &order, &mut x));
         assert_refused(&f, "fmi2CancelStep", || fmi2CancelStep(f.c));
         let mut b = 0;
         let mut ei = fmi2::types::EventInfo::default();
-        let (eip, bp, xp) = (
-            &mut ei as *mut fmi2::types::EventInfo,
-            &mut b as *mut c_int,
-            &mut x as *mut f64,
-        );
+        let (eip, bp, xp) = (&mut ei as *mut fmi2::types::EventInfo, &mut b as *mut c_int, &mut x as *mut f64);
         type NamedCall<'a> = (&'static str, Box<dyn Fn() -> Status + 'a>);
         let calls: Vec<NamedCall> = vec![
             ("fmi2EnterEventMode", Box::new(|| fmi2EnterEventMode(f.c))),
-            (
-                "fmi2NewDiscreteStates",
-                Box::new(|| fmi2NewDiscreteStates(f.c, eip)),
-            ),
-            (
-                "fmi2EnterContinuousTimeMode",
-                Box::new(|| fmi2EnterContinuousTimeMode(f.c)),
-            ),
-            (
-                "fmi2CompletedIntegratorStep",
-                Box::new(|| fmi2CompletedIntegratorStep(f.c, 1, bp, bp)),
-            ),
+            ("fmi2NewDiscreteStates", Box::new(|| fmi2NewDiscreteStates(f.c, eip))),
+            ("fmi2EnterContinuousTimeMode", Box::new(|| fmi2EnterContinuousTimeMode(f.c))),
+            ("fmi2CompletedIntegratorStep", Box::new(|| fmi2CompletedIntegratorStep(f.c, 1, bp, bp))),
             ("fmi2SetTime", Box::new(|| fmi2SetTime(f.c, 0.0))),
-            (
-                "fmi2SetContinuousStates",
-                Box::new(|| fmi2SetContinuousStates(f.c, xp, 1)),
-            ),
-            (
-                "fmi2GetDerivatives",
-                Box::new(|| fmi2GetDerivatives(f.c, xp, 1)),
-            ),
-            (
-                "fmi2GetEventIndicators",
-                Box::new(|| fmi2GetEventIndicators(f.c, xp, 1)),
-            ),
-            (
-                "fmi2GetContinuousStates",
-                Box::new(|| fmi2GetContinuousStates(f.c, xp, 1)),
-            ),
-            (
-                "fmi2GetNominalsOfContinuousStates",
-                Box::new(|| fmi2GetNominalsOfContinuousStates(f.c, xp, 1)),
-            ),
+            ("fmi2SetContinuousStates", Box::new(|| fmi2SetContinuousStates(f.c, xp, 1))),
+            ("fmi2GetDerivatives", Box::new(|| fmi2GetDerivatives(f.c, xp, 1))),
+            ("fmi2GetEventIndicators", Box::new(|| fmi2GetEventIndicators(f.c, xp, 1))),
+            ("fmi2GetContinuousStates", Box::new(|| fmi2GetContinuousStates(f.c, xp, 1))),
+            ("fmi2GetNominalsOfContinuousStates", Box::new(|| fmi2GetNominalsOfContinuousStates(f.c, xp, 1))),
         ];
         for (name, call) in calls {
             assert_refused(&f, name, &*call);
@@ -1102,13 +878,7 @@ fn unsupported_functions_refuse_with_a_message() {
 #[test]
 fn thousand_instantiate_free_cycles() {
     for i in 0..1000u32 {
-        let f = Fmu::try_new(
-            &format!("cycle{i}"),
-            GUID,
-            Some("file:///tmp"),
-            i.is_multiple_of(2),
-        )
-        .unwrap();
+        let f = Fmu::try_new(&format!("cycle{i}"), GUID, Some("file:///tmp"), i.is_multiple_of(2)).unwrap();
         if i.is_multiple_of(100) {
             init(&f);
             assert_eq!(step(&f, 0.1), Status::Ok);
@@ -1121,10 +891,7 @@ fn instances_in_parallel_threads_are_independent() {
     fn run(a: f64, u: f64, n: usize) -> Vec<u64> {
         let f = Fmu::try_new("t", GUID, None, false).unwrap();
         assert_eq!(set_r(&f, vr::A, a), Status::Ok);
-        assert_eq!(
-            set_i(&f, vr::METHOD, if a > 1.0 { EULER } else { model::EXACT }),
-            Status::Ok
-        );
+        assert_eq!(set_i(&f, vr::METHOD, if a > 1.0 { EULER } else { model::EXACT }), Status::Ok);
         init(&f);
         assert_eq!(set_r(&f, vr::U, u), Status::Ok);
         let mut out = Vec::with_capacity(n);
@@ -1170,10 +937,7 @@ fn instances_in_parallel_threads_are_independent() {
     });
     let (xf, xg) = (hf.join().unwrap(), hg.join().unwrap());
     assert!((xf - (-5.0f64).exp()).abs() < 1e-9, "{xf}");
-    assert!(
-        (xg - (3.0 + (1.0 - 3.0) * (-5.0f64).exp())).abs() < 1e-9,
-        "{xg}"
-    );
+    assert!((xg - (3.0 + (1.0 - 3.0) * (-5.0f64).exp())).abs() < 1e-9, "{xg}");
 }
 
 #[test]

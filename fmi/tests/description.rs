@@ -4,8 +4,8 @@
 mod model;
 
 use fmi2::{
-    BaseUnit, Causality, CoSimModel, DefaultExperiment, EnumType, Initial, Kind, LogCategory,
-    ModelDescription, NamingConvention, Unit, Variability, Variable,
+    BaseUnit, Causality, CoSimModel, DefaultExperiment, EnumType, Initial, Kind, LogCategory, ModelDescription,
+    NamingConvention, Unit, Variability, Variable,
 };
 
 fn toy() -> ModelDescription {
@@ -21,40 +21,15 @@ fn rich() -> ModelDescription {
     d.description = "Tabs\tnewlines\nand <markup> & 'quotes'".into();
     d.copyright = "(c) nobody".into();
     d.license = "MIT".into();
-    d.log_categories = vec![
-        LogCategory::new("logEvents", "events"),
-        LogCategory::new("logStatusError", "dup of builtin"),
-    ];
+    d.log_categories =
+        vec![LogCategory::new("logEvents", "events"), LogCategory::new("logStatusError", "dup of builtin")];
     d.unit_definitions = vec![
-        Unit::new(
-            "m",
-            BaseUnit {
-                m: 1,
-                ..Default::default()
-            },
-        )
-        .display("mm", 1000.0, 0.0),
-        Unit::new(
-            "degC",
-            BaseUnit {
-                k: 1,
-                offset: 273.15,
-                ..Default::default()
-            },
-        ),
-        Unit {
-            name: "unknown".into(),
-            base_unit: None,
-            display_units: vec![],
-        },
+        Unit::new("m", BaseUnit { m: 1, ..Default::default() }).display("mm", 1000.0, 0.0),
+        Unit::new("degC", BaseUnit { k: 1, offset: 273.15, ..Default::default() }),
+        Unit { name: "unknown".into(), base_unit: None, display_units: vec![] },
     ];
-    d.type_definitions = vec![EnumType::new("Mode", "")
-        .item("Off", -1, "")
-        .item("On", 7, "on")];
-    d.default_experiment = Some(DefaultExperiment {
-        tolerance: Some(1e-6),
-        ..DefaultExperiment::new(0.0, 1.0, 1e-3)
-    });
+    d.type_definitions = vec![EnumType::new("Mode", "").item("Off", -1, "").item("On", 7, "on")];
+    d.default_experiment = Some(DefaultExperiment { tolerance: Some(1e-6), ..DefaultExperiment::new(0.0, 1.0, 1e-3) });
     d.variables = vec![
         Variable::real("t", 0).causality(Causality::Independent),
         Variable::real("p", 1)
@@ -65,18 +40,9 @@ fn rich() -> ModelDescription {
             .display_unit("mm")
             .quantity("Length")
             .nominal(2.0),
-        Variable::real("v", 2)
-            .derivative_of(1)
-            .initial(Initial::Approx)
-            .start(0.0),
-        Variable::real("g", 3)
-            .causality(Causality::Output)
-            .variability(Constant)
-            .start(9.81),
-        Variable::real("c", 4)
-            .causality(Causality::Local)
-            .variability(Constant)
-            .start(1.0),
+        Variable::real("v", 2).derivative_of(1).initial(Initial::Approx).start(0.0),
+        Variable::real("g", 3).causality(Causality::Output).variability(Constant).start(9.81),
+        Variable::real("c", 4).causality(Causality::Local).variability(Constant).start(1.0),
         Variable::real("T", 5).input(20.0).unit("degC"),
         Variable::real("pc", 6)
             .causality(Causality::CalculatedParameter)
@@ -84,22 +50,12 @@ fn rich() -> ModelDescription {
             .initial(Initial::Approx)
             .start(1.0),
         Variable::real("lc", 7).variability(Fixed),
-        Variable::real("y_exact", 8)
-            .output()
-            .initial(Initial::Exact)
-            .start(1.0),
-        Variable::integer("n", 1_000_000)
-            .parameter(Tunable, 3)
-            .min(0)
-            .max(10)
-            .quantity("Count"),
+        Variable::real("y_exact", 8).output().initial(Initial::Exact).start(1.0),
+        Variable::integer("n", 1_000_000).parameter(Tunable, 3).min(0).max(10).quantity("Count"),
         Variable::integer("i_out", 2).output().variability(Discrete),
         Variable::enumeration("mode", 3, "Mode").input(7),
         Variable::boolean("flag", 0).parameter(Fixed, false),
-        Variable::boolean("b_local", 1)
-            .variability(Discrete)
-            .initial(Initial::Exact)
-            .start(true),
+        Variable::boolean("b_local", 1).variability(Discrete).initial(Initial::Exact).start(true),
         Variable::real("u", 9).input(0.0).unit("unknown"),
     ];
     d
@@ -116,10 +72,7 @@ struct Element {
 
 impl Element {
     fn get(&self, key: &str) -> Option<&str> {
-        self.attrs
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
+        self.attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
     }
 }
 
@@ -136,9 +89,7 @@ fn unescape(s: &str) -> String {
             "gt" => '>',
             "quot" => '"',
             "apos" => '\'',
-            e if e.starts_with('#') => {
-                char::from_u32(e[1..].parse().expect("numeric entity")).unwrap()
-            }
+            e if e.starts_with('#') => char::from_u32(e[1..].parse().expect("numeric entity")).unwrap(),
             e => panic!("unknown entity &{e};"),
         });
         rest = &rest[end + 1..];
@@ -159,27 +110,17 @@ fn parse(xml: &str) -> Vec<Element> {
         if rest.is_empty() {
             break;
         }
-        assert!(
-            rest.starts_with('<'),
-            "text outside elements: {:?}",
-            &rest[..rest.len().min(40)]
-        );
+        assert!(rest.starts_with('<'), "text outside elements: {:?}", &rest[..rest.len().min(40)]);
         if let Some(r) = rest.strip_prefix("<!--") {
             let end = r.find("-->").expect("unterminated comment");
             rest = &r[end + 3..];
         } else if let Some(r) = rest.strip_prefix("</") {
             let end = r.find('>').unwrap();
-            assert_eq!(
-                stack.pop().as_deref(),
-                Some(&r[..end]),
-                "mismatched end tag"
-            );
+            assert_eq!(stack.pop().as_deref(), Some(&r[..end]), "mismatched end tag");
             rest = &r[end + 1..];
         } else {
             let r = &rest[1..];
-            let name_end = r
-                .find(|c: char| c.is_whitespace() || c == '>' || c == '/')
-                .unwrap();
+            let name_end = r.find(|c: char| c.is_whitespace() || c == '>' || c == '/').unwrap();
             let name = r[..name_end].to_string();
             let mut a = &r[name_end..];
             let mut attrs = Vec::new();
@@ -198,35 +139,18 @@ fn parse(xml: &str) -> Vec<Element> {
                 }
                 let eq = a.find('=').unwrap();
                 let key = a[..eq].to_string();
-                assert!(
-                    key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'),
-                    "attribute name {key:?}"
-                );
+                assert!(key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_'), "attribute name {key:?}");
                 assert!(a[eq + 1..].starts_with('"'));
                 let vstart = eq + 2;
                 let vend = a[vstart..].find('"').unwrap() + vstart;
                 let raw = &a[vstart..vend];
-                assert!(
-                    !raw.contains('<') && !raw.contains('\n') && !raw.contains('\t'),
-                    "raw {raw:?}"
-                );
-                assert!(
-                    attrs.iter().all(|(k, _): &(String, String)| *k != key),
-                    "duplicate attribute {key}"
-                );
+                assert!(!raw.contains('<') && !raw.contains('\n') && !raw.contains('\t'), "raw {raw:?}");
+                assert!(attrs.iter().all(|(k, _): &(String, String)| *k != key), "duplicate attribute {key}");
                 attrs.push((key, unescape(raw)));
                 a = &a[vend + 1..];
             }
-            let path = if stack.is_empty() {
-                name.clone()
-            } else {
-                format!("{}/{}", stack.join("/"), name)
-            };
-            out.push(Element {
-                name: name.clone(),
-                attrs,
-                path,
-            });
+            let path = if stack.is_empty() { name.clone() } else { format!("{}/{}", stack.join("/"), name) };
+            out.push(Element { name: name.clone(), attrs, path });
             if !self_closing {
                 stack.push(name);
             }
@@ -320,11 +244,7 @@ fn xml_is_well_formed_and_complete() {
         }
         assert!(el.iter().all(|e| e.name != "ModelExchange"));
         // element order of the schema
-        let top: Vec<&str> = el
-            .iter()
-            .filter(|e| e.path.matches('/').count() == 1)
-            .map(|e| e.name.as_str())
-            .collect();
+        let top: Vec<&str> = el.iter().filter(|e| e.path.matches('/').count() == 1).map(|e| e.name.as_str()).collect();
         let order = [
             "CoSimulation",
             "UnitDefinitions",
@@ -334,20 +254,14 @@ fn xml_is_well_formed_and_complete() {
             "ModelVariables",
             "ModelStructure",
         ];
-        let pos: Vec<usize> = top
-            .iter()
-            .map(|n| order.iter().position(|o| o == n).unwrap())
-            .collect();
+        let pos: Vec<usize> = top.iter().map(|n| order.iter().position(|o| o == n).unwrap()).collect();
         assert!(pos.windows(2).all(|w| w[0] < w[1]), "{top:?}");
         // variables in order, with their value references
         let svs: Vec<&Element> = el.iter().filter(|e| e.name == "ScalarVariable").collect();
         assert_eq!(svs.len(), d.variables.len());
         for (sv, v) in svs.iter().zip(&d.variables) {
             assert_eq!(sv.get("name"), Some(v.name.as_str()));
-            assert_eq!(
-                sv.get("valueReference").unwrap().parse::<u32>().unwrap(),
-                v.value_reference
-            );
+            assert_eq!(sv.get("valueReference").unwrap().parse::<u32>().unwrap(), v.value_reference);
             assert_eq!(sv.get("causality"), Some(v.causality.as_str()));
             assert_eq!(sv.get("variability"), Some(v.variability.as_str()));
             assert_eq!(
@@ -384,10 +298,7 @@ fn xml_is_well_formed_and_complete() {
                 Kind::Enumeration(e) => {
                     assert_eq!(t.get("declaredType"), Some(e.type_name.as_str()))
                 }
-                Kind::Boolean(b) => assert_eq!(
-                    t.get("start"),
-                    b.start.map(|s| if s { "true" } else { "false" })
-                ),
+                Kind::Boolean(b) => assert_eq!(t.get("start"), b.start.map(|s| if s { "true" } else { "false" })),
                 Kind::Integer(i) => {
                     assert_eq!(t.get("start").map(|s| s.parse::<i32>().unwrap()), i.start)
                 }
@@ -397,21 +308,8 @@ fn xml_is_well_formed_and_complete() {
         assert_eq!(indices(&el, "Derivatives"), d.derivatives());
         assert_eq!(indices(&el, "InitialUnknowns"), d.initial_unknowns());
         // log categories: built-ins first, no duplicates, the model's own included
-        let cats: Vec<&str> = el
-            .iter()
-            .filter(|e| e.name == "Category")
-            .map(|e| e.get("name").unwrap())
-            .collect();
-        assert_eq!(
-            &cats[..5],
-            &[
-                "logStatusWarning",
-                "logStatusDiscard",
-                "logStatusError",
-                "logStatusFatal",
-                "logAll"
-            ]
-        );
+        let cats: Vec<&str> = el.iter().filter(|e| e.name == "Category").map(|e| e.get("name").unwrap()).collect();
+        assert_eq!(&cats[..5], &["logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal", "logAll"]);
         let mut dedup = cats.clone();
         dedup.sort();
         dedup.dedup();
@@ -488,15 +386,9 @@ fn var<'a>(d: &'a mut ModelDescription, name: &str) -> &'a mut Variable {
 #[test]
 fn validation_catches_each_rule() {
     use Variability::*;
-    expect_problem("duplicate name", "not unique", |d| {
-        var(d, "u").name = "y".into()
-    });
-    expect_problem("duplicate vr", "value reference 3 of base type Real", |d| {
-        var(d, "u").value_reference = 3
-    });
-    expect_problem("enum shares Integer vrs", "base type Integer", |d| {
-        var(d, "steps").value_reference = 0
-    });
+    expect_problem("duplicate name", "not unique", |d| var(d, "u").name = "y".into());
+    expect_problem("duplicate vr", "value reference 3 of base type Real", |d| var(d, "u").value_reference = 3);
+    expect_problem("enum shares Integer vrs", "base type Integer", |d| var(d, "steps").value_reference = 0);
     expect_problem("parameter without start", "start value is required", |d| {
         if let Kind::Real(r) = &mut var(d, "a").kind {
             r.start = None;
@@ -517,42 +409,27 @@ fn validation_catches_each_rule() {
             r.start = Some(0.0);
         }
     });
-    expect_problem(
-        "input with initial",
-        "initial=\"exact\" is not allowed",
-        |d| var(d, "u").initial = Some(Initial::Exact),
-    );
-    expect_problem(
-        "parameter approx",
-        "initial=\"approx\" is not allowed",
-        |d| var(d, "a").initial = Some(Initial::Approx),
-    );
-    expect_problem(
-        "calculated parameter exact",
-        "initial=\"exact\" is not allowed",
-        |d| var(d, "tau").initial = Some(Initial::Exact),
-    );
-    expect_problem(
-        "continuous integer",
-        "only Real variables can be continuous",
-        |d| var(d, "steps").variability = Continuous,
-    );
-    expect_problem("continuous parameter", "is not allowed", |d| {
-        var(d, "a").variability = Continuous
+    expect_problem("input with initial", "initial=\"exact\" is not allowed", |d| {
+        var(d, "u").initial = Some(Initial::Exact)
     });
-    expect_problem("constant input", "is not allowed", |d| {
-        var(d, "u").variability = Constant
+    expect_problem("parameter approx", "initial=\"approx\" is not allowed", |d| {
+        var(d, "a").initial = Some(Initial::Approx)
     });
-    expect_problem("discrete independent", "is not allowed", |d| {
-        var(d, "time").variability = Discrete
+    expect_problem("calculated parameter exact", "initial=\"exact\" is not allowed", |d| {
+        var(d, "tau").initial = Some(Initial::Exact)
     });
+    expect_problem("continuous integer", "only Real variables can be continuous", |d| {
+        var(d, "steps").variability = Continuous
+    });
+    expect_problem("continuous parameter", "is not allowed", |d| var(d, "a").variability = Continuous);
+    expect_problem("constant input", "is not allowed", |d| var(d, "u").variability = Constant);
+    expect_problem("discrete independent", "is not allowed", |d| var(d, "time").variability = Discrete);
     expect_problem("boolean independent", "must be Real", |d| {
         let b = var(d, "small");
         b.causality = Causality::Independent;
     });
     expect_problem("two independents", "more than one", |d| {
-        d.variables
-            .push(Variable::real("time2", 50).causality(Causality::Independent))
+        d.variables.push(Variable::real("time2", 50).causality(Causality::Independent))
     });
     expect_problem("derivative of nothing", "does not exist", |d| {
         if let Kind::Real(r) = &mut var(d, "der(x)").kind {
@@ -575,52 +452,30 @@ fn validation_catches_each_rule() {
         }
     });
     expect_problem("two derivatives of x", "already has the derivative", |d| {
-        d.variables
-            .push(Variable::real("der2", 60).derivative_of(model::vr::X))
+        d.variables.push(Variable::real("der2", 60).derivative_of(model::vr::X))
     });
-    expect_problem(
-        "discrete derivative",
-        "a derivative must be continuous",
-        |d| {
-            d.variables.push(
-                Variable::real("xd", 61)
-                    .variability(Discrete)
-                    .initial(Initial::Exact)
-                    .start(0.0),
-            );
-            d.variables.push(
-                Variable::real("der(xd)", 62)
-                    .variability(Discrete)
-                    .derivative_of(61),
-            );
-        },
-    );
+    expect_problem("discrete derivative", "a derivative must be continuous", |d| {
+        d.variables.push(Variable::real("xd", 61).variability(Discrete).initial(Initial::Exact).start(0.0));
+        d.variables.push(Variable::real("der(xd)", 62).variability(Discrete).derivative_of(61));
+    });
     expect_problem("undefined unit", "unit 'kg' is not defined", |d| {
         *var(d, "u") = Variable::real("u", model::vr::U).input(0.0).unit("kg")
     });
-    expect_problem(
-        "undefined display unit",
-        "display unit 'h' is not defined",
-        |d| {
-            if let Kind::Real(r) = &mut var(d, "tau").kind {
-                r.display_unit = Some("h".into());
-            }
-        },
-    );
+    expect_problem("undefined display unit", "display unit 'h' is not defined", |d| {
+        if let Kind::Real(r) = &mut var(d, "tau").kind {
+            r.display_unit = Some("h".into());
+        }
+    });
     expect_problem("display unit without unit", "without a unit", |d| {
         if let Kind::Real(r) = &mut var(d, "u").kind {
             r.display_unit = Some("ms".into());
         }
     });
-    expect_problem(
-        "undefined enum type",
-        "enumeration type 'Nope' is not defined",
-        |d| {
-            if let Kind::Enumeration(e) = &mut var(d, "method").kind {
-                e.type_name = "Nope".into();
-            }
-        },
-    );
+    expect_problem("undefined enum type", "enumeration type 'Nope' is not defined", |d| {
+        if let Kind::Enumeration(e) = &mut var(d, "method").kind {
+            e.type_name = "Nope".into();
+        }
+    });
     expect_problem("enum start not an item", "start 2 is not an item", |d| {
         if let Kind::Enumeration(e) = &mut var(d, "method").kind {
             e.start = Some(2);
@@ -632,10 +487,7 @@ fn validation_catches_each_rule() {
         }
     });
     expect_problem("min > max", "min > max", |d| {
-        *var(d, "k") = Variable::real("k", model::vr::K)
-            .parameter(Tunable, 1.0)
-            .min(2.0)
-            .max(1.0)
+        *var(d, "k") = Variable::real("k", model::vr::K).parameter(Tunable, 1.0).min(2.0).max(1.0)
     });
     expect_problem("start below min", "outside [min, max]", |d| {
         if let Kind::Real(r) = &mut var(d, "a").kind {
@@ -643,28 +495,15 @@ fn validation_catches_each_rule() {
         }
     });
     expect_problem("integer start above max", "outside", |d| {
-        d.variables
-            .push(Variable::integer("n", 70).parameter(Fixed, 11).max(10));
+        d.variables.push(Variable::integer("n", 70).parameter(Fixed, 11).max(10));
     });
-    expect_problem("bad model identifier", "not a C identifier", |d| {
-        d.model_identifier = "my-model".into()
-    });
-    expect_problem("empty model identifier", "not a C identifier", |d| {
-        d.model_identifier.clear()
-    });
+    expect_problem("bad model identifier", "not a C identifier", |d| d.model_identifier = "my-model".into());
+    expect_problem("empty model identifier", "not a C identifier", |d| d.model_identifier.clear());
     expect_problem("empty GUID", "guid is empty", |d| d.guid.clear());
-    expect_problem("empty model name", "modelName is empty", |d| {
-        d.model_name.clear()
-    });
-    expect_problem("newline in a name", "control character", |d| {
-        var(d, "u").name = "u\nv".into()
-    });
-    expect_problem("XML-incompatible description", "XML 1.0", |d| {
-        var(d, "u").description = "bell\u{7}".into()
-    });
-    expect_problem("structured name", "structured", |d| {
-        var(d, "u").name = "1u".into()
-    });
+    expect_problem("empty model name", "modelName is empty", |d| d.model_name.clear());
+    expect_problem("newline in a name", "control character", |d| var(d, "u").name = "u\nv".into());
+    expect_problem("XML-incompatible description", "XML 1.0", |d| var(d, "u").description = "bell\u{7}".into());
+    expect_problem("structured name", "structured", |d| var(d, "u").name = "1u".into());
     expect_problem("duplicate log category", "defined twice", |d| {
         d.log_categories.push(LogCategory::new("logStep", "again"))
     });
@@ -672,23 +511,11 @@ fn validation_catches_each_rule() {
         d.unit_definitions.push(Unit::new("s", BaseUnit::default()))
     });
     expect_problem("zero unit factor", "factor is 0", |d| {
-        d.unit_definitions.push(Unit::new(
-            "z",
-            BaseUnit {
-                factor: 0.0,
-                ..Default::default()
-            },
-        ))
+        d.unit_definitions.push(Unit::new("z", BaseUnit { factor: 0.0, ..Default::default() }))
     });
-    expect_problem("enum without items", "has no items", |d| {
-        d.type_definitions.push(EnumType::new("Empty", ""))
-    });
+    expect_problem("enum without items", "has no items", |d| d.type_definitions.push(EnumType::new("Empty", "")));
     expect_problem("enum duplicate values", "value 1 is used twice", |d| {
-        d.type_definitions[0].items.push(fmi2::EnumItem {
-            name: "Again".into(),
-            value: 1,
-            description: String::new(),
-        })
+        d.type_definitions[0].items.push(fmi2::EnumItem { name: "Again".into(), value: 1, description: String::new() })
     });
     expect_problem("zero step", "stepSize must be positive", |d| {
         d.default_experiment = Some(DefaultExperiment::new(0.0, 1.0, 0.0))
@@ -723,23 +550,8 @@ fn builder_refuses_a_boolean_start_on_a_real() {
 #[test]
 fn lookups() {
     let d = toy();
-    assert_eq!(
-        d.variable(fmi2::description::BaseType::Integer, 0)
-            .unwrap()
-            .name,
-        "method"
-    );
-    assert_eq!(
-        d.variable(fmi2::description::BaseType::Real, 0)
-            .unwrap()
-            .name,
-        "time"
-    );
-    assert!(d
-        .variable(fmi2::description::BaseType::Boolean, 2)
-        .is_none());
-    assert_eq!(
-        d.variable_by_name("der(x)").unwrap().value_reference,
-        model::vr::DER_X
-    );
+    assert_eq!(d.variable(fmi2::description::BaseType::Integer, 0).unwrap().name, "method");
+    assert_eq!(d.variable(fmi2::description::BaseType::Real, 0).unwrap().name, "time");
+    assert!(d.variable(fmi2::description::BaseType::Boolean, 2).is_none());
+    assert_eq!(d.variable_by_name("der(x)").unwrap().value_reference, model::vr::DER_X);
 }

@@ -33,8 +33,7 @@ unsafe impl GlobalAlloc for Counting {
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
         let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
-        let _ =
-            LIVE_BYTES.try_with(|c| c.set(c.get() + new_size as isize - layout.size() as isize));
+        let _ = LIVE_BYTES.try_with(|c| c.set(c.get() + new_size as isize - layout.size() as isize));
         System.realloc(ptr, layout, new_size)
     }
 }
@@ -55,26 +54,11 @@ fn importer_step(c: fmi2::types::Component, t: f64, h: f64, u: f64) -> f64 {
     let mut sum = 0.0;
     unsafe {
         for i in 0..10 {
-            let (v, x) = if i % 2 == 0 {
-                (vr::U, u + i as f64)
-            } else {
-                (vr::K, 1.0 + i as f64 * 1e-3)
-            };
+            let (v, x) = if i % 2 == 0 { (vr::U, u + i as f64) } else { (vr::K, 1.0 + i as f64 * 1e-3) };
             assert_eq!(fmi2SetReal(c, &v, 1, &x), Status::Ok);
         }
         assert_eq!(fmi2DoStep(c, t, h, 1), Status::Ok);
-        let outs = [
-            vr::X,
-            vr::DER_X,
-            vr::Y,
-            vr::TIME,
-            vr::TAU,
-            vr::A,
-            vr::U,
-            vr::K,
-            vr::X_MAX,
-            vr::THRESHOLD,
-        ];
+        let outs = [vr::X, vr::DER_X, vr::Y, vr::TIME, vr::TAU, vr::A, vr::U, vr::K, vr::X_MAX, vr::THRESHOLD];
         for v in outs {
             let mut x = 0.0;
             assert_eq!(fmi2GetReal(c, &v, 1, &mut x), Status::Ok);
@@ -87,39 +71,14 @@ fn importer_step(c: fmi2::types::Component, t: f64, h: f64, u: f64) -> f64 {
 /// The same with one batch call each: fmi2SetReal(10 values), fmi2DoStep, fmi2GetReal(10 values).
 #[inline(never)]
 fn importer_step_batched(c: fmi2::types::Component, t: f64, h: f64, u: f64) -> f64 {
-    const INS: [u32; 10] = [
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-    ];
-    const OUTS: [u32; 10] = [
-        vr::X,
-        vr::DER_X,
-        vr::Y,
-        vr::TIME,
-        vr::TAU,
-        vr::A,
-        vr::U,
-        vr::K,
-        vr::X_MAX,
-        vr::THRESHOLD,
-    ];
+    const INS: [u32; 10] = [vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K];
+    const OUTS: [u32; 10] = [vr::X, vr::DER_X, vr::Y, vr::TIME, vr::TAU, vr::A, vr::U, vr::K, vr::X_MAX, vr::THRESHOLD];
     let vals = [u, 1.0, u, 1.0, u, 1.0, u, 1.0, u, 1.001];
     let mut out = [0.0; 10];
     unsafe {
         assert_eq!(fmi2SetReal(c, INS.as_ptr(), 10, vals.as_ptr()), Status::Ok);
         assert_eq!(fmi2DoStep(c, t, h, 1), Status::Ok);
-        assert_eq!(
-            fmi2GetReal(c, OUTS.as_ptr(), 10, out.as_mut_ptr()),
-            Status::Ok
-        );
+        assert_eq!(fmi2GetReal(c, OUTS.as_ptr(), 10, out.as_mut_ptr()), Status::Ok);
     }
     out.iter().sum()
 }
@@ -150,11 +109,7 @@ fn batched_set_step_get_do_not_allocate() {
     eprintln!(
         "importer step (SetReal of 10 + DoStep + GetReal of 10): {:.0} ns ({} build)",
         elapsed.as_nanos() as f64 / n as f64,
-        if cfg!(debug_assertions) {
-            "debug"
-        } else {
-            "release"
-        }
+        if cfg!(debug_assertions) { "debug" } else { "release" }
     );
 }
 
@@ -184,37 +139,16 @@ fn set_step_get_do_not_allocate() {
     eprintln!(
         "importer step (10 SetReal + DoStep + 10 GetReal): {:.0} ns ({} build)",
         elapsed.as_nanos() as f64 / n as f64,
-        if cfg!(debug_assertions) {
-            "debug"
-        } else {
-            "release"
-        }
+        if cfg!(debug_assertions) { "debug" } else { "release" }
     );
     // also a batch call of 10
-    let vrs = [
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-        vr::U,
-        vr::K,
-    ];
+    let vrs = [vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K];
     let vals = [0.5, 1.0, 0.5, 1.0, 0.5, 1.0, 0.5, 1.0, 0.5, 1.0];
     let mut out = [0.0; 10];
     let before = allocs();
     unsafe {
-        assert_eq!(
-            fmi2SetReal(f.c, vrs.as_ptr(), 10, vals.as_ptr()),
-            Status::Ok
-        );
-        assert_eq!(
-            fmi2GetReal(f.c, vrs.as_ptr(), 10, out.as_mut_ptr()),
-            Status::Ok
-        );
+        assert_eq!(fmi2SetReal(f.c, vrs.as_ptr(), 10, vals.as_ptr()), Status::Ok);
+        assert_eq!(fmi2GetReal(f.c, vrs.as_ptr(), 10, out.as_mut_ptr()), Status::Ok);
         let mut b = 0;
         assert_eq!(fmi2GetBoolean(f.c, &vr::SMALL, 1, &mut b), Status::Ok);
         let mut i = 0;

@@ -96,9 +96,7 @@ fn panic_in_do_step_is_caught() {
         assert_eq!(fmi2DoStep(f.c, 1.0, 1.0, 0), Status::Error);
         let msg = f.last_error();
         assert!(
-            msg.contains("fmi2DoStep")
-                && msg.contains("panic")
-                && msg.contains("do_step panics at t = 1"),
+            msg.contains("fmi2DoStep") && msg.contains("panic") && msg.contains("do_step panics at t = 1"),
             "{msg}"
         );
         assert_eq!(inst_state(&f), fmi2::State::Error);
@@ -122,33 +120,18 @@ fn panic_in_get_and_check_is_caught() {
         assert!(f.last_error().contains("get_real(2) panics"));
         assert_eq!(fmi2Reset(f.c), Status::Ok);
         assert_eq!(fmi2SetReal(f.c, &1, 1, &13.0), Status::Error);
-        assert!(f
-            .last_error()
-            .contains("fmi2SetReal: panic: unlucky number"));
+        assert!(f.last_error().contains("fmi2SetReal: panic: unlucky number"));
     }
 }
 
 #[test]
 fn panic_or_refusal_in_instantiate_gives_null() {
-    let rec = Fmu::try_new("p", GUID, Some("file:///panic"), false)
-        .err()
-        .unwrap();
+    let rec = Fmu::try_new("p", GUID, Some("file:///panic"), false).err().unwrap();
     let r = rec.records.lock().unwrap().clone();
-    assert!(
-        r.iter().any(|r| r
-            .message
-            .contains("fmi2Instantiate: panic: instantiate panics on request")),
-        "{r:?}"
-    );
-    let rec = Fmu::try_new("p", GUID, Some("file:///refuse"), false)
-        .err()
-        .unwrap();
+    assert!(r.iter().any(|r| r.message.contains("fmi2Instantiate: panic: instantiate panics on request")), "{r:?}");
+    let rec = Fmu::try_new("p", GUID, Some("file:///refuse"), false).err().unwrap();
     let r = rec.records.lock().unwrap().clone();
-    assert!(
-        r.iter()
-            .any(|r| r.message == "fmi2Instantiate: refusing on request"),
-        "{r:?}"
-    );
+    assert!(r.iter().any(|r| r.message == "fmi2Instantiate: refusing on request"), "{r:?}");
 }
 
 #[test]
@@ -184,21 +167,12 @@ fn invalid_description_is_refused_at_instantiate() {
     let name = CString::new("b").unwrap();
     let guid = CString::new("{b}").unwrap();
     let c = unsafe {
-        fmi2::ffi::instantiate::<Broken>(
-            name.as_ptr(),
-            1,
-            guid.as_ptr() as *const c_char,
-            null(),
-            &cb,
-            0,
-            0,
-        )
+        fmi2::ffi::instantiate::<Broken>(name.as_ptr(), 1, guid.as_ptr() as *const c_char, null(), &cb, 0, 0)
     };
     assert!(c.is_null());
     let r = rec.records.lock().unwrap().clone();
     assert!(
-        r[0].message.contains("model description is invalid")
-            && r[0].message.contains("start value is required"),
+        r[0].message.contains("model description is invalid") && r[0].message.contains("start value is required"),
         "{r:?}"
     );
 }

@@ -28,13 +28,7 @@ fn accepted_forms() {
     }
     assert_eq!(ok("file:///%C3%A9t%C3%A9"), Some(PathBuf::from("/été")));
     assert_eq!(ok("file:///a%2Fb"), Some(PathBuf::from("/a/b")));
-    for root in [
-        "file:///",
-        "file:/",
-        "file://localhost",
-        "file://localhost/",
-        "/",
-    ] {
+    for root in ["file:///", "file:/", "file://localhost", "file://localhost/", "/"] {
         assert_eq!(ok(root), Some(PathBuf::from("/")), "{root}");
     }
 }

@@ -170,7 +170,12 @@ pub unsafe extern "C" fn af_arm_set_inputs(arm: *mut AfArm, inputs: *const AfArm
 /// # Safety
 /// `arm` is NULL or a live handle; `elapsed_out` is NULL or a valid pointer.
 #[no_mangle]
-pub unsafe extern "C" fn af_arm_step(arm: *mut AfArm, dt: f64, stop_at_exhaustion: c_int, elapsed_out: *mut f64) -> AfStatus {
+pub unsafe extern "C" fn af_arm_step(
+    arm: *mut AfArm,
+    dt: f64,
+    stop_at_exhaustion: c_int,
+    elapsed_out: *mut f64,
+) -> AfStatus {
     guard("af_arm_step", || {
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
         let elapsed = match arm.step(dt, stop_at_exhaustion != 0)? {

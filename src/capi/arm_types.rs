@@ -97,7 +97,11 @@ impl AfArmParameters {
                 elbow: Population { mean: self.elbow_mean, sd: self.elbow_sd },
             },
             AF_STRENGTH_POSTURE => StrengthModel::Posture(StrengthCoefficients::stobbe_scaled_to_table5()),
-            other => return Err(invalid(format!("invalid strength mode = {other}: expected AF_STRENGTH_FIXED or AF_STRENGTH_POSTURE"))),
+            other => {
+                return Err(invalid(format!(
+                    "invalid strength mode = {other}: expected AF_STRENGTH_FIXED or AF_STRENGTH_POSTURE"
+                )))
+            }
         };
         Ok(ArmParameters {
             body_mass: self.body_mass,
@@ -113,7 +117,6 @@ impl AfArmParameters {
         })
     }
 }
-
 
 /// Loads on the hand for `af_arm_joint_torques`.
 #[repr(C)]

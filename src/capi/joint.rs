@@ -24,7 +24,9 @@ pub(crate) fn recovery_mode(mode: AfRecoveryMode) -> Result<RecoveryMode, Failur
     match mode {
         AF_RECOVERY_PAPER => Ok(RecoveryMode::Paper),
         AF_RECOVERY_SIMULTANEOUS => Ok(RecoveryMode::Simultaneous),
-        other => Err(invalid(format!("invalid recovery mode = {other}: expected AF_RECOVERY_PAPER or AF_RECOVERY_SIMULTANEOUS"))),
+        other => Err(invalid(format!(
+            "invalid recovery mode = {other}: expected AF_RECOVERY_PAPER or AF_RECOVERY_SIMULTANEOUS"
+        ))),
     }
 }
 

@@ -274,10 +274,12 @@ impl CoSimModel for ArmFmu {
         match INTEGERS.get(vr as usize) {
             Some(IntVar::StrengthMode) => self.settings.strength_mode = value,
             Some(IntVar::RecoveryMode) => {
-                p.recovery_mode = if value == RECOVERY_SIMULTANEOUS { RecoveryMode::Simultaneous } else { RecoveryMode::Paper }
+                p.recovery_mode =
+                    if value == RECOVERY_SIMULTANEOUS { RecoveryMode::Simultaneous } else { RecoveryMode::Paper }
             }
             Some(IntVar::PenaltyForm) => {
-                p.discomfort.penalty = if value == PENALTY_AS_PRINTED { PenaltyForm::AsPrinted } else { PenaltyForm::VanishingInside }
+                p.discomfort.penalty =
+                    if value == PENALTY_AS_PRINTED { PenaltyForm::AsPrinted } else { PenaltyForm::VanishingInside }
             }
             None => return,
         }

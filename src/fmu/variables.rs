@@ -153,33 +153,60 @@ fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
     let output = |name: String, unit: &str, what: &str| Variable::real(name, vr).output().unit(unit).description(what);
     let vr_of = |x: RealVar| all.iter().position(|&y| y == x).expect("state in the table") as u32;
     match var {
-        Q(k) => input(format!("q{}", k + 1), "rad", i.q[k], "joint variable (modified DH; 0 = arm hanging, flexion negative)")
-            .display_unit("deg"),
+        Q(k) => input(
+            format!("q{}", k + 1),
+            "rad",
+            i.q[k],
+            "joint variable (modified DH; 0 = arm hanging, flexion negative)",
+        )
+        .display_unit("deg"),
         Qd(k) => input(format!("qd{}", k + 1), "rad/s", 0.0, "joint velocity").display_unit("deg/s"),
         Qdd(k) => input(format!("qdd{}", k + 1), "rad/s2", 0.0, "joint acceleration").display_unit("deg/s2"),
         LoadMass => input("load_mass".into(), "kg", i.load_mass, "tool mass held in the hand").min(0.0),
-        Thrust => input("thrust".into(), "N", i.thrust, "drilling thrust along the forearm axis, pushing the hand toward the elbow"),
-        Force(k) => input(format!("force_{}", ["x", "y", "z"][k]), "N", 0.0, "extra force on the hand, base frame (x forward, z up)"),
+        Thrust => input(
+            "thrust".into(),
+            "N",
+            i.thrust,
+            "drilling thrust along the forearm axis, pushing the hand toward the elbow",
+        ),
+        Force(k) => input(
+            format!("force_{}", ["x", "y", "z"][k]),
+            "N",
+            0.0,
+            "extra force on the hand, base frame (x forward, z up)",
+        ),
         BodyMass => param("body_mass", "kg", p.body_mass, "body mass M (Eq. 7)").min(0.0),
         BodyHeight => param("body_height", "m", p.body_height, "body height H (Eq. 8)").min(0.0),
         Gravity => param("gravity", "m/s2", p.gravity, "gravitational acceleration").min(0.0),
-        ToolOffset => param("tool_offset", "m", p.tool_offset, "tool centre of mass beyond the wrist on the forearm axis").min(0.0),
+        ToolOffset => {
+            param("tool_offset", "m", p.tool_offset, "tool centre of mass beyond the wrist on the forearm axis")
+                .min(0.0)
+        }
         FatigueRate => param("fatigue_rate", "1/s", p.rates.fatigue, "fatigue rate k (Eq. 2); the paper: 1 per minute")
             .display_unit("1/min")
             .min(0.0),
-        RecoveryRate => param("recovery_rate", "1/s", p.rates.recovery, "recovery rate R (Eq. 3); the paper: 2.4 per minute")
-            .display_unit("1/min")
-            .min(0.0),
+        RecoveryRate => {
+            param("recovery_rate", "1/s", p.rates.recovery, "recovery rate R (Eq. 3); the paper: 2.4 per minute")
+                .display_unit("1/min")
+                .min(0.0)
+        }
         StrengthZ => param("strength_z", "1", p.strength_z, "population position z: strength = mean + z SD")
             .min(-MAX_ABS_Z)
             .max(MAX_ABS_Z),
         StrengthMean(j) => {
             let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j];
-            param(&format!("{}.strength_mean", JOINTS[j]), "N.m", pop.mean, "mean flexion strength (fixed mode; Table 5)").min(0.0)
+            param(
+                &format!("{}.strength_mean", JOINTS[j]),
+                "N.m",
+                pop.mean,
+                "mean flexion strength (fixed mode; Table 5)",
+            )
+            .min(0.0)
         }
         StrengthSd(j) => {
             let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j];
-            param(&format!("{}.strength_sd", JOINTS[j]), "N.m", pop.sd, "SD of flexion strength (fixed mode; Table 5)").min(0.0)
+            param(&format!("{}.strength_sd", JOINTS[j]), "N.m", pop.sd, "SD of flexion strength (fixed mode; Table 5)")
+                .min(0.0)
         }
         ShoulderAngleOffset => param(
             "strength.shoulder_angle_offset",
@@ -188,7 +215,10 @@ fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
             "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)",
         )
         .display_unit("deg"),
-        EnduranceCap => param("endurance_cap", "s", DEFAULT_ENDURANCE_CAP, "endurance reported when the joint never exhausts").min(0.0),
+        EnduranceCap => {
+            param("endurance_cap", "s", DEFAULT_ENDURANCE_CAP, "endurance reported when the joint never exhausts")
+                .min(0.0)
+        }
         Range(j, r) => {
             let range = [d.shoulder, d.elbow][j];
             let (what, start, unit) = match r {
@@ -197,24 +227,37 @@ fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
                 RangeVar::Neutral => ("neutral", range.neutral, "rad"),
                 RangeVar::Weight => ("weight", range.weight, "1"),
             };
-            let v = param(&format!("discomfort.{}.{what}", JOINTS[j]), unit, start, "discomfort (Eq. 12-15), flexion angle, flexion positive");
+            let v = param(
+                &format!("discomfort.{}.{what}", JOINTS[j]),
+                unit,
+                start,
+                "discomfort (Eq. 12-15), flexion angle, flexion positive",
+            );
             if unit == "rad" {
                 v.display_unit("deg")
             } else {
                 v.min(0.0)
             }
         }
-        Tau(k) => output(format!("tau{}", k + 1), "N.m", "actuator torque, robotics sign convention (inverse dynamics)"),
+        Tau(k) => {
+            output(format!("tau{}", k + 1), "N.m", "actuator torque, robotics sign convention (inverse dynamics)")
+        }
         Joint(j, x) => {
             let n = JOINTS[j];
             match x {
                 JointVar::Load => output(format!("{n}.load"), "N.m", "flexion load (>= 0)"),
-                JointVar::StrengthMax => output(format!("{n}.strength_max"), "N.m", "maximum strength now (mean + z SD)"),
+                JointVar::StrengthMax => {
+                    output(format!("{n}.strength_max"), "N.m", "maximum strength now (mean + z SD)")
+                }
                 JointVar::Strength => output(format!("{n}.strength"), "N.m", "current strength (continuous state)"),
                 JointVar::U => output(format!("{n}.U"), "s", "fatigue index U (Eq. 1, continuous state)"),
-                JointVar::FatigueLevel => output(format!("{n}.fatigue_level"), "1", "ln(strength_max/strength), Table 6 'U of 30 s'"),
+                JointVar::FatigueLevel => {
+                    output(format!("{n}.fatigue_level"), "1", "ln(strength_max/strength), Table 6 'U of 30 s'")
+                }
                 JointVar::LoadRatio => output(format!("{n}.load_ratio"), "1", "load / strength_max"),
-                JointVar::Endurance => output(format!("{n}.endurance"), "s", "time left at this load until strength = load (capped)"),
+                JointVar::Endurance => {
+                    output(format!("{n}.endurance"), "s", "time left at this load until strength = load (capped)")
+                }
                 JointVar::Discomfort => output(format!("{n}.discomfort"), "1", "discomfort (Eq. 12) of this joint"),
                 JointVar::DerStrength => Variable::real(format!("der({n}.strength)"), vr)
                     .unit("N.m/s")
@@ -290,7 +333,9 @@ pub fn description() -> ModelDescription {
     for (vr, v) in BOOLEANS.iter().enumerate() {
         let vr = vr as u32;
         vars.push(match v {
-            BoolVar::Resting => Variable::boolean("resting", vr).input(false).description("the arm rests: no fatigue, recovery by Eq. 3"),
+            BoolVar::Resting => Variable::boolean("resting", vr)
+                .input(false)
+                .description("the arm rests: no fatigue, recovery by Eq. 3"),
             BoolVar::StopAtExhaustion => Variable::boolean("stop_at_exhaustion", vr)
                 .parameter(Variability::Tunable, false)
                 .description("end a step at the exact exhaustion time with fmi2Discard"),

@@ -1,7 +1,6 @@
 //! The paper's printed numbers (Tables 5 and 6), shared by the tests.
 #![allow(dead_code)]
 
-
 /// Population positions of Table 6's columns (header misprint fixed, NOTES.md).
 pub const Z: [f64; 5] = [-2.0, -1.0, 0.0, 1.0, 2.0];
 

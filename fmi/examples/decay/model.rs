@@ -13,8 +13,8 @@
 //! A step whose new `x` is not finite fails (`StepOutcome::Error`).
 
 use fmi2::{
-    BaseUnit, CoSimModel, DefaultExperiment, EnumType, LogCategory, ModelDescription,
-    NamingConvention, Status, StepOutcome, Unit, Variability, Variable,
+    BaseUnit, CoSimModel, DefaultExperiment, EnumType, LogCategory, ModelDescription, NamingConvention, Status,
+    StepOutcome, Unit, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -85,83 +85,39 @@ impl Decay {
 fn build() -> ModelDescription {
     use Variability::*;
     let mut d = ModelDescription::new("Decay", "decay", GUID);
-    d.description =
-        "First-order decay x' = -a*x + u, y = k*x (test model of the fmi2 crate)".into();
+    d.description = "First-order decay x' = -a*x + u, y = k*x (test model of the fmi2 crate)".into();
     d.author = "fmi2 crate".into();
     d.version = "1.0".into();
     d.variable_naming_convention = NamingConvention::Structured;
-    d.log_categories = vec![LogCategory::new(
-        "logStep",
-        "One message per communication step",
-    )];
+    d.log_categories = vec![LogCategory::new("logStep", "One message per communication step")];
     d.unit_definitions = vec![
-        Unit::new(
-            "1/s",
-            BaseUnit {
-                s: -1,
-                ..Default::default()
-            },
-        ),
-        Unit::new(
-            "s",
-            BaseUnit {
-                s: 1,
-                ..Default::default()
-            },
-        )
-        .display("ms", 1000.0, 0.0),
+        Unit::new("1/s", BaseUnit { s: -1, ..Default::default() }),
+        Unit::new("s", BaseUnit { s: 1, ..Default::default() }).display("ms", 1000.0, 0.0),
     ];
     d.type_definitions = vec![EnumType::new("Method", "Integration method")
         .item("Euler", EULER, "explicit Euler")
         .item("Exact", EXACT, "exact solution for constant u")];
     d.default_experiment = Some(DefaultExperiment::new(0.0, 10.0, 0.1));
     d.variables = vec![
-        Variable::real("time", vr::TIME)
-            .causality(fmi2::Causality::Independent)
-            .description("Simulation time"),
-        Variable::real("x", vr::X)
-            .initial(fmi2::Initial::Exact)
-            .start(1.0)
-            .description("State"),
-        Variable::real("der(x)", vr::DER_X)
-            .derivative_of(vr::X)
-            .description("Derivative of x"),
-        Variable::real("a", vr::A)
-            .parameter(Fixed, 1.0)
-            .min(0.0)
-            .unit("1/s")
-            .description("Decay rate, > 0"),
+        Variable::real("time", vr::TIME).causality(fmi2::Causality::Independent).description("Simulation time"),
+        Variable::real("x", vr::X).initial(fmi2::Initial::Exact).start(1.0).description("State"),
+        Variable::real("der(x)", vr::DER_X).derivative_of(vr::X).description("Derivative of x"),
+        Variable::real("a", vr::A).parameter(Fixed, 1.0).min(0.0).unit("1/s").description("Decay rate, > 0"),
         Variable::real("u", vr::U).input(0.0).description("Input"),
-        Variable::real("y", vr::Y)
-            .output()
-            .description("Output k*x"),
-        Variable::real("k", vr::K)
-            .parameter(Tunable, 1.0)
-            .description("Output gain"),
+        Variable::real("y", vr::Y).output().description("Output k*x"),
+        Variable::real("k", vr::K).parameter(Tunable, 1.0).description("Output gain"),
         Variable::real("tau", vr::TAU)
             .causality(fmi2::Causality::CalculatedParameter)
             .variability(Fixed)
             .unit("s")
             .display_unit("ms")
             .description("Time constant 1/a"),
-        Variable::real("x_max", vr::X_MAX)
-            .parameter(Fixed, 10.0)
-            .description("A step beyond it is discarded"),
-        Variable::real("threshold", vr::THRESHOLD)
-            .parameter(Tunable, 0.1)
-            .description("'small' below it"),
-        Variable::enumeration("method", vr::METHOD, "Method")
-            .parameter(Fixed, EXACT)
-            .description("Integration method"),
-        Variable::integer("steps", vr::STEPS)
-            .output()
-            .description("Steps taken"),
-        Variable::boolean("small", vr::SMALL)
-            .output()
-            .description("|x| < threshold"),
-        Variable::boolean("enable", vr::ENABLE)
-            .input(true)
-            .description("Whether u is applied"),
+        Variable::real("x_max", vr::X_MAX).parameter(Fixed, 10.0).description("A step beyond it is discarded"),
+        Variable::real("threshold", vr::THRESHOLD).parameter(Tunable, 0.1).description("'small' below it"),
+        Variable::enumeration("method", vr::METHOD, "Method").parameter(Fixed, EXACT).description("Integration method"),
+        Variable::integer("steps", vr::STEPS).output().description("Steps taken"),
+        Variable::boolean("small", vr::SMALL).output().description("|x| < threshold"),
+        Variable::boolean("enable", vr::ENABLE).input(true).description("Whether u is applied"),
     ];
     d
 }
@@ -250,10 +206,7 @@ impl CoSimModel for Decay {
     fn exit_initialization(&mut self, _start_time: f64, _log: &fmi2::Log) -> Result<(), String> {
         self.tau = 1.0 / self.a;
         if self.threshold >= self.x_max {
-            return Err(format!(
-                "threshold ({}) must be below x_max ({})",
-                self.threshold, self.x_max
-            ));
+            return Err(format!("threshold ({}) must be below x_max ({})", self.threshold, self.x_max));
         }
         Ok(())
     }
@@ -272,11 +225,7 @@ impl CoSimModel for Decay {
         }
         self.x = x;
         self.steps += 1;
-        log.log_fmt(
-            Status::Ok,
-            "logStep",
-            format_args!("t = {} x = {x} (100% done, %s %n %d)", t + h),
-        );
+        log.log_fmt(Status::Ok, "logStep", format_args!("t = {} x = {x} (100% done, %s %n %d)", t + h));
         StepOutcome::Ok
     }
 

@@ -56,14 +56,7 @@ unsafe extern "C" fn record(
 }
 
 pub fn logger() -> CallbackLogger {
-    type Fixed = unsafe extern "C" fn(
-        *mut c_void,
-        *const c_char,
-        Status,
-        *const c_char,
-        *const c_char,
-        *const c_char,
-    );
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, *const c_char);
     unsafe { std::mem::transmute::<Fixed, CallbackLogger>(record as Fixed) }
 }
 
@@ -93,12 +86,7 @@ use crate::{
 };
 
 impl Fmu {
-    pub fn try_new(
-        name: &str,
-        guid: &str,
-        location: Option<&str>,
-        logging_on: bool,
-    ) -> Result<Fmu, Box<Recorder>> {
+    pub fn try_new(name: &str, guid: &str, location: Option<&str>, logging_on: bool) -> Result<Fmu, Box<Recorder>> {
         let rec = Box::new(Recorder::default());
         let callbacks = Box::new(callbacks(&rec));
         let name = CString::new(name).unwrap();
@@ -129,16 +117,10 @@ impl Fmu {
         self.rec.records.lock().unwrap().clear();
     }
     pub fn errors(&self) -> Vec<Record> {
-        self.records()
-            .into_iter()
-            .filter(|r| r.status == Status::Error)
-            .collect()
+        self.records().into_iter().filter(|r| r.status == Status::Error).collect()
     }
     pub fn last_error(&self) -> String {
-        self.errors()
-            .last()
-            .map(|r| r.message.clone())
-            .unwrap_or_default()
+        self.errors().last().map(|r| r.message.clone()).unwrap_or_default()
     }
 
     /// The complete state as bytes (wrapper + model): equal bytes = equal instance.
@@ -149,10 +131,7 @@ impl Fmu {
             let mut n = 0usize;
             assert_eq!(fmi2SerializedFMUstateSize(self.c, s, &mut n), Status::Ok);
             let mut buf = vec![0u8; n];
-            assert_eq!(
-                fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n),
-                Status::Ok
-            );
+            assert_eq!(fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr() as *mut c_char, n), Status::Ok);
             assert_eq!(fmi2FreeFMUstate(self.c, &mut s), Status::Ok);
             assert!(s.is_null());
             buf
