@@ -320,12 +320,9 @@ def case_set_debug_logging_null_categories(ctx):
 MODEL_GUID = object()
 
 
-def _instantiate(model, lib, instance_name=b"bad", fmu_type=1, guid=MODEL_GUID, callbacks="default"):
-    messages = []
-
-    def log(env, name, status, category, message):
-        messages.append((status, message.decode("utf-8", "replace") if message else ""))
-
+def make_callbacks(log):
+    """fmi2CallbackFunctions with `log(env, name, status, category, message)` as the
+    logger (behind fmpy's proxy for the variadic call, when it has one)."""
     cb = fmi2CallbackFunctions()
     cb.logger = fmi2CallbackLoggerTYPE(log)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
@@ -336,6 +333,16 @@ def _instantiate(model, lib, instance_name=b"bad", fmu_type=1, guid=MODEL_GUID, 
         addLoggerProxy(byref(cb))
     except Exception:
         pass
+    return cb
+
+
+def _instantiate(model, lib, instance_name=b"bad", fmu_type=1, guid=MODEL_GUID, callbacks="default"):
+    messages = []
+
+    def log(env, name, status, category, message):
+        messages.append((status, message.decode("utf-8", "replace") if message else ""))
+
+    cb = make_callbacks(log)
     from pathlib import Path
 
     resources = Path(model.unzipdir, "resources").as_uri().encode()

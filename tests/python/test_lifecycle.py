@@ -7,14 +7,6 @@ import ctypes
 from ctypes import byref, c_double, c_uint, c_void_p
 
 import pytest
-from fmpy.fmi2 import (
-    fmi2CallbackAllocateMemoryTYPE,
-    fmi2CallbackFreeMemoryTYPE,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
-)
-from fmpy import calloc, free
-
 import raw_calls
 from armfmu import paper_case, same_bits
 
@@ -34,16 +26,7 @@ def test_thousand_instantiate_free_cycles(model):
     def log(env, name, status, category, message):
         messages.append(status)
 
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log)
-    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
-    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    try:
-        from fmpy.logging import addLoggerProxy
-
-        addLoggerProxy(byref(cb))
-    except Exception:
-        pass
+    cb = raw_calls.make_callbacks(log)
     from pathlib import Path
 
     resources = Path(model.unzipdir, "resources").as_uri().encode()
