@@ -91,26 +91,7 @@ fn batched_set_step_get_do_not_allocate() {
         fmi2EnterInitializationMode(f.c);
         assert_eq!(fmi2ExitInitializationMode(f.c), Status::Ok);
     }
-    let h = 1e-3;
-    let mut t = 0.0;
-    let _ = importer_step_batched(f.c, t, h, 0.0);
-    t += h;
-    let before = allocs();
-    let start = std::time::Instant::now();
-    let n = 20_000;
-    let mut acc = 0.0;
-    for i in 0..n {
-        acc += importer_step_batched(f.c, t, h, (i as f64 * 1e-3).sin());
-        t += h;
-    }
-    let elapsed = start.elapsed();
-    assert_eq!(allocs() - before, 0, "the hot path allocated");
-    assert!(acc.is_finite());
-    eprintln!(
-        "importer step (SetReal of 10 + DoStep + GetReal of 10): {:.0} ns ({} build)",
-        elapsed.as_nanos() as f64 / n as f64,
-        if cfg!(debug_assertions) { "debug" } else { "release" }
-    );
+    run_without_allocating(f.c, "SetReal of 10 + DoStep + GetReal of 10", importer_step_batched);
 }
 
 #[test]
@@ -121,26 +102,7 @@ fn set_step_get_do_not_allocate() {
         fmi2EnterInitializationMode(f.c);
         assert_eq!(fmi2ExitInitializationMode(f.c), Status::Ok);
     }
-    let h = 1e-3;
-    let mut t = 0.0;
-    let _ = importer_step(f.c, t, h, 0.0); // warm-up
-    t += h;
-    let before = allocs();
-    let start = std::time::Instant::now();
-    let n = 20_000;
-    let mut acc = 0.0;
-    for i in 0..n {
-        acc += importer_step(f.c, t, h, (i as f64 * 1e-3).sin());
-        t += h;
-    }
-    let elapsed = start.elapsed();
-    assert_eq!(allocs() - before, 0, "the hot path allocated");
-    assert!(acc.is_finite());
-    eprintln!(
-        "importer step (10 SetReal + DoStep + 10 GetReal): {:.0} ns ({} build)",
-        elapsed.as_nanos() as f64 / n as f64,
-        if cfg!(debug_assertions) { "debug" } else { "release" }
-    );
+    run_without_allocating(f.c, "10 SetReal + DoStep + 10 GetReal", importer_step);
     // also a batch call of 10
     let vrs = [vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K, vr::U, vr::K];
     let vals = [0.5, 1.0, 0.5, 1.0, 0.5, 1.0, 0.5, 1.0, 0.5, 1.0];
@@ -185,4 +147,33 @@ fn instantiate_free_cycles_do_not_leak() {
         cycle(i);
     }
     assert_eq!(live(), before, "instantiate/free cycles leaked memory");
+}
+
+/// Runs 20 000 importer steps (after one warm-up) with `step(c, t, h, input)`,
+/// asserts that none allocated and prints the time per step.
+fn run_without_allocating(
+    c: fmi2::types::Component,
+    label: &str,
+    step: fn(fmi2::types::Component, f64, f64, f64) -> f64,
+) {
+    let h = 1e-3;
+    let mut t = 0.0;
+    let _ = step(c, t, h, 0.0); // warm-up
+    t += h;
+    let before = allocs();
+    let start = std::time::Instant::now();
+    let n = 20_000;
+    let mut acc = 0.0;
+    for i in 0..n {
+        acc += step(c, t, h, (i as f64 * 1e-3).sin());
+        t += h;
+    }
+    let elapsed = start.elapsed();
+    assert_eq!(allocs() - before, 0, "the hot path allocated");
+    assert!(acc.is_finite());
+    eprintln!(
+        "importer step ({label}): {:.0} ns ({} build)",
+        elapsed.as_nanos() as f64 / n as f64,
+        if cfg!(debug_assertions) { "debug" } else { "release" }
+    );
 }
