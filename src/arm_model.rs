@@ -17,6 +17,7 @@ use crate::discomfort::{stress_index, DiscomfortParameters};
 use crate::dynamics::{ArmDynamics, ExternalLoads};
 use crate::error::{finite, non_negative, positive, Error, Result};
 use crate::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
+use crate::kinematics::ArmChain;
 use crate::segments::BodySegments;
 use crate::strength::{check_z, JointStrengths, StrengthModel};
 
@@ -317,10 +318,12 @@ impl ArmModel {
             thrust: inputs.thrust,
             hand_force: inputs.hand_force.into(),
         };
-        let tau = self.dynamics.joint_torques(&inputs.q, &inputs.qd, &inputs.qdd, &loads);
+        let chain = self.dynamics.chain();
+        let links = chain.local_transforms(&inputs.q);
+        let tau = self.dynamics.joint_torques_with(&links, &inputs.qd, &inputs.qdd, &loads);
         let flexion = [(-tau[0]).max(0.0), (-tau[3]).max(0.0)];
         let strengths = self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?;
-        let hand = self.dynamics.chain().hand_position(&inputs.q);
+        let hand = chain.hand_in(&ArmChain::compose(&links));
         let d = self.params.discomfort.evaluate(-inputs.q[0], -inputs.q[3]);
         Ok(Instant {
             tau,

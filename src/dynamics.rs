@@ -132,7 +132,18 @@ impl ArmDynamics {
         qdd: &[f64; N_JOINTS],
         loads: &ExternalLoads,
     ) -> [f64; N_JOINTS] {
-        let links = self.chain.local_transforms(q);
+        self.joint_torques_with(&self.chain.local_transforms(q), qd, qdd, loads)
+    }
+
+    /// [`ArmDynamics::joint_torques`] with the link transforms of the posture
+    /// (`ArmChain::local_transforms(q)`) already computed.
+    pub fn joint_torques_with(
+        &self,
+        links: &[LinkTransform; N_JOINTS],
+        qd: &[f64; N_JOINTS],
+        qdd: &[f64; N_JOINTS],
+        loads: &ExternalLoads,
+    ) -> [f64; N_JOINTS] {
         let z = Vector3::z();
 
         // Forward pass: ω_j = R_jᵀ ω_{j-1} + q̇_j z,

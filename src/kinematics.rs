@@ -118,7 +118,12 @@ impl ArmChain {
 
     /// All frames in base coordinates: `T_{0,j} = T_{0,1} ⋯ T_{j-1,j}`.
     pub fn frames(&self, q: &[f64; N_JOINTS]) -> Frames {
-        let local = self.local_transforms(q);
+        Self::compose(&self.local_transforms(q))
+    }
+
+    /// The base-coordinate frames from link-relative transforms (for a caller
+    /// that already has them, e.g. from the inverse dynamics).
+    pub fn compose(local: &[LinkTransform; N_JOINTS]) -> Frames {
         let mut rot = [Matrix3::identity(); N_JOINTS];
         let mut pos = [Vector3::zeros(); N_JOINTS];
         let (mut r, mut p) = (Matrix3::identity(), Vector3::zeros());
@@ -143,8 +148,12 @@ impl ArmChain {
 
     /// The hand end of the forearm (wrist/hand point): `o5 − h_f z5`, m.
     pub fn hand_position(&self, q: &[f64; N_JOINTS]) -> Vector3<f64> {
-        let f = self.frames(q);
-        f.pos[4] - self.forearm_length * f.rot[4].column(2)
+        self.hand_in(&self.frames(q))
+    }
+
+    /// [`ArmChain::hand_position`] from frames already computed.
+    pub fn hand_in(&self, frames: &Frames) -> Vector3<f64> {
+        frames.pos[4] - self.forearm_length * frames.rot[4].column(2)
     }
 
     /// Geometric Jacobian of the point at `distance` (m) beyond the elbow on
