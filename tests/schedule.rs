@@ -98,8 +98,8 @@ fn shortest_rest_is_the_boundary_of_sustainability() {
         let m = CycleModel::new(Schedule::new(30.0, rest).unwrap(), f, r, RecoveryMode::Paper).unwrap();
         assert!(rel(m.steady_state().lowest, f) < 1e-12);
     }
-    // −2σ at 3.5 kg: one 30 s hole already exhausts the shoulder (ET 37.6 s > 30 s,
-    // so it does not) — and at 4 kg-equivalent overload f = 0.99 it does.
+    // −2σ at 3.5 kg: ET = 37.6 s > 30 s, so one hole alone does not exhaust the
+    // shoulder and some rest suffices; at f = 0.99 (ET = 0.6 s) no rest can help.
     assert!(shortest_rest(30.0, ratio(-2.0), r, RecoveryMode::Paper, None).is_ok());
     assert!(shortest_rest(30.0, 0.99, r, RecoveryMode::Paper, None).is_err());
 }
