@@ -208,6 +208,20 @@ typedef struct AfStrengths {
 } AfStrengths;
 
 /**
+ * The fatigue state of one joint.
+ */
+typedef struct AfJointState {
+  /**
+   * Capacity fraction x = Γcem/Γmax, in (0, 1]; 1 = rested.
+   */
+  double capacity;
+  /**
+   * Fatigue index U of Eq. 1 [s], ≥ 0.
+   */
+  double fatigue_index;
+} AfJointState;
+
+/**
  * Outputs of one joint.
  */
 typedef struct AfJointOutputs {
@@ -282,20 +296,6 @@ typedef struct AfArmOutputs {
    */
   struct AfJointOutputs elbow;
 } AfArmOutputs;
-
-/**
- * The fatigue state of one joint.
- */
-typedef struct AfJointState {
-  /**
-   * Capacity fraction x = Γcem/Γmax, in (0, 1]; 1 = rested.
-   */
-  double capacity;
-  /**
-   * Fatigue index U of Eq. 1 [s], ≥ 0.
-   */
-  double fatigue_index;
-} AfJointState;
 
 /**
  * VSR discomfort of Eq. 12–15 per joint and in total (dimensionless).
@@ -456,6 +456,27 @@ enum AfStatus af_arm_step(struct AfArm *arm,
                           double dt,
                           int stop_at_exhaustion,
                           double *elapsed_out);
+
+/**
+ * The fatigue state of shoulder and elbow (`state_out[0]`, `state_out[1]`):
+ * capacity Γcem/Γmax and U of Eq. 1 [s] — what a checkpoint needs, with the
+ * parameters and inputs the caller already has.
+ *
+ * # Safety
+ * `arm` is NULL or a live handle; `state_out` is NULL or points to 2 writable
+ * `AfJointState`.
+ */
+enum AfStatus af_arm_get_state(const struct AfArm *arm, struct AfJointState *state_out);
+
+/**
+ * Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
+ * each capacity in (0, 1], U ≥ 0); on error nothing changes.
+ *
+ * # Safety
+ * `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
+ * `AfJointState`.
+ */
+enum AfStatus af_arm_set_state(struct AfArm *arm, const struct AfJointState *state);
 
 /**
  * The arm's outputs for its current inputs and fatigue state: torques,

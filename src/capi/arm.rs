@@ -5,6 +5,7 @@
 use std::ffi::c_int;
 
 use super::arm_types::{AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfStrengths};
+use super::joint::AfJointState;
 use super::{all_finite, guard, input, input_array, null, output, AfStatus};
 use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
 use crate::dynamics::ExternalLoads;
@@ -185,6 +186,42 @@ pub unsafe extern "C" fn af_arm_step(
         if !elapsed_out.is_null() {
             elapsed_out.write(elapsed);
         }
+        Ok(())
+    })
+}
+
+/// The fatigue state of shoulder and elbow (`state_out[0]`, `state_out[1]`):
+/// capacity Γcem/Γmax and U of Eq. 1 [s] — what a checkpoint needs, with the
+/// parameters and inputs the caller already has.
+///
+/// # Safety
+/// `arm` is NULL or a live handle; `state_out` is NULL or points to 2 writable
+/// `AfJointState`.
+#[no_mangle]
+pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJointState) -> AfStatus {
+    guard("af_arm_get_state", || {
+        let arm = &input(arm, "arm")?.0;
+        let out = output(state_out, "state_out")?;
+        let [s, e] = arm.state();
+        out.write(AfJointState::from_model(&s));
+        out.add(1).write(AfJointState::from_model(&e));
+        Ok(())
+    })
+}
+
+/// Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
+/// each capacity in (0, 1], U ≥ 0); on error nothing changes.
+///
+/// # Safety
+/// `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
+/// `AfJointState`.
+#[no_mangle]
+pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJointState) -> AfStatus {
+    guard("af_arm_set_state", || {
+        let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
+        let first = input(state, "state")?;
+        let second = &*state.add(1);
+        arm.set_state([first.checked()?, second.checked()?])?;
         Ok(())
     })
 }

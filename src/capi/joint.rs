@@ -41,12 +41,16 @@ pub struct AfJointState {
 }
 
 impl AfJointState {
-    fn checked(&self) -> Result<JointState, Failure> {
+    pub(crate) fn checked(&self) -> Result<JointState, Failure> {
         if !(self.capacity > 0.0 && self.capacity <= 1.0) {
             return Err(invalid(format!("invalid capacity = {}: expected 0 < capacity <= 1", self.capacity)));
         }
         non_negative("fatigue index U", self.fatigue_index)?;
         Ok(JointState { capacity: self.capacity, fatigue_index: self.fatigue_index })
+    }
+
+    pub(crate) fn from_model(s: &JointState) -> Self {
+        AfJointState { capacity: s.capacity, fatigue_index: s.fatigue_index }
     }
 }
 

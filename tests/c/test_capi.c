@@ -402,6 +402,14 @@ static void test_whole_arm(void)
     CHECK(close_to(out.shoulder.strength, out.shoulder.load, 1e-12));
     CHECK(close_to(out.shoulder.fatigue_level, -log(out.shoulder.load_ratio), 1e-12));
 
+    /* Checkpoint: the state read back agrees with the outputs. */
+    AfJointState saved[2], refused[2], now[2];
+    NUL(af_arm_get_state(NULL, saved), "af_arm_get_state");
+    NUL(af_arm_get_state(arm, NULL), "af_arm_get_state");
+    OK(af_arm_get_state(arm, saved), "af_arm_get_state");
+    CHECK(close_to(saved[0].capacity * out.shoulder.strength_max, out.shoulder.strength, 1e-12));
+    CHECK(saved[0].fatigue_index == out.shoulder.fatigue_index && saved[1].fatigue_index == out.elbow.fatigue_index);
+
     /* Rest: Eq. 3, and no step is cut short. */
     in.resting = 1;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
@@ -410,6 +418,23 @@ static void test_whole_arm(void)
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(out.shoulder.exhausted == 0 && out.shoulder.strength > 0.99 * out.shoulder.strength_max);
     CHECK(out.shoulder.endurance == p.endurance_cap);
+
+    /* Restoring the checkpoint undoes the rest; refused states change nothing. */
+    refused[0] = saved[0];
+    refused[1] = saved[1];
+    refused[1].capacity = 0.0;
+    BAD(af_arm_set_state(arm, refused), "af_arm_set_state");
+    refused[1].capacity = saved[1].capacity;
+    refused[0].fatigue_index = NAN;
+    BAD(af_arm_set_state(arm, refused), "af_arm_set_state");
+    NUL(af_arm_set_state(NULL, saved), "af_arm_set_state");
+    NUL(af_arm_set_state(arm, NULL), "af_arm_set_state");
+    OK(af_arm_get_state(arm, now), "af_arm_get_state");
+    CHECK(now[0].capacity > 0.99 && now[0].fatigue_index == saved[0].fatigue_index);
+    OK(af_arm_set_state(arm, saved), "af_arm_set_state");
+    OK(af_arm_get_state(arm, now), "af_arm_get_state");
+    CHECK(now[0].capacity == saved[0].capacity && now[1].capacity == saved[1].capacity);
+    CHECK(now[0].fatigue_index == saved[0].fatigue_index && now[1].fatigue_index == saved[1].fatigue_index);
 
     test_dynamics(arm);
     test_strength(arm);
