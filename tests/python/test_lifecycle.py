@@ -59,9 +59,8 @@ def test_thousand_instantiate_free_cycles(model):
 PLAN = [(5.0, {}), (10.0, {"resting": True}), (2.5, {"resting": False, "load_mass": 3.5}), (30.0, {}), (12.0, {"resting": True})]
 
 
-def run_alone(make_instance, name, values):
-    inst = make_instance(name)
-    inst.initialize(values)
+def run_plan(inst):
+    """Steps an initialized instance through PLAN; its snapshot after each step."""
     out = []
     for h, inputs in PLAN:
         if inputs:
@@ -69,6 +68,12 @@ def run_alone(make_instance, name, values):
         assert inst.step(h) == 0
         out.append(inst.snapshot())
     return out
+
+
+def run_alone(make_instance, name, values):
+    inst = make_instance(name)
+    inst.initialize(values)
+    return run_plan(inst)
 
 
 def test_two_instances_alternately(make_instance):
@@ -129,12 +134,7 @@ def test_reset_gives_a_fresh_instance(make_instance):
     inst.step(100.0)
     inst.slave.reset()
     inst.initialize(values)
-    out = []
-    for h, inputs in PLAN:
-        if inputs:
-            inst.set(inputs)
-        assert inst.step(h) == 0
-        out.append(inst.snapshot())
+    out = run_plan(inst)
     for k in range(len(PLAN)):
         assert same_bits(out[k], fresh[k]) == [], k
 
