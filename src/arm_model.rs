@@ -7,15 +7,19 @@
 //! [`LoadSource::External`], the flexion moments given as inputs — against the
 //! strengths Γmax of Sec. 4.5 drive Eq. 1–3 exactly over the step. What
 //! depends only on the inputs (torques, strengths, stress, discomfort, hand
-//! position) is computed once per change of the inputs and cached, and so are
-//! the step's exponentials while the step size and the loads stay the same.
+//! position) is computed part by part when first asked for after a change of
+//! what it depends on (see [`ArmModel::drivers`]): a step computes only the
+//! fatigue's drivers (the two flexion loads and strengths), and the torques the
+//! external load source does not need, the hand position and the discomfort
+//! wait until someone reads them. The step's exponentials are kept while the
+//! step size and the exertions stay the same, one set working and one resting.
 
 use std::cell::{Cell, OnceCell};
 
 use serde::{Deserialize, Serialize};
 
 use crate::arm_torques;
-use crate::discomfort::{stress_index, DiscomfortParameters};
+use crate::discomfort::{stress_index, Discomfort, DiscomfortParameters};
 use crate::dynamics::{ArmDynamics, ExternalLoads};
 use crate::error::{finite, non_negative, positive, Error, Result};
 use crate::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
@@ -230,6 +234,83 @@ pub enum StepOutcome {
     Exhausted { elapsed: f64, joint: usize },
 }
 
+/// One Real input of the arm, to set or read alone ([`ArmModel::set_input`]):
+/// the fields of [`ArmInputs`] but `resting`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ArmInput {
+    /// `q[k]`.
+    Q(u8),
+    /// `qd[k]`.
+    Qd(u8),
+    /// `qdd[k]`.
+    Qdd(u8),
+    LoadMass,
+    Thrust,
+    /// `hand_force[k]`.
+    HandForce(u8),
+    /// `external_torque[j]`.
+    ExternalTorque(u8),
+}
+
+/// What drives the fatigue at the current inputs: the flexion loads against
+/// the strengths, and what follows from them alone.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Drivers {
+    /// Flexion loads Γ ≥ 0 of shoulder and elbow [N·m] (see [`LoadSource`]).
+    pub loads: [f64; 2],
+    /// Γmax of shoulder and elbow [N·m].
+    pub strengths: JointStrengths,
+    /// Γ/Γmax of shoulder and elbow.
+    pub load_ratios: [f64; 2],
+    /// Eq. 11.
+    pub stress_index: f64,
+}
+
+impl Drivers {
+    fn new(loads: [f64; 2], strengths: JointStrengths) -> Drivers {
+        let load_ratios = [loads[SHOULDER] / strengths.shoulder, loads[ELBOW] / strengths.elbow];
+        Drivers { loads, strengths, load_ratios, stress_index: stress_index(&load_ratios) }
+    }
+}
+
+/// What depends on the inputs alone, part by part: each part is computed when
+/// first asked for and kept until an input it depends on changes
+/// ([`ArmModel::set_input`] empties only those).
+#[derive(Debug, Clone)]
+struct Parts {
+    /// The joint angles' trigonometry of the last evaluation, brought up to
+    /// date joint by joint (only a changed angle costs a `sin_cos`).
+    trig: Cell<JointTrig>,
+    /// The arm's torques: posture, velocities, accelerations, tool, forces.
+    tau: OnceCell<[f64; 5]>,
+    /// Loads and strengths: the torques (or the external torques) and, in
+    /// posture mode, q1 and q4.
+    drivers: OnceCell<Result<Drivers>>,
+    /// The hand position: the posture.
+    hand: OnceCell<[f64; 3]>,
+    /// The discomfort: q1 and q4.
+    discomfort: OnceCell<Discomfort>,
+}
+
+impl Parts {
+    fn new(q: &[f64; 5]) -> Parts {
+        Parts {
+            trig: Cell::new(JointTrig::new(q)),
+            tau: OnceCell::new(),
+            drivers: OnceCell::new(),
+            hand: OnceCell::new(),
+            discomfort: OnceCell::new(),
+        }
+    }
+
+    fn forget_all(&mut self) {
+        self.tau.take();
+        self.drivers.take();
+        self.hand.take();
+        self.discomfort.take();
+    }
+}
+
 /// The arm model: parameters, inputs, fatigue state.
 #[derive(Debug, Clone)]
 pub struct ArmModel {
@@ -237,14 +318,13 @@ pub struct ArmModel {
     dynamics: ArmDynamics,
     inputs: ArmInputs,
     state: [JointState; 2],
-    /// The [`Instant`] of the current inputs; emptied when they change.
-    cache: OnceCell<Instant>,
-    /// The joint angles' trigonometry of the last evaluation, brought up to
-    /// date joint by joint (only a changed angle costs a `sin_cos`).
-    trig: Cell<JointTrig>,
-    /// The exponentials of the last step, for the next one of the same size
-    /// under the same exertions (see [`StepFactors`]).
-    step_cache: Option<StepFactors>,
+    /// Γmax when it does not depend on the posture (fixed mode), computed once.
+    fixed_strengths: Option<JointStrengths>,
+    parts: Parts,
+    /// The exponentials of the last step working (index 0) and resting
+    /// (index 1), for the next one of the same size under the same exertions
+    /// (see [`StepFactors`]).
+    step_cache: [Option<StepFactors>; 2],
 }
 
 impl ArmModel {
@@ -254,16 +334,21 @@ impl ArmModel {
         let params = check_parameters(params)?;
         let segments = BodySegments::from_body(params.body_mass, params.body_height)?;
         let dynamics = ArmDynamics::new(segments, params.gravity)?;
+        let fixed_strengths = match params.strength {
+            StrengthModel::Fixed { .. } => Some(params.strength.strengths(0.0, 0.0, params.strength_z)?),
+            StrengthModel::Posture(_) => None,
+        };
+        let inputs = ArmInputs::default();
         let model = ArmModel {
             params,
             dynamics,
-            inputs: ArmInputs::default(),
+            inputs,
             state: [JointState::FRESH; 2],
-            cache: OnceCell::new(),
-            trig: Cell::new(JointTrig::new(&ArmInputs::default().q)),
-            step_cache: None,
+            fixed_strengths,
+            parts: Parts::new(&inputs.q),
+            step_cache: [None; 2],
         };
-        model.instant()?;
+        model.drivers()?;
         Ok(model)
     }
 
@@ -279,32 +364,83 @@ impl ArmModel {
         &self.inputs
     }
 
-    /// Replaces the inputs; on error nothing changes.
+    /// Replaces the inputs; on error (an invalid input, or a posture outside
+    /// the strength regression's domain) nothing changes.
     pub fn set_inputs(&mut self, inputs: ArmInputs) -> Result<()> {
         let inputs = inputs.checked()?;
         if inputs != self.inputs {
-            let instant = self.evaluate(&inputs)?;
-            self.inputs = inputs;
-            self.cache = OnceCell::from(instant);
+            let old = std::mem::replace(&mut self.inputs, inputs);
+            self.parts.forget_all();
+            if let Err(e) = self.drivers() {
+                self.inputs = old;
+                self.parts.forget_all();
+                return Err(e.clone());
+            }
         }
         Ok(())
     }
 
-    /// Sets one Real input in place: the hot path of an importer setting the
-    /// inputs one value at a time. The cached evaluation is dropped only if
-    /// the value changed. The caller keeps it valid (see
-    /// [`ArmInputs::checked`]; the FMU's wrapper rejects non-finite values).
-    #[inline]
-    pub fn set_input(&mut self, input: impl FnOnce(&mut ArmInputs) -> &mut f64, value: f64) {
-        let slot = input(&mut self.inputs);
-        let changed = *slot != value;
-        *slot = value;
-        if changed {
-            self.cache.take();
+    /// The value of one Real input.
+    #[inline(always)]
+    pub fn input(&self, input: ArmInput) -> f64 {
+        let i = &self.inputs;
+        match input {
+            ArmInput::Q(k) => i.q[k as usize],
+            ArmInput::Qd(k) => i.qd[k as usize],
+            ArmInput::Qdd(k) => i.qdd[k as usize],
+            ArmInput::LoadMass => i.load_mass,
+            ArmInput::Thrust => i.thrust,
+            ArmInput::HandForce(k) => i.hand_force[k as usize],
+            ArmInput::ExternalTorque(j) => i.external_torque[j as usize],
         }
     }
 
-    /// Sets `resting`, which changes the fatigue law, not the cached evaluation.
+    /// Sets one Real input in place: the hot path of an importer setting the
+    /// inputs one value at a time. If the value changed, the parts that
+    /// depend on it are dropped. The caller keeps it valid (see
+    /// [`ArmInputs::checked`]; the FMU's wrapper rejects non-finite values).
+    #[inline(always)]
+    pub fn set_input(&mut self, input: ArmInput, value: f64) {
+        let i = &mut self.inputs;
+        let slot = match input {
+            ArmInput::Q(k) => &mut i.q[k as usize],
+            ArmInput::Qd(k) => &mut i.qd[k as usize],
+            ArmInput::Qdd(k) => &mut i.qdd[k as usize],
+            ArmInput::LoadMass => &mut i.load_mass,
+            ArmInput::Thrust => &mut i.thrust,
+            ArmInput::HandForce(k) => &mut i.hand_force[k as usize],
+            ArmInput::ExternalTorque(j) => &mut i.external_torque[j as usize],
+        };
+        let changed = *slot != value;
+        *slot = value;
+        if changed {
+            self.forget(input);
+        }
+    }
+
+    /// Drops the parts that a change of `input` makes stale (not inlined: an
+    /// unchanged input drops nothing).
+    #[inline(never)]
+    fn forget(&mut self, input: ArmInput) {
+        let arm_loads = self.params.load_source == LoadSource::Arm;
+        let (torques, drivers, posture) = match input {
+            ArmInput::Q(_) => (true, true, true),
+            ArmInput::ExternalTorque(_) => (false, !arm_loads, false),
+            _ => (true, arm_loads, false),
+        };
+        if torques {
+            self.parts.tau.take();
+        }
+        if drivers {
+            self.parts.drivers.take();
+        }
+        if posture {
+            self.parts.hand.take();
+            self.parts.discomfort.take();
+        }
+    }
+
+    /// Sets `resting`, which changes the fatigue law, not the inputs' parts.
     #[inline]
     pub fn set_resting(&mut self, resting: bool) {
         self.inputs.resting = resting;
@@ -332,74 +468,134 @@ impl ArmModel {
     }
 
     /// Torques, loads, strengths, stress, discomfort and hand position for the
-    /// current inputs (cached).
+    /// current inputs, all of them.
     pub fn instant(&self) -> Result<Instant> {
-        self.instant_ref().copied()
+        let d = *self.drivers()?;
+        let discomfort = *self.discomfort();
+        Ok(Instant {
+            tau: *self.tau(),
+            loads: d.loads,
+            strengths: d.strengths,
+            stress_index: d.stress_index,
+            discomfort: discomfort.total,
+            joint_discomfort: [discomfort.shoulder, discomfort.elbow],
+            hand: *self.hand(),
+        })
     }
 
-    /// As [`ArmModel::instant`], by reference (no copy on the hot path).
-    #[inline]
-    pub fn instant_ref(&self) -> Result<&Instant> {
-        match self.cache.get() {
-            Some(i) => Ok(i),
-            None => self.evaluate_and_cache(),
+    /// The loads and strengths that drive the fatigue (computed on the first
+    /// call after a change of what they depend on). An error when the posture
+    /// is outside the strength regression's domain.
+    #[inline(always)]
+    pub fn drivers(&self) -> Result<&Drivers> {
+        match self.parts.drivers.get() {
+            Some(d) => d.as_ref().map_err(Error::clone),
+            None => self.evaluate_drivers(),
         }
     }
 
     #[cold]
     #[inline(never)]
-    fn evaluate_and_cache(&self) -> Result<&Instant> {
-        let i = self.evaluate(&self.inputs)?;
-        Ok(self.cache.get_or_init(|| i))
+    fn evaluate_drivers(&self) -> Result<&Drivers> {
+        let d = self.parts.drivers.get_or_init(|| {
+            let inputs = &self.inputs;
+            let loads = match self.params.load_source {
+                // Flexion is negative q in this chain, so the flexion moment is −τ.
+                LoadSource::Arm => {
+                    let tau = self.tau();
+                    [flexion_load(-tau[0]), flexion_load(-tau[3])]
+                }
+                LoadSource::External => inputs.external_torque.map(flexion_load),
+            };
+            let strengths = match self.fixed_strengths {
+                Some(s) => s,
+                None => self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?,
+            };
+            Ok(Drivers::new(loads, strengths))
+        });
+        d.as_ref().map_err(Error::clone)
     }
 
-    fn evaluate(&self, inputs: &ArmInputs) -> Result<Instant> {
+    /// The arm's actuator torques [N·m] (computed whatever the [`LoadSource`],
+    /// when first asked for after a change).
+    #[inline(always)]
+    pub fn tau(&self) -> &[f64; 5] {
+        match self.parts.tau.get() {
+            Some(t) => t,
+            None => self.evaluate_tau(),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn evaluate_tau(&self) -> &[f64; 5] {
+        let inputs = &self.inputs;
         let loads = ExternalLoads {
             tool_mass: inputs.load_mass,
             tool_offset: self.params.tool_offset,
             thrust: inputs.thrust,
             hand_force: inputs.hand_force.into(),
         };
-        let mut trig = self.trig.get();
-        trig.update(&inputs.q);
-        self.trig.set(trig);
+        let trig = self.trig();
         let tau = arm_torques::joint_torques(&self.dynamics, &trig, &inputs.qd, &inputs.qdd, &loads);
-        let flexion = match self.params.load_source {
-            // Flexion is negative q in this chain, so the flexion moment is −τ.
-            LoadSource::Arm => [flexion_load(-tau[0]), flexion_load(-tau[3])],
-            LoadSource::External => inputs.external_torque.map(flexion_load),
-        };
-        let strengths = self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?;
-        let hand = self.dynamics.chain().hand_of(&trig);
-        let d = self.params.discomfort.evaluate(-inputs.q[0], -inputs.q[3]);
-        Ok(Instant {
-            tau,
-            loads: flexion,
-            strengths,
-            stress_index: stress_index(&[flexion[0] / strengths.shoulder, flexion[1] / strengths.elbow]),
-            discomfort: d.total,
-            joint_discomfort: [d.shoulder, d.elbow],
-            hand: [hand.x, hand.y, hand.z],
-        })
+        self.parts.tau.get_or_init(|| tau)
     }
 
-    fn exertion(&self, instant: &Instant, j: usize) -> Exertion {
-        Exertion { load_ratio: instant.load_ratio(j), resting: self.inputs.resting }
+    /// The trigonometry of the current posture.
+    fn trig(&self) -> JointTrig {
+        let mut trig = self.parts.trig.get();
+        trig.update(&self.inputs.q);
+        self.parts.trig.set(trig);
+        trig
+    }
+
+    /// The wrist position, base frame [m].
+    #[inline(always)]
+    pub fn hand(&self) -> &[f64; 3] {
+        match self.parts.hand.get() {
+            Some(h) => h,
+            None => self.evaluate_hand(),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn evaluate_hand(&self) -> &[f64; 3] {
+        let hand = self.dynamics.chain().hand_of(&self.trig());
+        self.parts.hand.get_or_init(|| [hand.x, hand.y, hand.z])
+    }
+
+    /// Eq. 12 of shoulder and elbow and their sum.
+    #[inline(always)]
+    pub fn discomfort(&self) -> &Discomfort {
+        match self.parts.discomfort.get() {
+            Some(d) => d,
+            None => self.evaluate_discomfort(),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn evaluate_discomfort(&self) -> &Discomfort {
+        let d = self.params.discomfort.evaluate(-self.inputs.q[0], -self.inputs.q[3]);
+        self.parts.discomfort.get_or_init(|| d)
     }
 
     /// Advances both joints by `dt` seconds (> 0), exactly. With
     /// `stop_at_exhaustion`, stops at the first instant a joint's Γcem reaches
     /// its load, if that falls inside the step.
     pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
-        positive("step size", dt)?;
-        let exertions = {
-            let instant = self.instant_ref()?;
-            [self.exertion(instant, SHOULDER), self.exertion(instant, ELBOW)]
-        };
-        let (rates, mode) = (self.params.rates, self.params.recovery_mode);
+        // two comparisons: false for 0, negative, NaN and +∞
+        if !(dt > 0.0 && dt <= f64::MAX) {
+            return Err(Error::InvalidParameter { name: "step size", value: dt, expected: "a finite number > 0" });
+        }
+        let ratios = self.drivers()?.load_ratios;
+        let resting = self.inputs.resting;
+        let exertions = ratios.map(|load_ratio| Exertion { load_ratio, resting });
         let mut outcome = StepOutcome::Completed;
         let mut h = dt;
         if stop_at_exhaustion {
+            let (rates, mode) = (self.params.rates, self.params.recovery_mode);
             for j in [SHOULDER, ELBOW] {
                 // A step that starts exhausted (t = 0) or ends exactly at
                 // exhaustion (t = h) stops too.
@@ -422,14 +618,18 @@ impl ArmModel {
     }
 
     /// Both joints by `h` under `exertions`: [`fatigue::step`] bit for bit,
-    /// with the step's exponentials reused while `h` and the exertions stay
-    /// the same (an importer's fixed communication step at a constant posture
-    /// evaluates none).
+    /// with the step's exponentials reused while `h` and the effective load
+    /// ratios stay the same (an importer's fixed communication step at a
+    /// constant posture evaluates none, and while resting none either: the
+    /// rest law does not depend on the load).
     #[inline(always)]
     fn advance(&mut self, exertions: &[Exertion; 2], h: f64) {
-        let factors = match &self.step_cache {
-            Some(c) if c.dt == h && c.exertions == *exertions => c,
-            _ => self.step_cache.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
+        let resting = exertions[SHOULDER].resting;
+        let key = exertions.map(|e| e.effective_ratio());
+        let slot = &mut self.step_cache[resting as usize];
+        let factors = match slot {
+            Some(c) if c.dt == h && c.ratios == key => c,
+            _ => slot.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
         };
         for j in [SHOULDER, ELBOW] {
             self.state[j] = factors.joints[j].apply(&self.state[j]);
@@ -443,9 +643,9 @@ impl ArmModel {
 
     /// One joint's outputs one at a time, each computing only what it needs
     /// (an importer's `fmi2GetReal` asks for a few of them).
-    #[inline]
+    #[inline(always)]
     pub fn joint(&self, j: usize) -> Result<JointView<'_>> {
-        Ok(JointView { model: self, instant: self.instant_ref()?, j })
+        Ok(JointView { model: self, drivers: self.drivers()?, j })
     }
 }
 
@@ -454,42 +654,46 @@ impl ArmModel {
 #[derive(Debug, Clone, Copy)]
 pub struct JointView<'a> {
     model: &'a ArmModel,
-    instant: &'a Instant,
+    drivers: &'a Drivers,
     j: usize,
 }
 
 impl JointView<'_> {
-    #[inline]
+    #[inline(always)]
     fn state(&self) -> JointState {
         self.model.state[self.j]
     }
-    #[inline]
+    #[inline(always)]
     fn exertion(&self) -> Exertion {
-        self.model.exertion(self.instant, self.j)
+        Exertion { load_ratio: self.load_ratio(), resting: self.model.inputs.resting }
     }
-    #[inline]
+    #[inline(always)]
     pub fn load(&self) -> f64 {
-        self.instant.loads[self.j]
+        self.drivers.loads[self.j]
     }
-    #[inline]
+    #[inline(always)]
     pub fn strength_max(&self) -> f64 {
-        self.instant.strength(self.j)
+        if self.j == SHOULDER {
+            self.drivers.strengths.shoulder
+        } else {
+            self.drivers.strengths.elbow
+        }
     }
-    #[inline]
+    #[inline(always)]
     pub fn strength(&self) -> f64 {
         self.state().capacity * self.strength_max()
     }
-    #[inline]
+    #[inline(always)]
     pub fn fatigue_index(&self) -> f64 {
         self.state().fatigue_index
     }
-    #[inline]
+    #[inline(always)]
     pub fn fatigue_level(&self) -> f64 {
         self.state().fatigue_level()
     }
-    #[inline]
+    #[inline(always)]
     pub fn load_ratio(&self) -> f64 {
-        self.exertion().load_ratio
+        self.drivers.load_ratios[self.j]
     }
     pub fn endurance(&self) -> f64 {
         // No exhaustion while resting or unloaded: the cap.
@@ -504,7 +708,12 @@ impl JointView<'_> {
     }
     #[inline]
     pub fn discomfort(&self) -> f64 {
-        self.instant.joint_discomfort[self.j]
+        let d = self.model.discomfort();
+        if self.j == SHOULDER {
+            d.shoulder
+        } else {
+            d.elbow
+        }
     }
     pub fn strength_rate(&self) -> f64 {
         let p = &self.model.params;
@@ -535,12 +744,14 @@ impl JointView<'_> {
     }
 }
 
-/// The step maps of both joints, kept while the step size and the exertions
-/// stay the same (the rates and recovery mode are fixed for the model's life).
+/// The step maps of both joints, kept while the step size and the effective
+/// load ratios ([`Exertion::effective_ratio`], 0 while resting) stay the same:
+/// with `resting`, they are all a [`fatigue::StepMap`] depends on (the rates
+/// and recovery mode are fixed for the model's life).
 #[derive(Debug, Clone, Copy)]
 struct StepFactors {
     dt: f64,
-    exertions: [Exertion; 2],
+    ratios: [f64; 2],
     joints: [fatigue::StepMap; 2],
 }
 
@@ -550,7 +761,7 @@ impl StepFactors {
     fn new(rates: &[Rates; 2], mode: RecoveryMode, exertions: &[Exertion; 2], dt: f64) -> Self {
         StepFactors {
             dt,
-            exertions: *exertions,
+            ratios: exertions.map(|e| e.effective_ratio()),
             joints: [
                 fatigue::StepMap::new(&rates[SHOULDER], mode, &exertions[SHOULDER], dt),
                 fatigue::StepMap::new(&rates[ELBOW], mode, &exertions[ELBOW], dt),
@@ -595,7 +806,7 @@ mod step_factor_tests {
         let mut state = [JointState::FRESH; 2];
         for i in 0..3000u32 {
             if i == 1500 {
-                model.set_input(|x| &mut x.load_mass, 1.0);
+                model.set_input(ArmInput::LoadMass, 1.0);
             }
             model.set_resting(i % 600 >= 300);
             let dt = if i % 7 == 3 { 0.25 } else { 0.1 };

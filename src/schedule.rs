@@ -265,7 +265,7 @@ impl ShiftOutcome {
 pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Result<ShiftOutcome> {
     let schedule = Schedule::new(schedule.work, schedule.rest)?;
     non_negative("shift duration", duration)?;
-    model.instant_ref()?;
+    model.drivers()?;
     let resting = model.inputs().resting;
     let holes_planned = holes_in_shift(&schedule, duration);
     let mut outcome = ShiftOutcome { holes_planned, holes_completed: 0, exhaustion: None };

@@ -6,7 +6,7 @@
 
 mod common;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters};
+use armfatigue::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters};
 use armfatigue::arm_torques;
 use armfatigue::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::kinematics::{ArmChain, JointTrig, N_JOINTS};
@@ -135,9 +135,9 @@ fn model_evaluation_equals_the_general_algorithms() {
     model.set_inputs(inputs).unwrap();
     for i in 0..400 {
         let j = i % N_JOINTS;
-        model.set_input(|x| &mut x.q[j], rng.next(-2.0, 1.0));
+        model.set_input(ArmInput::Q(j as u8), rng.next(-2.0, 1.0));
         if i.is_multiple_of(3) {
-            model.set_input(|x| &mut x.qd[j], rng.next(-2.0, 2.0));
+            model.set_input(ArmInput::Qd(j as u8), rng.next(-2.0, 2.0));
         }
         if i.is_multiple_of(50) {
             model.set_inputs(ArmInputs { qd: [0.0; 5], ..*model.inputs() }).unwrap();

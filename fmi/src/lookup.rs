@@ -3,7 +3,10 @@
 //! instance from the description: a dense `Vec` indexed by value reference when
 //! the references are compact, a sorted `Vec` (binary search) otherwise. No
 //! hashing, no strings, no allocation per call; the model is handed the
-//! resolved handle and never looks the value reference up again.
+//! resolved handle and never looks the value reference up again. The
+//! independent variable (the time, served by the wrapper) is kept apart, so
+//! that a table entry always holds a handle: finding a variable's entry is one
+//! bounds check and one test.
 
 use crate::description::{BaseType, Causality, Kind, ModelDescription};
 use crate::state_machine::set_mask;
@@ -15,9 +18,8 @@ pub(crate) struct VarInfo<V> {
     /// test also refuses NaN and ±∞) or the i32 range (Integer).
     pub lo: f64,
     pub hi: f64,
-    /// The model's handle; `None` for the independent variable (the time),
-    /// which the wrapper serves itself and which is never set.
-    pub var: Option<V>,
+    /// The model's handle.
+    pub var: V,
     /// 0-based position in `ModelDescription::variables`.
     pub index: u32,
     /// Position of the enumeration type in `type_definitions`, or `NO_ENUM`.
@@ -28,10 +30,12 @@ pub(crate) struct VarInfo<V> {
 
 pub(crate) const NO_ENUM: u16 = u16::MAX;
 
-/// Dense: indexed by value reference (holes are `None`); sparse: sorted by it.
-pub(crate) enum Table<V> {
-    Dense(Vec<Option<VarInfo<V>>>),
-    Sparse(Vec<(u32, VarInfo<V>)>),
+/// The variables of one base type: `dense`, indexed by value reference (holes
+/// are `None`), when the references are compact, else `sparse`, sorted by it
+/// (the other one is empty).
+pub(crate) struct Table<V> {
+    dense: Vec<Option<VarInfo<V>>>,
+    sparse: Vec<(u32, VarInfo<V>)>,
 }
 
 impl<V: Copy> Table<V> {
@@ -43,28 +47,43 @@ impl<V: Copy> Table<V> {
                 for (vr, info) in items {
                     dense[vr as usize] = Some(info);
                 }
-                Table::Dense(dense)
+                Table { dense, sparse: Vec::new() }
             }
             _ => {
                 items.sort_unstable_by_key(|(vr, _)| *vr);
-                Table::Sparse(items)
+                Table { dense: Vec::new(), sparse: items }
             }
         }
     }
 
-    #[inline]
+    #[inline(always)]
     pub fn get(&self, vr: u32) -> Option<&VarInfo<V>> {
-        match self {
-            Table::Dense(d) => d.get(vr as usize).and_then(Option::as_ref),
-            Table::Sparse(s) => s.binary_search_by_key(&vr, |e| e.0).ok().map(|i| &s[i].1),
+        match self.dense.get(vr as usize) {
+            Some(entry) => entry.as_ref(),
+            None => self.get_sparse(vr),
         }
     }
+
+    #[inline(never)]
+    fn get_sparse(&self, vr: u32) -> Option<&VarInfo<V>> {
+        let s = &self.sparse;
+        s.binary_search_by_key(&vr, |e| e.0).ok().map(|i| &s[i].1)
+    }
+}
+
+/// The independent variable (Real; the wrapper answers it with the time).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Independent {
+    pub value_reference: u32,
+    /// 0-based position in `ModelDescription::variables`.
+    pub index: u32,
 }
 
 pub(crate) struct Lookup<V> {
     pub real: Table<V>,
     pub integer: Table<V>,
     pub boolean: Table<V>,
+    pub independent: Option<Independent>,
 }
 
 impl<V: Copy> Lookup<V> {
@@ -72,6 +91,7 @@ impl<V: Copy> Lookup<V> {
     /// ([`crate::Model::resolve`]). `Err` names a variable the model does not know.
     pub fn new(desc: &ModelDescription, resolve: impl Fn(BaseType, u32) -> Option<V>) -> Result<Lookup<V>, String> {
         let (mut real, mut integer, mut boolean) = (Vec::new(), Vec::new(), Vec::new());
+        let mut independent = None;
         for (i, v) in desc.variables.iter().enumerate() {
             let (lo, hi, enum_type) = match &v.kind {
                 Kind::Real(r) => (r.min.unwrap_or(-f64::MAX), r.max.unwrap_or(f64::MAX), NO_ENUM),
@@ -85,20 +105,17 @@ impl<V: Copy> Lookup<V> {
                     (lo as f64, hi as f64, t.map_or(NO_ENUM, |t| t.min(NO_ENUM as usize - 1) as u16))
                 }
             };
-            let var = if v.causality == Causality::Independent {
-                None
-            } else {
-                match resolve(v.base_type(), v.value_reference) {
-                    Some(var) => Some(var),
-                    None => {
-                        return Err(format!(
-                            "the model does not know its variable '{}' ({} value reference {})",
-                            v.name,
-                            v.base_type().as_str(),
-                            v.value_reference
-                        ))
-                    }
-                }
+            if v.causality == Causality::Independent {
+                independent = Some(Independent { value_reference: v.value_reference, index: i as u32 });
+                continue;
+            }
+            let Some(var) = resolve(v.base_type(), v.value_reference) else {
+                return Err(format!(
+                    "the model does not know its variable '{}' ({} value reference {})",
+                    v.name,
+                    v.base_type().as_str(),
+                    v.value_reference
+                ));
             };
             let info = VarInfo { lo, hi, var, index: i as u32, enum_type, settable: set_mask(v) };
             let item = (v.value_reference, info);
@@ -108,6 +125,11 @@ impl<V: Copy> Lookup<V> {
                 BaseType::Boolean => boolean.push(item),
             }
         }
-        Ok(Lookup { real: Table::build(real), integer: Table::build(integer), boolean: Table::build(boolean) })
+        Ok(Lookup {
+            real: Table::build(real),
+            integer: Table::build(integer),
+            boolean: Table::build(boolean),
+            independent,
+        })
     }
 }

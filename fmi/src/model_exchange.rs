@@ -53,7 +53,7 @@ impl<V> Default for Continuous<V> {
 impl<V: Copy> Continuous<V> {
     /// The states of `desc`, resolved through the instance's tables.
     pub(crate) fn new(desc: &ModelDescription, vars: &Lookup<V>) -> Self {
-        let resolved = |index: usize| vars.real.get(desc.variables[index].value_reference).and_then(|info| info.var);
+        let resolved = |index: usize| vars.real.get(desc.variables[index].value_reference).map(|info| info.var);
         let mut c = Continuous::default();
         for (s, d) in desc.states() {
             if let (Some(state), Some(derivative)) = (resolved(s), resolved(d)) {

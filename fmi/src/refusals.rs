@@ -96,16 +96,16 @@ impl<M: Model> Instance<M> {
 
     #[cold]
     #[inline(never)]
-    pub(crate) fn not_settable<V>(&self, op: Op, info: &VarInfo<V>) -> Status {
-        let v = &self.desc.variables[info.index as usize];
-        self.refuse_var(
+    pub(crate) fn not_settable(&self, op: Op, index: u32, settable: u8) -> Status {
+        let v = &self.desc.variables[index as usize];
+        self.refuse_index(
             op,
-            info,
+            index as usize,
             format_args!(
                 "causality={}, variability={} can be set {}, not in state {}",
                 v.causality.as_str(),
                 v.variability.as_str(),
-                settable_states(info.settable, self.interface),
+                settable_states(settable, self.interface),
                 self.w.state.name()
             ),
         )

@@ -14,7 +14,7 @@ use crate::description::{BaseType, Causality};
 use crate::instance::Instance;
 use crate::lookup::{Table, VarInfo, NO_ENUM};
 use crate::model::Model;
-use crate::state_machine::{set_bit, Op, State};
+use crate::state_machine::{set_bit, set_mask, Op, State};
 use crate::types::Status;
 use std::mem::MaybeUninit;
 use std::os::raw::c_int;
@@ -72,40 +72,46 @@ macro_rules! set_values {
             apply(&mut $self.model, var, *v);
             return Status::Ok;
         }
-        let values = &$values[..$vrs.len()];
+        let (vrs, values) = ($vrs, &$values[..$vrs.len()]);
+        // the first `kept` elements' handles are kept for applying them
+        let kept = vrs.len().min(RESOLVED);
         let mut resolved = [const { MaybeUninit::<&M::Var>::uninit() }; RESOLVED];
         // elements (below 64) passed over: held inputs at their value (cold)
         let mut held = 0u64;
-        for i in 0..$vrs.len() {
-            match $self.$check(table, bit, $vrs[i], values[i]) {
-                Ok(var) if i < RESOLVED => {
-                    resolved[i].write(var);
+        let check = |i: usize| $self.$check(table, bit, vrs[i], values[i]);
+        for (i, slot) in resolved[..kept].iter_mut().enumerate() {
+            match check(i) {
+                Ok(var) => {
+                    slot.write(var);
                 }
+                Err(Status::Warning) => held |= 1 << i,
+                Err(status) => return status,
+            }
+        }
+        for i in kept..vrs.len() {
+            match check(i) {
                 Ok(_) => {}
                 Err(Status::Warning) if i < 64 => held |= 1 << i,
                 Err(status) => return status,
             }
         }
         if held != 0 {
-            for i in (0..$vrs.len()).filter(|i| held >> i & 1 == 0) {
-                if let Some(var) = table.get($vrs[i]).and_then(|info| info.var.as_ref()) {
-                    apply(&mut $self.model, var, values[i]);
+            for i in (0..vrs.len()).filter(|i| held >> i & 1 == 0) {
+                if let Some(info) = table.get(vrs[i]) {
+                    apply(&mut $self.model, &info.var, values[i]);
                 }
             }
             return Status::Warning;
         }
-        for i in 0..$vrs.len() {
-            let var = if i < RESOLVED {
-                // SAFETY: the loop above wrote every element below min(len, RESOLVED)
-                // (it returns on the first refusal)
-                unsafe { resolved[i].assume_init() }
-            } else {
-                match table.get($vrs[i]).and_then(|info| info.var.as_ref()) {
-                    Some(var) => var,
-                    None => continue, // unreachable: checked above
-                }
-            };
-            apply(&mut $self.model, var, values[i]);
+        for (var, &v) in resolved[..kept].iter().zip(values) {
+            // SAFETY: with no element passed over (held == 0), the first loop
+            // wrote every one of the first `kept` (it returns on a refusal)
+            apply(&mut $self.model, unsafe { var.assume_init() }, v);
+        }
+        for i in kept..vrs.len() {
+            if let Some(info) = table.get(vrs[i]) {
+                apply(&mut $self.model, &info.var, values[i]);
+            }
         }
         Status::Ok
     }};
@@ -118,22 +124,31 @@ impl<M: Model> Instance<M> {
     #[inline(always)]
     fn get_real_one(&self, vr: u32) -> Result<f64, Status> {
         match self.vars.real.get(vr) {
-            Some(VarInfo { var: Some(var), .. }) => match self.model.get_real(var) {
+            Some(info) => match self.model.get_real(&info.var) {
                 Some(v) => Ok(v),
                 None => Err(self.no_value(Op::GetReal, BaseType::Real, vr)),
             },
-            // the independent variable
-            Some(_) => Ok(self.w.time),
-            None => Err(self.unknown_vr(Op::GetReal, BaseType::Real, vr)),
+            None => self.time_or_unknown(vr),
+        }
+    }
+
+    /// `fmi2GetReal` of a value reference not in the table: the independent
+    /// variable (the time), or unknown.
+    #[cold]
+    #[inline(never)]
+    fn time_or_unknown(&self, vr: u32) -> Result<f64, Status> {
+        match self.vars.independent {
+            Some(t) if t.value_reference == vr => Ok(self.w.time),
+            _ => Err(self.unknown_vr(Op::GetReal, BaseType::Real, vr)),
         }
     }
 
     #[inline(always)]
     fn get_integer_one(&self, vr: u32) -> Result<c_int, Status> {
-        let Some(var) = self.vars.integer.get(vr).and_then(|info| info.var.as_ref()) else {
+        let Some(info) = self.vars.integer.get(vr) else {
             return Err(self.unknown_vr(Op::GetInteger, BaseType::Integer, vr));
         };
-        match self.model.get_integer(var) {
+        match self.model.get_integer(&info.var) {
             Some(v) => Ok(v),
             None => Err(self.no_value(Op::GetInteger, BaseType::Integer, vr)),
         }
@@ -141,10 +156,10 @@ impl<M: Model> Instance<M> {
 
     #[inline(always)]
     fn get_boolean_one(&self, vr: u32) -> Result<c_int, Status> {
-        let Some(var) = self.vars.boolean.get(vr).and_then(|info| info.var.as_ref()) else {
+        let Some(info) = self.vars.boolean.get(vr) else {
             return Err(self.unknown_vr(Op::GetBoolean, BaseType::Boolean, vr));
         };
-        match self.model.get_boolean(var) {
+        match self.model.get_boolean(&info.var) {
             Some(v) => Ok(v as c_int),
             None => Err(self.no_value(Op::GetBoolean, BaseType::Boolean, vr)),
         }
@@ -194,13 +209,27 @@ impl<M: Model> Instance<M> {
         unchanged: impl FnOnce(&M::Var) -> bool,
     ) -> Result<(&'v VarInfo<M::Var>, &'v M::Var), Status> {
         let Some(info) = table.get(vr) else {
-            return Err(self.unknown_vr(op, base_type, vr));
+            return Err(self.not_in_table(op, base_type, vr));
         };
-        // settable excludes the independent variable, whose `var` is None
-        match (info.settable & bit != 0, info.var.as_ref()) {
-            (true, Some(var)) => Ok((info, var)),
-            (false, Some(var)) if self.held_input(op, info, bit, || unchanged(var)) => Err(Status::Warning),
-            _ => Err(self.not_settable(op, info)),
+        if info.settable & bit != 0 {
+            Ok((info, &info.var))
+        } else if self.held_input(op, info, bit, || unchanged(&info.var)) {
+            Err(Status::Warning)
+        } else {
+            Err(self.not_settable(op, info.index, info.settable))
+        }
+    }
+
+    /// `fmi2Set*` of a value reference not in the table: the independent
+    /// variable (never settable), or unknown.
+    #[cold]
+    #[inline(never)]
+    fn not_in_table(&self, op: Op, base_type: BaseType, vr: u32) -> Status {
+        match self.vars.independent {
+            Some(t) if base_type == BaseType::Real && t.value_reference == vr => {
+                self.not_settable(op, t.index, set_mask(&self.desc.variables[t.index as usize]))
+            }
+            _ => self.unknown_vr(op, base_type, vr),
         }
     }
 

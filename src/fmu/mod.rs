@@ -6,6 +6,7 @@
 //! `model_exchange.rs`).
 
 mod model_exchange;
+mod outputs;
 pub mod variables;
 
 use std::path::Path;
@@ -14,7 +15,7 @@ use std::sync::OnceLock;
 use fmi2::{BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
 use serde::{Deserialize, Serialize};
 
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, LoadSource, StepOutcome as ArmStep};
+use crate::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters, LoadSource, StepOutcome as ArmStep};
 use crate::discomfort::PenaltyForm;
 use crate::fatigue::{JointState, RecoveryMode};
 use crate::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
@@ -62,12 +63,34 @@ pub struct ArmFmu {
 }
 
 /// A variable as the wrapper hands it to the model: resolved once from its
-/// value reference ([`Model::resolve`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// value reference ([`Model::resolve`]). A Real input is resolved to the
+/// model's own [`ArmInput`] (setting or reading it is a single match), an
+/// output to the function that computes it.
+#[derive(Debug, Clone, Copy)]
 pub enum Var {
-    Real(RealVar),
+    Output(outputs::Output),
+    Input(ArmInput),
+    Parameter(RealVar),
     Integer(IntVar),
     Boolean(BoolVar),
+}
+
+/// The handle of a Real variable.
+fn resolve_real(var: RealVar) -> Var {
+    use RealVar::*;
+    if let Some(output) = outputs::output(var) {
+        return Var::Output(output);
+    }
+    match var {
+        Q(k) => Var::Input(ArmInput::Q(k)),
+        Qd(k) => Var::Input(ArmInput::Qd(k)),
+        Qdd(k) => Var::Input(ArmInput::Qdd(k)),
+        LoadMass => Var::Input(ArmInput::LoadMass),
+        Thrust => Var::Input(ArmInput::Thrust),
+        Force(k) => Var::Input(ArmInput::HandForce(k)),
+        Torque(j) => Var::Input(ArmInput::ExternalTorque(j)),
+        _ => Var::Parameter(var),
+    }
 }
 
 fn real_table() -> &'static [RealVar] {
@@ -96,19 +119,14 @@ impl ArmFmu {
         Ok(())
     }
 
-    #[inline(always)]
-    fn real(&self, var: &RealVar) -> f64 {
+    /// The value of a parameter (outputs and inputs are resolved to
+    /// [`Var::Output`] and [`Var::Input`]).
+    #[cold]
+    #[inline(never)]
+    fn parameter(&self, var: RealVar) -> f64 {
         use RealVar::*;
         let p = &self.settings.params;
-        let i = self.model.inputs();
-        match *var {
-            Q(k) => i.q[k as usize],
-            Qd(k) => i.qd[k as usize],
-            Qdd(k) => i.qdd[k as usize],
-            LoadMass => i.load_mass,
-            Thrust => i.thrust,
-            Force(k) => i.hand_force[k as usize],
-            Torque(j) => i.external_torque[j as usize],
+        match var {
             BodyMass => p.body_mass,
             BodyHeight => p.body_height,
             Gravity => p.gravity,
@@ -129,27 +147,16 @@ impl ArmFmu {
                     RangeVar::Weight => range.weight,
                 }
             }
-            Tau(k) => self.model.instant_ref().map_or(f64::NAN, |x| x.tau[k as usize]),
-            StressIndex => self.model.instant_ref().map_or(f64::NAN, |x| x.stress_index),
-            Discomfort => self.model.instant_ref().map_or(f64::NAN, |x| x.discomfort),
-            Hand(k) => self.model.instant_ref().map_or(f64::NAN, |x| x.hand[k as usize]),
-            Joint(j, x) => {
-                // Only the output asked for is computed.
-                let Ok(o) = self.model.joint(j as usize) else { return f64::NAN };
-                match x {
-                    JointVar::Load => o.load(),
-                    JointVar::StrengthMax => o.strength_max(),
-                    JointVar::Strength => o.strength(),
-                    JointVar::U => o.fatigue_index(),
-                    JointVar::FatigueLevel => o.fatigue_level(),
-                    JointVar::LoadRatio => o.load_ratio(),
-                    JointVar::Endurance => o.endurance(),
-                    JointVar::Discomfort => o.discomfort(),
-                    JointVar::DerStrength => o.strength_rate(),
-                    JointVar::DerU => o.fatigue_index_rate(),
-                }
-            }
+            _ => f64::NAN,
         }
+    }
+
+    /// Stores a parameter value and rebuilds the model (see [`ArmFmu::rebuild`]).
+    #[cold]
+    #[inline(never)]
+    fn set_parameter(&mut self, var: RealVar, value: f64) {
+        self.store_parameter(var, value);
+        let _ = self.rebuild();
     }
 
     /// Stores a parameter value into `settings` (no validation).
@@ -192,7 +199,9 @@ fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; 2]) -
 }
 
 /// Single-value checks the wrapper cannot know (combinations are checked when
-/// initialization ends).
+/// initialization ends): a strict `> 0`. The wrapper has checked `min`/`max`
+/// (`load_mass`, `tool_offset` and the SDs have `min = 0`), so the inputs need
+/// no check here.
 #[inline(always)]
 fn check_parameter(var: RealVar, value: f64) -> Result<(), String> {
     use RealVar::*;
@@ -205,7 +214,6 @@ fn check_parameter(var: RealVar, value: f64) -> Result<(), String> {
         RecoveryRate(_) => positive("the recovery rate"),
         EnduranceCap => positive("endurance_cap"),
         StrengthMean(_) => positive("strength_mean"),
-        LoadMass | ToolOffset | StrengthSd(_) if value < 0.0 => Err(format!("value must be >= 0, got {value}")),
         _ => Ok(()),
     }
 }
@@ -222,7 +230,7 @@ impl Model for ArmFmu {
     fn resolve(base_type: BaseType, value_reference: u32) -> Option<Var> {
         let i = value_reference as usize;
         match base_type {
-            BaseType::Real => real_table().get(i).copied().map(Var::Real),
+            BaseType::Real => real_table().get(i).copied().map(resolve_real),
             BaseType::Integer => INTEGERS.get(i).copied().map(Var::Integer),
             BaseType::Boolean => BOOLEANS.get(i).copied().map(Var::Boolean),
         }
@@ -239,7 +247,9 @@ impl Model for ArmFmu {
     #[inline(always)]
     fn get_real(&self, var: &Var) -> Option<f64> {
         match var {
-            Var::Real(v) => Some(self.real(v)),
+            Var::Output(f) => Some(f(&self.model)),
+            Var::Input(i) => Some(self.model.input(*i)),
+            Var::Parameter(p) => Some(self.parameter(*p)),
             _ => None,
         }
     }
@@ -276,28 +286,18 @@ impl Model for ArmFmu {
     #[inline(always)]
     fn check_real(&self, var: &Var, value: f64) -> Result<(), String> {
         match *var {
-            Var::Real(v) => check_parameter(v, value),
+            Var::Parameter(p) => check_parameter(p, value),
             _ => Ok(()),
         }
     }
 
     #[inline(always)]
     fn set_real(&mut self, var: &Var, value: f64) {
-        let Var::Real(var) = *var else { return };
-        use RealVar::*;
-        // Inputs one value at a time, without copying all of them (hot path).
-        match var {
-            Q(k) => self.model.set_input(|i| &mut i.q[k as usize], value),
-            Qd(k) => self.model.set_input(|i| &mut i.qd[k as usize], value),
-            Qdd(k) => self.model.set_input(|i| &mut i.qdd[k as usize], value),
-            LoadMass => self.model.set_input(|i| &mut i.load_mass, value),
-            Thrust => self.model.set_input(|i| &mut i.thrust, value),
-            Force(k) => self.model.set_input(|i| &mut i.hand_force[k as usize], value),
-            Torque(j) => self.model.set_input(|i| &mut i.external_torque[j as usize], value),
-            _ => {
-                self.store_parameter(var, value);
-                let _ = self.rebuild();
-            }
+        match *var {
+            // Inputs one value at a time, without copying all of them (hot path).
+            Var::Input(i) => self.model.set_input(i, value),
+            Var::Parameter(p) => self.set_parameter(p, value),
+            _ => {}
         }
     }
 
@@ -331,10 +331,11 @@ impl Model for ArmFmu {
 
     fn exit_initialization(&mut self, _start_time: f64, _log: &Log) -> Result<(), String> {
         self.rebuild()?;
-        self.model.instant().map_err(|e| e.to_string())?;
+        self.model.drivers().map_err(|e| e.to_string())?;
         Ok(())
     }
 
+    #[inline(always)]
     fn do_step(&mut self, current_time: f64, step: f64, _log: &Log) -> StepOutcome {
         match self.model.step(step, self.settings.stop_at_exhaustion) {
             Ok(ArmStep::Completed) => StepOutcome::Ok,
