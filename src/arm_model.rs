@@ -14,7 +14,7 @@
 //! wait until someone reads them. The step's exponentials are kept while the
 //! step size and the exertions stay the same, one set working and one resting.
 
-use std::cell::{Cell, OnceCell};
+use std::cell::{OnceCell, RefCell};
 
 use serde::{Deserialize, Serialize};
 
@@ -104,8 +104,10 @@ impl Default for ArmParameters {
     }
 }
 
-/// What the arm does now; held constant over a step.
+/// What the arm does now; held constant over a step. `repr(C)`: the Real
+/// inputs are consecutive (see [`ArmInput`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[repr(C)]
 pub struct ArmInputs {
     /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion negative).
     pub q: [f64; 5],
@@ -235,21 +237,83 @@ pub enum StepOutcome {
 }
 
 /// One Real input of the arm, to set or read alone ([`ArmModel::set_input`]):
-/// the fields of [`ArmInputs`] but `resting`.
+/// its position among the Real fields of [`ArmInputs`] (`q`, `qd`, `qdd`,
+/// `load_mass`, `thrust`, `hand_force`, `external_torque`, in that order,
+/// contiguous in the `repr(C)` struct), so that finding it is one address
+/// computation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ArmInput {
-    /// `q[k]`.
-    Q(u8),
-    /// `qd[k]`.
-    Qd(u8),
-    /// `qdd[k]`.
-    Qdd(u8),
-    LoadMass,
-    Thrust,
-    /// `hand_force[k]`.
-    HandForce(u8),
-    /// `external_torque[j]`.
-    ExternalTorque(u8),
+pub struct ArmInput(u8);
+
+impl ArmInput {
+    /// `load_mass`.
+    pub const LOAD_MASS: ArmInput = ArmInput(15);
+    /// `thrust`.
+    pub const THRUST: ArmInput = ArmInput(16);
+
+    /// `q[k]` (k < 5).
+    pub const fn q(k: u8) -> ArmInput {
+        assert!(k < 5, "joint index out of range");
+        ArmInput(k)
+    }
+    /// `qd[k]` (k < 5).
+    pub const fn qd(k: u8) -> ArmInput {
+        assert!(k < 5, "joint index out of range");
+        ArmInput(5 + k)
+    }
+    /// `qdd[k]` (k < 5).
+    pub const fn qdd(k: u8) -> ArmInput {
+        assert!(k < 5, "joint index out of range");
+        ArmInput(10 + k)
+    }
+    /// `hand_force[k]` (k < 3).
+    pub const fn hand_force(k: u8) -> ArmInput {
+        assert!(k < 3, "force component out of range");
+        ArmInput(17 + k)
+    }
+    /// `external_torque[j]` ([`SHOULDER`] or [`ELBOW`]).
+    pub const fn external_torque(j: u8) -> ArmInput {
+        assert!(j < 2, "joint index out of range");
+        ArmInput(20 + j)
+    }
+}
+
+/// How many Real inputs [`ArmInputs`] has.
+const N_REAL_INPUTS: usize = 22;
+
+// The layout `ArmInputs::field` relies on: the Real inputs first, as
+// consecutive `f64`s without padding.
+const _: () = {
+    use std::mem::offset_of;
+    assert!(offset_of!(ArmInputs, q) == 0);
+    assert!(offset_of!(ArmInputs, qd) == 5 * 8);
+    assert!(offset_of!(ArmInputs, qdd) == 10 * 8);
+    assert!(offset_of!(ArmInputs, load_mass) == 15 * 8);
+    assert!(offset_of!(ArmInputs, thrust) == 16 * 8);
+    assert!(offset_of!(ArmInputs, hand_force) == 17 * 8);
+    assert!(offset_of!(ArmInputs, external_torque) == 20 * 8);
+    assert!(offset_of!(ArmInputs, resting) == N_REAL_INPUTS * 8);
+};
+
+impl ArmInputs {
+    /// The value of `input`: the `f64` at its position (one address
+    /// computation instead of a match over the fields).
+    #[inline(always)]
+    fn field(&self, input: ArmInput) -> f64 {
+        let k = (input.0 as usize).min(N_REAL_INPUTS - 1);
+        // SAFETY: `ArmInputs` is `repr(C)` and begins with N_REAL_INPUTS
+        // `f64`s without padding (asserted above), so for k < N_REAL_INPUTS
+        // the k-th `f64` from its start lies inside one of its fields, and
+        // the pointer comes from `&self`, which covers them all.
+        unsafe { *(self as *const ArmInputs).cast::<f64>().add(k) }
+    }
+
+    /// [`ArmInputs::field`], to write.
+    #[inline(always)]
+    fn field_mut(&mut self, input: ArmInput) -> &mut f64 {
+        let k = (input.0 as usize).min(N_REAL_INPUTS - 1);
+        // SAFETY: as in `field`, from `&mut self`.
+        unsafe { &mut *(self as *mut ArmInputs).cast::<f64>().add(k) }
+    }
 }
 
 /// What drives the fatigue at the current inputs: the flexion loads against
@@ -275,27 +339,37 @@ impl Drivers {
 
 /// What depends on the inputs alone, part by part: each part is computed when
 /// first asked for and kept until an input it depends on changes
-/// ([`ArmModel::set_input`] empties only those).
+/// ([`ArmModel::set_input`] forgets only those).
 #[derive(Debug, Clone)]
 struct Parts {
     /// The joint angles' trigonometry of the last evaluation, brought up to
     /// date joint by joint (only a changed angle costs a `sin_cos`).
-    trig: Cell<JointTrig>,
-    /// The arm's torques: posture, velocities, accelerations, tool, forces.
+    trig: RefCell<JointTrig>,
+    /// [`TAU`]: the arm's torques (posture, velocities, accelerations, tool,
+    /// forces).
     tau: OnceCell<[f64; 5]>,
-    /// Loads and strengths: the torques (or the external torques) and, in
-    /// posture mode, q1 and q4.
-    drivers: OnceCell<Result<Drivers>>,
-    /// The hand position: the posture.
+    /// [`DRIVERS`]: loads and strengths (the torques or the external torques;
+    /// in posture mode, q1 and q4). Not kept when the strengths are invalid.
+    drivers: OnceCell<Drivers>,
+    /// [`HAND`]: the hand position (the posture).
     hand: OnceCell<[f64; 3]>,
-    /// The discomfort: q1 and q4.
+    /// [`DISCOMFORT`]: the discomfort (q1 and q4).
     discomfort: OnceCell<Discomfort>,
 }
+
+/// The parts, as bits for [`Parts::forget`].
+const TAU: u8 = 1;
+/// See [`TAU`].
+const DRIVERS: u8 = 2;
+/// See [`TAU`].
+const HAND: u8 = 4;
+/// See [`TAU`].
+const DISCOMFORT: u8 = 8;
 
 impl Parts {
     fn new(q: &[f64; 5]) -> Parts {
         Parts {
-            trig: Cell::new(JointTrig::new(q)),
+            trig: RefCell::new(JointTrig::new(q)),
             tau: OnceCell::new(),
             drivers: OnceCell::new(),
             hand: OnceCell::new(),
@@ -303,12 +377,28 @@ impl Parts {
         }
     }
 
-    fn forget_all(&mut self) {
-        self.tau.take();
-        self.drivers.take();
-        self.hand.take();
-        self.discomfort.take();
+    /// Forgets the parts whose bits are set in `parts`.
+    #[inline(always)]
+    fn forget(&mut self, parts: u8) {
+        if parts & TAU != 0 {
+            self.tau = OnceCell::new();
+        }
+        if parts & DRIVERS != 0 {
+            self.drivers = OnceCell::new();
+        }
+        if parts & HAND != 0 {
+            self.hand = OnceCell::new();
+        }
+        if parts & DISCOMFORT != 0 {
+            self.discomfort = OnceCell::new();
+        }
     }
+}
+
+/// Stores `value` in the empty `cell` and gives it back by reference.
+#[inline(always)]
+fn keep<T>(cell: &OnceCell<T>, value: T) -> &T {
+    cell.get_or_init(|| value)
 }
 
 /// The arm model: parameters, inputs, fatigue state.
@@ -370,11 +460,11 @@ impl ArmModel {
         let inputs = inputs.checked()?;
         if inputs != self.inputs {
             let old = std::mem::replace(&mut self.inputs, inputs);
-            self.parts.forget_all();
+            self.parts.forget(!0);
             if let Err(e) = self.drivers() {
                 self.inputs = old;
-                self.parts.forget_all();
-                return Err(e.clone());
+                self.parts.forget(!0);
+                return Err(e);
             }
         }
         Ok(())
@@ -383,16 +473,7 @@ impl ArmModel {
     /// The value of one Real input.
     #[inline(always)]
     pub fn input(&self, input: ArmInput) -> f64 {
-        let i = &self.inputs;
-        match input {
-            ArmInput::Q(k) => i.q[k as usize],
-            ArmInput::Qd(k) => i.qd[k as usize],
-            ArmInput::Qdd(k) => i.qdd[k as usize],
-            ArmInput::LoadMass => i.load_mass,
-            ArmInput::Thrust => i.thrust,
-            ArmInput::HandForce(k) => i.hand_force[k as usize],
-            ArmInput::ExternalTorque(j) => i.external_torque[j as usize],
-        }
+        self.inputs.field(input)
     }
 
     /// Sets one Real input in place: the hot path of an importer setting the
@@ -401,16 +482,7 @@ impl ArmModel {
     /// [`ArmInputs::checked`]; the FMU's wrapper rejects non-finite values).
     #[inline(always)]
     pub fn set_input(&mut self, input: ArmInput, value: f64) {
-        let i = &mut self.inputs;
-        let slot = match input {
-            ArmInput::Q(k) => &mut i.q[k as usize],
-            ArmInput::Qd(k) => &mut i.qd[k as usize],
-            ArmInput::Qdd(k) => &mut i.qdd[k as usize],
-            ArmInput::LoadMass => &mut i.load_mass,
-            ArmInput::Thrust => &mut i.thrust,
-            ArmInput::HandForce(k) => &mut i.hand_force[k as usize],
-            ArmInput::ExternalTorque(j) => &mut i.external_torque[j as usize],
-        };
+        let slot = self.inputs.field_mut(input);
         let changed = *slot != value;
         *slot = value;
         if changed {
@@ -418,26 +490,19 @@ impl ArmModel {
         }
     }
 
-    /// Drops the parts that a change of `input` makes stale (not inlined: an
-    /// unchanged input drops nothing).
+    /// Forgets the parts that a change of `input` makes stale (not inlined:
+    /// an unchanged input forgets nothing).
     #[inline(never)]
     fn forget(&mut self, input: ArmInput) {
         let arm_loads = self.params.load_source == LoadSource::Arm;
-        let (torques, drivers, posture) = match input {
-            ArmInput::Q(_) => (true, true, true),
-            ArmInput::ExternalTorque(_) => (false, !arm_loads, false),
-            _ => (true, arm_loads, false),
+        let stale = match input.0 {
+            0..=4 => TAU | DRIVERS | HAND | DISCOMFORT,
+            20.. if arm_loads => 0,
+            20.. => DRIVERS,
+            _ if arm_loads => TAU | DRIVERS,
+            _ => TAU,
         };
-        if torques {
-            self.parts.tau.take();
-        }
-        if drivers {
-            self.parts.drivers.take();
-        }
-        if posture {
-            self.parts.hand.take();
-            self.parts.discomfort.take();
-        }
+        self.parts.forget(stale);
     }
 
     /// Sets `resting`, which changes the fatigue law, not the inputs' parts.
@@ -489,31 +554,29 @@ impl ArmModel {
     #[inline(always)]
     pub fn drivers(&self) -> Result<&Drivers> {
         match self.parts.drivers.get() {
-            Some(d) => d.as_ref().map_err(Error::clone),
+            Some(d) => Ok(d),
             None => self.evaluate_drivers(),
         }
     }
 
+    /// [`ArmModel::drivers`] when they are not known.
     #[cold]
     #[inline(never)]
     fn evaluate_drivers(&self) -> Result<&Drivers> {
-        let d = self.parts.drivers.get_or_init(|| {
-            let inputs = &self.inputs;
-            let loads = match self.params.load_source {
-                // Flexion is negative q in this chain, so the flexion moment is −τ.
-                LoadSource::Arm => {
-                    let tau = self.tau();
-                    [flexion_load(-tau[0]), flexion_load(-tau[3])]
-                }
-                LoadSource::External => inputs.external_torque.map(flexion_load),
-            };
-            let strengths = match self.fixed_strengths {
-                Some(s) => s,
-                None => self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?,
-            };
-            Ok(Drivers::new(loads, strengths))
-        });
-        d.as_ref().map_err(Error::clone)
+        let inputs = &self.inputs;
+        let loads = match self.params.load_source {
+            // Flexion is negative q in this chain, so the flexion moment is −τ.
+            LoadSource::Arm => {
+                let tau = self.tau();
+                [flexion_load(-tau[0]), flexion_load(-tau[3])]
+            }
+            LoadSource::External => inputs.external_torque.map(flexion_load),
+        };
+        let strengths = match self.fixed_strengths {
+            Some(s) => s,
+            None => self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?,
+        };
+        Ok(keep(&self.parts.drivers, Drivers::new(loads, strengths)))
     }
 
     /// The arm's actuator torques [N·m] (computed whatever the [`LoadSource`],
@@ -536,17 +599,14 @@ impl ArmModel {
             thrust: inputs.thrust,
             hand_force: inputs.hand_force.into(),
         };
-        let trig = self.trig();
-        let tau = arm_torques::joint_torques(&self.dynamics, &trig, &inputs.qd, &inputs.qdd, &loads);
-        self.parts.tau.get_or_init(|| tau)
+        let tau = arm_torques::joint_torques(&self.dynamics, &self.trig(), &inputs.qd, &inputs.qdd, &loads);
+        keep(&self.parts.tau, tau)
     }
 
-    /// The trigonometry of the current posture.
-    fn trig(&self) -> JointTrig {
-        let mut trig = self.parts.trig.get();
-        trig.update(&self.inputs.q);
-        self.parts.trig.set(trig);
-        trig
+    /// The trigonometry of the current posture, brought up to date.
+    fn trig(&self) -> std::cell::Ref<'_, JointTrig> {
+        self.parts.trig.borrow_mut().update(&self.inputs.q);
+        self.parts.trig.borrow()
     }
 
     /// The wrist position, base frame [m].
@@ -561,8 +621,8 @@ impl ArmModel {
     #[cold]
     #[inline(never)]
     fn evaluate_hand(&self) -> &[f64; 3] {
-        let hand = self.dynamics.chain().hand_of(&self.trig());
-        self.parts.hand.get_or_init(|| [hand.x, hand.y, hand.z])
+        let h = self.dynamics.chain().hand_of(&self.trig());
+        keep(&self.parts.hand, [h.x, h.y, h.z])
     }
 
     /// Eq. 12 of shoulder and elbow and their sum.
@@ -578,14 +638,30 @@ impl ArmModel {
     #[inline(never)]
     fn evaluate_discomfort(&self) -> &Discomfort {
         let d = self.params.discomfort.evaluate(-self.inputs.q[0], -self.inputs.q[3]);
-        self.parts.discomfort.get_or_init(|| d)
+        keep(&self.parts.discomfort, d)
     }
 
     /// Advances both joints by `dt` seconds (> 0), exactly. With
     /// `stop_at_exhaustion`, stops at the first instant a joint's Γcem reaches
     /// its load, if that falls inside the step.
+    #[inline(always)]
     pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
-        // two comparisons: false for 0, negative, NaN and +∞
+        // The common step, inlined: a valid size (two comparisons, false for
+        // 0, negative, NaN and +∞), the drivers known, no stop to look for.
+        if let (false, Some(d)) = (stop_at_exhaustion, self.parts.drivers.get()) {
+            if dt > 0.0 && dt <= f64::MAX {
+                let resting = self.inputs.resting;
+                let exertions = d.load_ratios.map(|load_ratio| Exertion { load_ratio, resting });
+                self.advance(&exertions, dt);
+                return Ok(StepOutcome::Completed);
+            }
+        }
+        self.step_in_full(dt, stop_at_exhaustion)
+    }
+
+    /// [`ArmModel::step`], all cases.
+    #[inline(never)]
+    fn step_in_full(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
         if !(dt > 0.0 && dt <= f64::MAX) {
             return Err(Error::InvalidParameter { name: "step size", value: dt, expected: "a finite number > 0" });
         }
@@ -625,10 +701,12 @@ impl ArmModel {
     #[inline(always)]
     fn advance(&mut self, exertions: &[Exertion; 2], h: f64) {
         let resting = exertions[SHOULDER].resting;
-        let key = exertions.map(|e| e.effective_ratio());
+        let ratios = [exertions[SHOULDER].load_ratio, exertions[ELBOW].load_ratio];
         let slot = &mut self.step_cache[resting as usize];
+        // Resting, the effective ratios are 0 whatever the load; working,
+        // they are the load ratios.
         let factors = match slot {
-            Some(c) if c.dt == h && c.ratios == key => c,
+            Some(c) if c.dt == h && (resting || c.ratios == ratios) => c,
             _ => slot.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
         };
         for j in [SHOULDER, ELBOW] {
@@ -806,7 +884,7 @@ mod step_factor_tests {
         let mut state = [JointState::FRESH; 2];
         for i in 0..3000u32 {
             if i == 1500 {
-                model.set_input(ArmInput::LoadMass, 1.0);
+                model.set_input(ArmInput::LOAD_MASS, 1.0);
             }
             model.set_resting(i % 600 >= 300);
             let dt = if i % 7 == 3 { 0.25 } else { 0.1 };

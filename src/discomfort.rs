@@ -11,6 +11,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, non_negative, Error, Result};
+use crate::math;
 
 /// Eq. 12's constant G.
 pub const G: f64 = 1.0e6;
@@ -125,7 +126,7 @@ impl PenaltyForm {
             PenaltyForm::VanishingInside => 0.5,
             PenaltyForm::AsPrinted => 1.0,
         };
-        (0.5 * (5.0 * s + FRAC_PI_2).sin() + c).powi(100)
+        (0.5 * math::sin(5.0 * s + FRAC_PI_2) + c).powi(100)
     }
 
     /// The penalty at `s` as a term of a sum that is already `≥ a`

@@ -21,6 +21,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{positive, Error, Result};
+use crate::math;
 use crate::units::per_minute;
 
 /// Fatigue rate k and recovery rate R, both per second.
@@ -115,7 +116,7 @@ impl JointState {
 
     /// Fatigue level ln(Γmax/Γcem) — what Table 6 prints as "U of 30 s".
     pub fn fatigue_level(&self) -> f64 {
-        0.0 - self.capacity.ln()
+        0.0 - math::ln(self.capacity)
     }
 }
 
@@ -153,7 +154,7 @@ impl ExponentialLaw {
 
     /// x after `dt` seconds from `x0`.
     pub fn value(&self, x0: f64, dt: f64) -> f64 {
-        self.target + (x0 - self.target) * (-self.rate * dt).exp()
+        self.target + (x0 - self.target) * math::exp(-self.rate * dt)
     }
 
     /// Time for x to go from `x0` down to `level`; `Some(0)` if already there,
@@ -165,7 +166,7 @@ impl ExponentialLaw {
         if self.rate <= 0.0 || self.target >= level {
             return None;
         }
-        Some(((x0 - self.target) / (level - self.target)).ln() / self.rate)
+        Some(math::ln((x0 - self.target) / (level - self.target)) / self.rate)
     }
 
     /// ∫₀^dt f / x(t)² dt — the growth of U (Eq. 1) over the step, exact.
@@ -179,15 +180,15 @@ impl ExponentialLaw {
         }
         if a == 0.0 {
             // x = x0 e^{−bt}: ∫ e^{2bt}/x0² dt = expm1(2bt)/(2b x0²).
-            return f * (2.0 * b * dt).exp_m1() / (2.0 * b * x0 * x0);
+            return f * math::exp_m1(2.0 * b * dt) / (2.0 * b * x0 * x0);
         }
-        let e = (b * dt).exp_m1();
+        let e = math::exp_m1(b * dt);
         // x = a + d e^{−bt}, d = x0 − a. With u = e^{bt}:
         // ∫ dt/x² = [ln(a u + d) + d/(a u + d)] / (b a²) between u = 1 and e^{b dt}.
         let d = x0 - a;
         let end = x0 + a * e; // a e^{b dt} + d
         let ratio = a * e / x0;
-        f * (ratio.ln_1p() - d * ratio / end) / (b * a * a)
+        f * (math::ln_1p(ratio) - d * ratio / end) / (b * a * a)
     }
 }
 
@@ -232,11 +233,11 @@ impl StepMap {
         let index = if f == 0.0 || dt == 0.0 {
             IndexStep::Zero
         } else if b != 0.0 && a == 0.0 {
-            IndexStep::Decay { numerator: f * (2.0 * b * dt).exp_m1(), two_b: 2.0 * b }
+            IndexStep::Decay { numerator: f * math::exp_m1(2.0 * b * dt), two_b: 2.0 * b }
         } else {
             IndexStep::General
         };
-        StepMap { law, f, dt, decay: (-b * dt).exp(), index }
+        StepMap { law, f, dt, decay: math::exp(-b * dt), index }
     }
 
     /// The state after the step.

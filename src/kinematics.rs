@@ -12,6 +12,7 @@
 //! Flexion is negative `q1` (shoulder) and negative `q4` (elbow).
 
 use crate::error::{positive, Result};
+use crate::math;
 use crate::segments::BodySegments;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 use std::f64::consts::FRAC_PI_2;
@@ -42,7 +43,7 @@ impl JointTrig {
     pub fn new(q: &[f64; N_JOINTS]) -> JointTrig {
         let (mut sin, mut cos) = ([0.0; N_JOINTS], [0.0; N_JOINTS]);
         for j in 0..N_JOINTS {
-            (sin[j], cos[j]) = (q[j] + THETA_INI[j]).sin_cos();
+            (sin[j], cos[j]) = math::sin_cos(q[j] + THETA_INI[j]);
         }
         JointTrig { q: *q, sin, cos }
     }
@@ -55,7 +56,7 @@ impl JointTrig {
         for j in 0..N_JOINTS {
             if q[j].to_bits() != self.q[j].to_bits() {
                 self.q[j] = q[j];
-                (self.sin[j], self.cos[j]) = (q[j] + THETA_INI[j]).sin_cos();
+                (self.sin[j], self.cos[j]) = math::sin_cos(q[j] + THETA_INI[j]);
             }
         }
     }

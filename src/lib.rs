@@ -20,6 +20,7 @@ pub mod endurance;
 pub mod endurance_models;
 pub mod fatigue;
 pub mod kinematics;
+pub mod math;
 pub mod posture;
 pub mod rate_fit;
 pub mod schedule;

@@ -135,9 +135,9 @@ fn model_evaluation_equals_the_general_algorithms() {
     model.set_inputs(inputs).unwrap();
     for i in 0..400 {
         let j = i % N_JOINTS;
-        model.set_input(ArmInput::Q(j as u8), rng.next(-2.0, 1.0));
+        model.set_input(ArmInput::q(j as u8), rng.next(-2.0, 1.0));
         if i.is_multiple_of(3) {
-            model.set_input(ArmInput::Qd(j as u8), rng.next(-2.0, 2.0));
+            model.set_input(ArmInput::qd(j as u8), rng.next(-2.0, 2.0));
         }
         if i.is_multiple_of(50) {
             model.set_inputs(ArmInputs { qd: [0.0; 5], ..*model.inputs() }).unwrap();

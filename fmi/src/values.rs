@@ -78,9 +78,8 @@ macro_rules! set_values {
         let mut resolved = [const { MaybeUninit::<&M::Var>::uninit() }; RESOLVED];
         // elements (below 64) passed over: held inputs at their value (cold)
         let mut held = 0u64;
-        let check = |i: usize| $self.$check(table, bit, vrs[i], values[i]);
         for (i, slot) in resolved[..kept].iter_mut().enumerate() {
-            match check(i) {
+            match $self.$check(table, bit, vrs[i], values[i]) {
                 Ok(var) => {
                     slot.write(var);
                 }
@@ -89,7 +88,7 @@ macro_rules! set_values {
             }
         }
         for i in kept..vrs.len() {
-            match check(i) {
+            match $self.$check(table, bit, vrs[i], values[i]) {
                 Ok(_) => {}
                 Err(Status::Warning) if i < 64 => held |= 1 << i,
                 Err(status) => return status,
@@ -266,7 +265,7 @@ impl<M: Model> Instance<M> {
     fn check_real_one<'v>(&self, table: &'v Table<M::Var>, bit: u8, vr: u32, v: f64) -> Result<&'v M::Var, Status> {
         const OP: Op = Op::SetReal;
         let (info, var) =
-            self.settable(table, OP, BaseType::Real, bit, vr, |var| self.model.get_real(var) == Some(v))?;
+            self.settable(table, OP, BaseType::Real, bit, vr, move |var| self.model.get_real(var) == Some(v))?;
         // one test: the bounds are finite, so NaN and ±∞ fail it too
         if !(v >= info.lo && v <= info.hi) {
             return Err(self.out_of_range(OP, info, v));
@@ -287,7 +286,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<&'v M::Var, Status> {
         const OP: Op = Op::SetInteger;
         let (info, var) =
-            self.settable(table, OP, BaseType::Integer, bit, vr, |var| self.model.get_integer(var) == Some(v))?;
+            self.settable(table, OP, BaseType::Integer, bit, vr, move |var| self.model.get_integer(var) == Some(v))?;
         if (v as f64) < info.lo || (v as f64) > info.hi {
             return Err(self.out_of_range(OP, info, v as f64));
         }
@@ -312,7 +311,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<&'v M::Var, Status> {
         const OP: Op = Op::SetBoolean;
         let (info, var) =
-            self.settable(table, OP, BaseType::Boolean, bit, vr, |var| self.model.get_boolean(var) == Some(v != 0))?;
+            self.settable(table, OP, BaseType::Boolean, bit, vr, move |var| self.model.get_boolean(var) == Some(v != 0))?;
         match self.model.check_boolean(var, v != 0) {
             Ok(()) => Ok(var),
             Err(msg) => Err(self.refuse_var(OP, info, format_args!("{} refused: {msg}", v != 0))),

@@ -64,7 +64,7 @@ pub struct ArmFmu {
 
 /// A variable as the wrapper hands it to the model: resolved once from its
 /// value reference ([`Model::resolve`]). A Real input is resolved to the
-/// model's own [`ArmInput`] (setting or reading it is a single match), an
+/// model's own [`ArmInput`] (setting or reading it is one address), an
 /// output to the function that computes it.
 #[derive(Debug, Clone, Copy)]
 pub enum Var {
@@ -82,13 +82,13 @@ fn resolve_real(var: RealVar) -> Var {
         return Var::Output(output);
     }
     match var {
-        Q(k) => Var::Input(ArmInput::Q(k)),
-        Qd(k) => Var::Input(ArmInput::Qd(k)),
-        Qdd(k) => Var::Input(ArmInput::Qdd(k)),
-        LoadMass => Var::Input(ArmInput::LoadMass),
-        Thrust => Var::Input(ArmInput::Thrust),
-        Force(k) => Var::Input(ArmInput::HandForce(k)),
-        Torque(j) => Var::Input(ArmInput::ExternalTorque(j)),
+        Q(k) => Var::Input(ArmInput::q(k)),
+        Qd(k) => Var::Input(ArmInput::qd(k)),
+        Qdd(k) => Var::Input(ArmInput::qdd(k)),
+        LoadMass => Var::Input(ArmInput::LOAD_MASS),
+        Thrust => Var::Input(ArmInput::THRUST),
+        Force(k) => Var::Input(ArmInput::hand_force(k)),
+        Torque(j) => Var::Input(ArmInput::external_torque(j)),
         _ => Var::Parameter(var),
     }
 }
