@@ -242,38 +242,61 @@ pub enum StepOutcome {
 /// contiguous in the `repr(C)` struct), so that finding it is one address
 /// computation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ArmInput(u8);
+pub struct ArmInput(Position);
+
+/// A position `0..N_REAL_INPUTS`, as an enum so that the compiler knows its
+/// range.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(u8)]
+#[rustfmt::skip]
+enum Position {
+    P0, P1, P2, P3, P4, P5, P6, P7, P8, P9, P10,
+    P11, P12, P13, P14, P15, P16, P17, P18, P19, P20, P21,
+}
+
+impl Position {
+    const ALL: [Position; N_REAL_INPUTS] = {
+        use Position::*;
+        [P0, P1, P2, P3, P4, P5, P6, P7, P8, P9, P10, P11, P12, P13, P14, P15, P16, P17, P18, P19, P20, P21]
+    };
+}
 
 impl ArmInput {
     /// `load_mass`.
-    pub const LOAD_MASS: ArmInput = ArmInput(15);
+    pub const LOAD_MASS: ArmInput = ArmInput(Position::P15);
     /// `thrust`.
-    pub const THRUST: ArmInput = ArmInput(16);
+    pub const THRUST: ArmInput = ArmInput(Position::P16);
 
+    /// The input at `offset + k` for `k < n`.
+    const fn at(offset: u8, k: u8, n: u8) -> ArmInput {
+        assert!(k < n, "input index out of range");
+        ArmInput(Position::ALL[(offset + k) as usize])
+    }
     /// `q[k]` (k < 5).
     pub const fn q(k: u8) -> ArmInput {
-        assert!(k < 5, "joint index out of range");
-        ArmInput(k)
+        ArmInput::at(0, k, 5)
     }
     /// `qd[k]` (k < 5).
     pub const fn qd(k: u8) -> ArmInput {
-        assert!(k < 5, "joint index out of range");
-        ArmInput(5 + k)
+        ArmInput::at(5, k, 5)
     }
     /// `qdd[k]` (k < 5).
     pub const fn qdd(k: u8) -> ArmInput {
-        assert!(k < 5, "joint index out of range");
-        ArmInput(10 + k)
+        ArmInput::at(10, k, 5)
     }
     /// `hand_force[k]` (k < 3).
     pub const fn hand_force(k: u8) -> ArmInput {
-        assert!(k < 3, "force component out of range");
-        ArmInput(17 + k)
+        ArmInput::at(17, k, 3)
     }
     /// `external_torque[j]` ([`SHOULDER`] or [`ELBOW`]).
     pub const fn external_torque(j: u8) -> ArmInput {
-        assert!(j < 2, "joint index out of range");
-        ArmInput(20 + j)
+        ArmInput::at(20, j, 2)
+    }
+
+    /// The position, `0..N_REAL_INPUTS`.
+    #[inline(always)]
+    fn position(self) -> usize {
+        self.0 as usize
     }
 }
 
@@ -299,7 +322,7 @@ impl ArmInputs {
     /// computation instead of a match over the fields).
     #[inline(always)]
     fn field(&self, input: ArmInput) -> f64 {
-        let k = (input.0 as usize).min(N_REAL_INPUTS - 1);
+        let k = input.position().min(N_REAL_INPUTS - 1);
         // SAFETY: `ArmInputs` is `repr(C)` and begins with N_REAL_INPUTS
         // `f64`s without padding (asserted above), so for k < N_REAL_INPUTS
         // the k-th `f64` from its start lies inside one of its fields, and
@@ -310,7 +333,7 @@ impl ArmInputs {
     /// [`ArmInputs::field`], to write.
     #[inline(always)]
     fn field_mut(&mut self, input: ArmInput) -> &mut f64 {
-        let k = (input.0 as usize).min(N_REAL_INPUTS - 1);
+        let k = input.position().min(N_REAL_INPUTS - 1);
         // SAFETY: as in `field`, from `&mut self`.
         unsafe { &mut *(self as *mut ArmInputs).cast::<f64>().add(k) }
     }
@@ -495,7 +518,7 @@ impl ArmModel {
     #[inline(never)]
     fn forget(&mut self, input: ArmInput) {
         let arm_loads = self.params.load_source == LoadSource::Arm;
-        let stale = match input.0 {
+        let stale = match input.position() {
             0..=4 => TAU | DRIVERS | HAND | DISCOMFORT,
             20.. if arm_loads => 0,
             20.. => DRIVERS,
@@ -647,14 +670,12 @@ impl ArmModel {
     #[inline(always)]
     pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
         // The common step, inlined: a valid size (two comparisons, false for
-        // 0, negative, NaN and +∞), the drivers known, no stop to look for.
-        if let (false, Some(d)) = (stop_at_exhaustion, self.parts.drivers.get()) {
-            if dt > 0.0 && dt <= f64::MAX {
-                let resting = self.inputs.resting;
-                let exertions = d.load_ratios.map(|load_ratio| Exertion { load_ratio, resting });
-                self.advance(&exertions, dt);
-                return Ok(StepOutcome::Completed);
-            }
+        // 0, negative, NaN and +∞) and no stop to look for.
+        if !stop_at_exhaustion && dt > 0.0 && dt <= f64::MAX {
+            let ratios = self.drivers()?.load_ratios;
+            let resting = self.inputs.resting;
+            self.advance(&ratios.map(|load_ratio| Exertion { load_ratio, resting }), dt);
+            return Ok(StepOutcome::Completed);
         }
         self.step_in_full(dt, stop_at_exhaustion)
     }

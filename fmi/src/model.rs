@@ -62,7 +62,8 @@ pub struct EventUpdate {
 ///   value within the variable's `min`/`max` (and, for an enumeration, one of its
 ///   items);
 /// * a batch `fmi2Set*` calls `check_*` for every element first and `set_*` only if
-///   all were accepted, so a refused call changes nothing;
+///   all were accepted, so a refused call changes nothing; an element the model
+///   says it holds already (`holds_*`) gets neither;
 /// * the independent variable (causality `independent`, the time) is answered by
 ///   the wrapper, never asked of the model (and never resolved);
 /// * `set_continuous_states` gets exactly one finite value per state, in the
@@ -119,6 +120,22 @@ pub trait Model: Send + Sized + 'static {
     }
     fn check_boolean(&self, _var: &Self::Var, _value: bool) -> Result<(), String> {
         Ok(())
+    }
+
+    /// Whether the variable holds `value` already, so that setting it would
+    /// change nothing (for a Real, bit for bit): then the wrapper, once it has
+    /// found the variable settable, passes the element over, calling neither
+    /// `check_*` nor `set_*` (an importer re-setting all its inputs every step
+    /// costs a comparison per input). Inlined into the wrapper's `fmi2Set*`:
+    /// keep it to a few instructions. The default is `false` (always set).
+    fn holds_real(&self, _var: &Self::Var, _value: f64) -> bool {
+        false
+    }
+    fn holds_integer(&self, _var: &Self::Var, _value: i32) -> bool {
+        false
+    }
+    fn holds_boolean(&self, _var: &Self::Var, _value: bool) -> bool {
+        false
     }
 
     /// Stores an accepted value. Must not fail.

@@ -7,7 +7,10 @@
 //! known value reference, settable in this state (causality/variability/initial,
 //! the footnotes of the FMI 2.0 CS and ME tables), finite
 //! and within `min`/`max`, an item of its enumeration, accepted by the model's
-//! `check_*` — before any is applied, so a refused call changes nothing.
+//! `check_*` — before any is applied, so a refused call changes nothing. A
+//! settable variable that the model says already holds the value
+//! ([`Model::holds_real`]: an importer re-setting all its inputs every step)
+//! is passed over: neither checked again nor set.
 //! `values` must be at least as long as `vrs`.
 
 use crate::description::{BaseType, Causality};
@@ -65,17 +68,18 @@ macro_rules! set_values {
         let apply = $apply;
         let table = &$self.vars.$table;
         if let ([vr], [v, ..]) = ($vrs, $values) {
-            let var = match $self.$check(table, bit, *vr, *v) {
-                Ok(var) => var,
+            match $self.$check(table, bit, *vr, *v) {
+                Ok(Some(var)) => apply(&mut $self.model, var, *v),
+                Ok(None) => {}
                 Err(status) => return status,
-            };
-            apply(&mut $self.model, var, *v);
+            }
             return Status::Ok;
         }
         let (vrs, values) = ($vrs, &$values[..$vrs.len()]);
         // the first `kept` elements' handles are kept for applying them
         let kept = vrs.len().min(RESOLVED);
-        let mut resolved = [const { MaybeUninit::<&M::Var>::uninit() }; RESOLVED];
+        // `None`: an input set to the value it has, nothing to apply
+        let mut resolved = [const { MaybeUninit::<Option<&M::Var>>::uninit() }; RESOLVED];
         // elements (below 64) passed over: held inputs at their value (cold)
         let mut held = 0u64;
         for (i, slot) in resolved[..kept].iter_mut().enumerate() {
@@ -105,7 +109,9 @@ macro_rules! set_values {
         for (var, &v) in resolved[..kept].iter().zip(values) {
             // SAFETY: with no element passed over (held == 0), the first loop
             // wrote every one of the first `kept` (it returns on a refusal)
-            apply(&mut $self.model, unsafe { var.assume_init() }, v);
+            if let Some(var) = unsafe { var.assume_init() } {
+                apply(&mut $self.model, var, v);
+            }
         }
         for i in kept..vrs.len() {
             if let Some(info) = table.get(vrs[i]) {
@@ -261,17 +267,27 @@ impl<M: Model> Instance<M> {
     }
 
     /// Every check of one element of `fmi2SetReal` (state `bit`, see `set_bit`).
+    /// `Ok(None)`: the model holds the value already ([`Model::holds_real`]).
     #[inline(always)]
-    fn check_real_one<'v>(&self, table: &'v Table<M::Var>, bit: u8, vr: u32, v: f64) -> Result<&'v M::Var, Status> {
+    fn check_real_one<'v>(
+        &self,
+        table: &'v Table<M::Var>,
+        bit: u8,
+        vr: u32,
+        v: f64,
+    ) -> Result<Option<&'v M::Var>, Status> {
         const OP: Op = Op::SetReal;
         let (info, var) =
             self.settable(table, OP, BaseType::Real, bit, vr, move |var| self.model.get_real(var) == Some(v))?;
+        if self.model.holds_real(var, v) {
+            return Ok(None);
+        }
         // one test: the bounds are finite, so NaN and ±∞ fail it too
         if !(v >= info.lo && v <= info.hi) {
             return Err(self.out_of_range(OP, info, v));
         }
         match self.model.check_real(var, v) {
-            Ok(()) => Ok(var),
+            Ok(()) => Ok(Some(var)),
             Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v} refused: {msg}"))),
         }
     }
@@ -283,10 +299,13 @@ impl<M: Model> Instance<M> {
         bit: u8,
         vr: u32,
         v: c_int,
-    ) -> Result<&'v M::Var, Status> {
+    ) -> Result<Option<&'v M::Var>, Status> {
         const OP: Op = Op::SetInteger;
         let (info, var) =
             self.settable(table, OP, BaseType::Integer, bit, vr, move |var| self.model.get_integer(var) == Some(v))?;
+        if self.model.holds_integer(var, v) {
+            return Ok(None);
+        }
         if (v as f64) < info.lo || (v as f64) > info.hi {
             return Err(self.out_of_range(OP, info, v as f64));
         }
@@ -296,7 +315,7 @@ impl<M: Model> Instance<M> {
             return Err(self.refuse_var(OP, info, format_args!("{v} is not an item of its enumeration type")));
         }
         match self.model.check_integer(var, v) {
-            Ok(()) => Ok(var),
+            Ok(()) => Ok(Some(var)),
             Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v} refused: {msg}"))),
         }
     }
@@ -308,12 +327,15 @@ impl<M: Model> Instance<M> {
         bit: u8,
         vr: u32,
         v: c_int,
-    ) -> Result<&'v M::Var, Status> {
+    ) -> Result<Option<&'v M::Var>, Status> {
         const OP: Op = Op::SetBoolean;
         let (info, var) =
             self.settable(table, OP, BaseType::Boolean, bit, vr, move |var| self.model.get_boolean(var) == Some(v != 0))?;
+        if self.model.holds_boolean(var, v != 0) {
+            return Ok(None);
+        }
         match self.model.check_boolean(var, v != 0) {
-            Ok(()) => Ok(var),
+            Ok(()) => Ok(Some(var)),
             Err(msg) => Err(self.refuse_var(OP, info, format_args!("{} refused: {msg}", v != 0))),
         }
     }

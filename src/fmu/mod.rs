@@ -291,6 +291,18 @@ impl Model for ArmFmu {
         }
     }
 
+    /// An input holds `value` when it has those bits (an input's value is
+    /// all there is to it; parameters are always set).
+    #[inline(always)]
+    fn holds_real(&self, var: &Var, value: f64) -> bool {
+        matches!(var, Var::Input(i) if self.model.input(*i).to_bits() == value.to_bits())
+    }
+
+    #[inline(always)]
+    fn holds_boolean(&self, var: &Var, value: bool) -> bool {
+        matches!(var, Var::Boolean(BoolVar::Resting)) && self.model.inputs().resting == value
+    }
+
     #[inline(always)]
     fn set_real(&mut self, var: &Var, value: f64) {
         match *var {
