@@ -674,7 +674,7 @@ impl ArmModel {
         if !stop_at_exhaustion && dt > 0.0 && dt <= f64::MAX {
             let ratios = self.drivers()?.load_ratios;
             let resting = self.inputs.resting;
-            self.advance(&ratios.map(|load_ratio| Exertion { load_ratio, resting }), dt);
+            self.advance(ratios, resting, dt);
             return Ok(StepOutcome::Completed);
         }
         self.step_in_full(dt, stop_at_exhaustion)
@@ -705,7 +705,7 @@ impl ArmModel {
             }
         }
         if h > 0.0 {
-            self.advance(&exertions, h);
+            self.advance(ratios, resting, h);
             if let StepOutcome::Exhausted { joint, .. } = outcome {
                 // Land exactly on the load, free of rounding in the exponential.
                 self.state[joint].capacity = exertions[joint].load_ratio;
@@ -720,15 +720,13 @@ impl ArmModel {
     /// constant posture evaluates none, and while resting none either: the
     /// rest law does not depend on the load).
     #[inline(always)]
-    fn advance(&mut self, exertions: &[Exertion; 2], h: f64) {
-        let resting = exertions[SHOULDER].resting;
-        let ratios = [exertions[SHOULDER].load_ratio, exertions[ELBOW].load_ratio];
+    fn advance(&mut self, ratios: [f64; 2], resting: bool, h: f64) {
         let slot = &mut self.step_cache[resting as usize];
         // Resting, the effective ratios are 0 whatever the load; working,
         // they are the load ratios.
         let factors = match slot {
             Some(c) if c.dt == h && (resting || c.ratios == ratios) => c,
-            _ => slot.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, exertions, h)),
+            _ => slot.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, ratios, resting, h)),
         };
         for j in [SHOULDER, ELBOW] {
             self.state[j] = factors.joints[j].apply(&self.state[j]);
@@ -745,6 +743,25 @@ impl ArmModel {
     #[inline(always)]
     pub fn joint(&self, j: usize) -> Result<JointView<'_>> {
         Ok(JointView { model: self, drivers: self.drivers()?, j })
+    }
+
+    /// [`ArmModel::joint`] if the drivers are known already (`None`: ask
+    /// `joint`, which computes them).
+    #[inline(always)]
+    pub fn joint_if_known(&self, j: usize) -> Option<JointView<'_>> {
+        self.parts.drivers.get().map(|drivers| JointView { model: self, drivers, j })
+    }
+
+    /// [`ArmModel::tau`] if known already.
+    #[inline(always)]
+    pub fn tau_if_known(&self) -> Option<&[f64; 5]> {
+        self.parts.tau.get()
+    }
+
+    /// [`ArmModel::drivers`] if they are known already.
+    #[inline(always)]
+    pub fn drivers_if_known(&self) -> Option<&Drivers> {
+        self.parts.drivers.get()
     }
 }
 
@@ -857,7 +874,8 @@ struct StepFactors {
 impl StepFactors {
     #[cold]
     #[inline(never)]
-    fn new(rates: &[Rates; 2], mode: RecoveryMode, exertions: &[Exertion; 2], dt: f64) -> Self {
+    fn new(rates: &[Rates; 2], mode: RecoveryMode, ratios: [f64; 2], resting: bool, dt: f64) -> Self {
+        let exertions = ratios.map(|load_ratio| Exertion { load_ratio, resting });
         StepFactors {
             dt,
             ratios: exertions.map(|e| e.effective_ratio()),

@@ -38,10 +38,9 @@ macro_rules! get_values {
                 Err(status) => status,
             };
         }
-        let values = &mut $values[..$vrs.len()];
-        for i in 0..$vrs.len() {
-            match $self.$one($vrs[i]) {
-                Ok(v) => values[i] = v,
+        for (out, &vr) in $values.iter_mut().zip($vrs) {
+            match $self.$one(vr) {
+                Ok(v) => *out = v,
                 Err(status) => return status,
             }
         }
@@ -58,23 +57,29 @@ macro_rules! get_values {
 /// `fmi2Warning` (only the first 64 elements of a batch can be passed over; a
 /// later one is refused).
 macro_rules! set_values {
-    ($self:ident, $op:expr, $check:ident, $table:ident, $vrs:ident, $values:ident, $apply:expr) => {{
+    ($self:ident, $op:expr, $check:ident, $table:ident, $vrs:ident, $values:ident, $apply:expr, $batch:ident) => {{
         let state = $self.w.state;
         if !$op.allowed_in($self.interface, state) {
             return $self.wrong_state($op);
         }
         // non-zero in every state where fmi2Set* is allowed
         let bit = set_bit(state);
-        let apply = $apply;
-        let table = &$self.vars.$table;
         if let ([vr], [v, ..]) = ($vrs, $values) {
-            match $self.$check(table, bit, *vr, *v) {
-                Ok(Some(var)) => apply(&mut $self.model, var, *v),
+            match $self.$check(&$self.vars.$table, bit, *vr, *v) {
+                Ok(Some(var)) => $apply(&mut $self.model, var, *v),
                 Ok(None) => {}
                 Err(status) => return status,
             }
             return Status::Ok;
         }
+        $self.$batch(bit, $vrs, $values)
+    }};
+}
+
+/// The batch part of [`set_values`], in the function `$batch` (state `bit`).
+macro_rules! set_batch {
+    ($self:ident, $check:ident, $table:ident, $bit:ident, $vrs:ident, $values:ident, $apply:expr) => {{
+        let (bit, apply, table) = ($bit, $apply, &$self.vars.$table);
         let (vrs, values) = ($vrs, &$values[..$vrs.len()]);
         // the first `kept` elements' handles are kept for applying them
         let kept = vrs.len().min(RESOLVED);
@@ -341,17 +346,35 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        set_values!(self, Op::SetReal, check_real_one, real, vrs, values, |m: &mut M, var, v| m.set_real(var, v))
+        set_values!(self, Op::SetReal, check_real_one, real, vrs, values, M::set_real, set_real_batch)
+    }
+
+    /// Inlined into `fmi2SetReal`, unlike the Integer and Boolean batches: an
+    /// importer sets its Real inputs in batches, its few Integer and Boolean
+    /// inputs more often one at a time, whose path then keeps a small frame.
+    #[inline(always)]
+    fn set_real_batch(&mut self, bit: u8, vrs: &[u32], values: &[f64]) -> Status {
+        set_batch!(self, check_real_one, real, bit, vrs, values, |m: &mut M, var, v| m.set_real(var, v))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(self, Op::SetInteger, check_integer_one, integer, vrs, values, |m: &mut M, var, v| m
-            .set_integer(var, v))
+        set_values!(self, Op::SetInteger, check_integer_one, integer, vrs, values, M::set_integer, set_integer_batch)
+    }
+
+    #[inline(never)]
+    fn set_integer_batch(&mut self, bit: u8, vrs: &[u32], values: &[c_int]) -> Status {
+        set_batch!(self, check_integer_one, integer, bit, vrs, values, |m: &mut M, var, v| m.set_integer(var, v))
     }
 
     /// Booleans as `fmi2Boolean`; any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(self, Op::SetBoolean, check_boolean_one, boolean, vrs, values, |m: &mut M, var, v: c_int| m
+        let apply = |m: &mut M, var: &M::Var, v: c_int| m.set_boolean(var, v != 0);
+        set_values!(self, Op::SetBoolean, check_boolean_one, boolean, vrs, values, apply, set_boolean_batch)
+    }
+
+    #[inline(never)]
+    fn set_boolean_batch(&mut self, bit: u8, vrs: &[u32], values: &[c_int]) -> Status {
+        set_batch!(self, check_boolean_one, boolean, bit, vrs, values, |m: &mut M, var, v: c_int| m
             .set_boolean(var, v != 0))
     }
 

@@ -10,6 +10,15 @@ use crate::arm_model::{ArmModel, JointView, ELBOW, SHOULDER};
 pub type Output = fn(&ArmModel) -> f64;
 
 fn tau<const K: usize>(m: &ArmModel) -> f64 {
+    match m.tau_if_known() {
+        Some(tau) => tau[K],
+        None => tau_computed::<K>(m),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn tau_computed<const K: usize>(m: &ArmModel) -> f64 {
     m.tau()[K]
 }
 
@@ -18,10 +27,27 @@ fn hand<const K: usize>(m: &ArmModel) -> f64 {
 }
 
 /// `f` of joint `J`'s view, NaN when its drivers cannot be computed (a
-/// posture outside the strength regression's domain).
+/// posture outside the strength regression's domain). The drivers are almost
+/// always known when an output is read (a step computed them); computing them
+/// is left to [`joint_computed`], out of line.
 #[inline(always)]
-fn of_joint<const J: usize>(m: &ArmModel, f: impl FnOnce(&JointView) -> f64) -> f64 {
+fn of_joint<const J: usize>(m: &ArmModel, f: impl Fn(&JointView) -> f64) -> f64 {
+    match m.joint_if_known(J) {
+        Some(o) => f(&o),
+        None => joint_computed::<J>(m, f),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn joint_computed<const J: usize>(m: &ArmModel, f: impl Fn(&JointView) -> f64) -> f64 {
     m.joint(J).map_or(f64::NAN, |o| f(&o))
+}
+
+#[cold]
+#[inline(never)]
+fn stress_index_computed(m: &ArmModel) -> f64 {
+    m.drivers().map_or(f64::NAN, |d| d.stress_index)
 }
 
 fn joint<const J: usize>(x: JointVar) -> Output {
@@ -49,7 +75,7 @@ pub fn output(var: RealVar) -> Option<Output> {
         Hand(k) => *HAND.get(k as usize)?,
         Joint(0, x) => joint::<SHOULDER>(x),
         Joint(1, x) => joint::<ELBOW>(x),
-        StressIndex => |m| m.drivers().map_or(f64::NAN, |d| d.stress_index),
+        StressIndex => |m| m.drivers_if_known().map_or_else(|| stress_index_computed(m), |d| d.stress_index),
         Discomfort => |m| m.discomfort().total,
         _ => return None,
     })

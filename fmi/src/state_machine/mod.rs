@@ -212,13 +212,33 @@ impl Op {
 /// in both (inputs and tunable parameters).
 #[inline]
 pub(crate) const fn set_bit(state: State) -> u8 {
-    match state {
-        State::Instantiated => 1,
-        State::InitializationMode => 2,
-        State::StepComplete | State::EventMode => 4,
-        State::ContinuousTimeMode => 8,
-        _ => 0,
+    const fn bit(state: State) -> u8 {
+        match state {
+            State::Instantiated => 1,
+            State::InitializationMode => 2,
+            State::StepComplete | State::EventMode => 4,
+            State::ContinuousTimeMode => 8,
+            _ => 0,
+        }
     }
+    // one load (the states in declaration order)
+    const BITS: [u8; 11] = {
+        use State::*;
+        [
+            bit(Instantiated),
+            bit(InitializationMode),
+            bit(EventMode),
+            bit(ContinuousTimeMode),
+            bit(StepComplete),
+            bit(StepInProgress),
+            bit(StepFailed),
+            bit(StepCanceled),
+            bit(Terminated),
+            bit(Error),
+            bit(Fatal),
+        ]
+    };
+    BITS[state as usize]
 }
 
 /// In which states `fmi2Set*` may set this variable (the footnotes of both tables):
