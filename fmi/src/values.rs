@@ -334,8 +334,8 @@ impl<M: Model> Instance<M> {
         v: c_int,
     ) -> Result<Option<&'v M::Var>, Status> {
         const OP: Op = Op::SetBoolean;
-        let (info, var) =
-            self.settable(table, OP, BaseType::Boolean, bit, vr, move |var| self.model.get_boolean(var) == Some(v != 0))?;
+        let (info, var) = self
+            .settable(table, OP, BaseType::Boolean, bit, vr, move |var| self.model.get_boolean(var) == Some(v != 0))?;
         if self.model.holds_boolean(var, v != 0) {
             return Ok(None);
         }
