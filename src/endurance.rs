@@ -2,6 +2,8 @@
 //!
 //! All times in seconds, rates per second, ratios dimensionless.
 
+use crate::math;
+
 /// Endurance time under a constant load ratio f = Γ/Γmax from a rested joint:
 /// Eq. 2 integrated, Γmax e^{−k f t} = Γ, so `t = −ln f / (k f)`.
 /// Zero for f ≥ 1, infinite for f = 0.
@@ -17,7 +19,7 @@ pub fn endurance_time_from(capacity: f64, load_ratio: f64, fatigue_rate: f64) ->
     } else if capacity <= load_ratio {
         0.0
     } else {
-        (capacity / load_ratio).ln() / (fatigue_rate * load_ratio)
+        math::ln(capacity / load_ratio) / (fatigue_rate * load_ratio)
     }
 }
 
@@ -43,14 +45,14 @@ pub fn fatigue_index_after(load_ratio: f64, fatigue_rate: f64, t: f64) -> f64 {
     if load_ratio == 0.0 {
         0.0
     } else {
-        (2.0 * fatigue_rate * load_ratio * t).exp_m1() / (2.0 * fatigue_rate)
+        math::exp_m1(2.0 * fatigue_rate * load_ratio * t) / (2.0 * fatigue_rate)
     }
 }
 
 /// Eq. 4: capacity fraction after resting `t` seconds from `capacity`:
 /// `x = 1 + (x₀ − 1) e^{−R t}`.
 pub fn capacity_after_rest(capacity: f64, recovery_rate: f64, t: f64) -> f64 {
-    1.0 + (capacity - 1.0) * (-recovery_rate * t).exp()
+    1.0 + (capacity - 1.0) * math::exp(-recovery_rate * t)
 }
 
 /// Eq. 5, with the `ln` the printed equation lacks: the rest needed to go
@@ -60,7 +62,7 @@ pub fn recovery_time(capacity: f64, p: f64, recovery_rate: f64) -> f64 {
     if capacity >= p {
         0.0
     } else {
-        -((1.0 - p) / (1.0 - capacity)).ln() / recovery_rate
+        -math::ln((1.0 - p) / (1.0 - capacity)) / recovery_rate
     }
 }
 

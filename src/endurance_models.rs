@@ -12,6 +12,7 @@
 //! f is the load as a fraction of MVC; every endurance time this module returns
 //! is in **seconds**, whatever unit the model was published in.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{finite, positive, Error, Result};
@@ -40,21 +41,21 @@ impl Formula {
     /// asymptote).
     pub fn evaluate(&self, f: f64) -> f64 {
         match self {
-            Formula::Power { a, b } => a * f.powf(*b),
+            Formula::Power { a, b } => a * math::powf(f, *b),
             Formula::ShiftedPower { a, shift, b } => {
                 if f <= *shift {
                     f64::INFINITY
                 } else {
-                    a * (f - shift).powf(*b)
+                    a * math::powf(f - shift, *b)
                 }
             }
-            Formula::Exponential { a, b } => a * (b * f).exp(),
+            Formula::Exponential { a, b } => a * math::exp(b * f),
             Formula::InversePolynomial { c } => c.iter().rev().fold(0.0, |acc, ci| acc / f + ci),
             Formula::RatioPower { a, shift, root } => {
                 if f <= *shift {
                     f64::INFINITY
                 } else {
-                    a * ((1.0 - f) / (f - shift)).powf(1.0 / root)
+                    a * math::powf((1.0 - f) / (f - shift), 1.0 / root)
                 }
             }
         }

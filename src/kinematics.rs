@@ -98,7 +98,7 @@ pub struct LinkTransform {
 impl LinkTransform {
     /// Eq. (6), corrected: the modified-DH transform of one row at joint angle `q`.
     pub fn dh(row: &DhRow, q: f64) -> LinkTransform {
-        Self::dh_with(row.alpha.sin_cos(), row, (q + row.theta_ini).sin_cos())
+        Self::dh_with(math::sin_cos(row.alpha), row, math::sin_cos(q + row.theta_ini))
     }
 
     /// Eq. (6) with `(sin α, cos α)` and `(sin θ, cos θ)` given.

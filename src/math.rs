@@ -4,7 +4,9 @@
 //! linux64, msvcrt on win64), whose last bits differ between platforms. These
 //! are the `libm` crate's (rust-lang's port of musl's libm, pure Rust), so
 //! the FMU computes the same bits on every platform (docs/fmu.md). Every
-//! transcendental call of the model goes through here.
+//! transcendental call of the model goes through here. The feature `libm` is
+//! on by default; without it (`--no-default-features`) these are the C
+//! library's, which BENCHMARKS.md measures against.
 
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {

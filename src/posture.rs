@@ -10,6 +10,7 @@
 //! is `hole_height` above the shoulder (0 = the paper's horizontal line), the
 //! arm moves in the sagittal plane (q2 = q3 = q5 = 0), elbow flexion ≥ 0.
 
+use crate::math;
 use serde::{Deserialize, Serialize};
 
 use crate::discomfort::{combined_objective, stress_index, Discomfort, DiscomfortParameters};
@@ -62,10 +63,10 @@ pub fn posture_at(upper_arm: f64, forearm: f64, geometry: &HoleGeometry, distanc
             expected: "a hole the arm can reach",
         });
     }
-    let elbow = c.acos();
+    let elbow = math::acos(c);
     // Segment directions are (sin φ, −cos φ) with φ measured from hanging down.
-    let to_target = x.atan2(-z);
-    let shoulder = to_target - (l2 * elbow.sin()).atan2(l1 + l2 * elbow.cos());
+    let to_target = math::atan2(x, -z);
+    let shoulder = to_target - math::atan2(l2 * math::sin(elbow), l1 + l2 * math::cos(elbow));
     Ok(PlanarPosture { shoulder, elbow })
 }
 

@@ -22,6 +22,7 @@ use crate::agreement::icc_a1;
 use crate::endurance::endurance_time;
 use crate::endurance_models::MetModel;
 use crate::error::{Error, Result};
+use crate::math;
 use crate::units::to_per_minute;
 
 /// Loads f = from, from + step, …, to (to within rounding).
@@ -88,9 +89,9 @@ pub fn fitted_rate(samples: &[(f64, f64)]) -> Result<f64> {
         if !(f > 0.0 && f < 1.0 && et.is_finite() && et > 0.0) {
             return Err(Error::InvalidData(format!("cannot fit k to ET = {et} s at f = {f}")));
         }
-        sum += endurance_time(f, 1.0).ln() - et.ln();
+        sum += math::ln(endurance_time(f, 1.0)) - math::ln(et);
     }
-    Ok((sum / samples.len() as f64).exp())
+    Ok(math::exp(sum / samples.len() as f64))
 }
 
 /// A model fitted on a range.
@@ -143,8 +144,8 @@ impl RateFit {
         let k = fitted_rate(&samples)?;
         let fitted: Vec<f64> = samples.iter().map(|&(f, _)| endurance_time(f, k)).collect();
         let published: Vec<f64> = samples.iter().map(|&(_, et)| et).collect();
-        let ln_fitted: Vec<f64> = fitted.iter().map(|t| t.ln()).collect();
-        let ln_published: Vec<f64> = published.iter().map(|t| t.ln()).collect();
+        let ln_fitted: Vec<f64> = fitted.iter().map(|&t| math::ln(t)).collect();
+        let ln_published: Vec<f64> = published.iter().map(|&t| math::ln(t)).collect();
         let n = samples.len();
         let rms_ln = (ln_fitted.iter().zip(&ln_published).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / n as f64).sqrt();
         Ok(RateFit {

@@ -13,6 +13,7 @@
 use crate::arm_model::{ArmModel, StepOutcome, ELBOW, SHOULDER};
 use crate::error::{non_negative, positive, Error, Result};
 use crate::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
+use crate::math;
 
 /// Seconds in the paper's 8-hour shift.
 pub const SHIFT: f64 = 8.0 * 3600.0;
@@ -54,7 +55,7 @@ struct Affine {
 
 impl Affine {
     fn of(law: ExponentialLaw, dt: f64) -> Affine {
-        let alpha = (-law.rate * dt).exp();
+        let alpha = math::exp(-law.rate * dt);
         Affine { alpha, beta: law.target * (1.0 - alpha) }
     }
     fn then(self, next: Affine) -> Affine {
@@ -182,7 +183,7 @@ pub fn shortest_rest(
     if load_ratio <= 0.0 || ok(0.0) {
         return Ok(0.0);
     }
-    let first = (-rates.fatigue * load_ratio * work).exp();
+    let first = math::exp(-rates.fatigue * load_ratio * work);
     if mode == RecoveryMode::Paper && first <= load_ratio || !ok(1e9) {
         return Err(Error::InvalidParameter {
             name: "work time",
@@ -192,7 +193,7 @@ pub fn shortest_rest(
     }
     if mode == RecoveryMode::Paper && horizon.is_none() {
         let e = first;
-        return Ok(-((e - load_ratio) / (e * (1.0 - load_ratio))).ln() / rates.recovery);
+        return Ok(-math::ln((e - load_ratio) / (e * (1.0 - load_ratio))) / rates.recovery);
     }
     let (mut lo, mut hi) = (0.0, work.max(1.0));
     while !ok(hi) {

@@ -21,6 +21,7 @@
 //! (M_A = TL exactly), which an integration with a finite L_D slightly exceeds.
 
 use crate::error::{positive, Error, Result};
+use crate::math;
 
 /// F, R, L_D, L_R, all per second.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -212,5 +213,5 @@ pub fn endurance_time_ideal(p: &Parameters, target: f64) -> Option<f64> {
         return None;
     }
     let x = p.recovery * (1.0 - target) / (p.fatigue * target);
-    Some(-(-x).ln_1p() / p.recovery)
+    Some(-math::ln_1p(-x) / p.recovery)
 }

@@ -57,13 +57,17 @@ macro_rules! get_values {
 /// `fmi2Warning` (only the first 64 elements of a batch can be passed over; a
 /// later one is refused).
 macro_rules! set_values {
-    ($self:ident, $op:expr, $check:ident, $table:ident, $vrs:ident, $values:ident, $apply:expr, $batch:ident) => {{
+    ($self:ident, $op:expr, $check:ident, $table:ident, $vrs:ident, $values:ident, $holds:expr, $apply:expr, $batch:ident) => {{
         let state = $self.w.state;
         if !$op.allowed_in($self.interface, state) {
             return $self.wrong_state($op);
         }
         // non-zero in every state where fmi2Set* is allowed
         let bit = set_bit(state);
+        // an importer re-setting inputs that did not change: nothing to check or set
+        if $self.all_held(&$self.vars.$table, bit, $vrs, $values, $holds) {
+            return Status::Ok;
+        }
         if let ([vr], [v, ..]) = ($vrs, $values) {
             match $self.$check(&$self.vars.$table, bit, *vr, *v) {
                 Ok(Some(var)) => $apply(&mut $self.model, var, *v),
@@ -271,6 +275,26 @@ impl<M: Model> Instance<M> {
         true
     }
 
+    /// Whether every element is settable in this state (`bit`) and held by the
+    /// model already ([`Model::holds_real`] and its kin): then the call has
+    /// nothing to check or set, as the general path would conclude element by
+    /// element. `false` sends the call down the general path, from its start.
+    #[inline(always)]
+    fn all_held<T: Copy>(
+        &self,
+        table: &Table<M::Var>,
+        bit: u8,
+        vrs: &[u32],
+        values: &[T],
+        holds: impl Fn(&M, &M::Var, T) -> bool,
+    ) -> bool {
+        vrs.len() <= values.len()
+            && vrs.iter().zip(values).all(|(&vr, &v)| match table.get(vr) {
+                Some(info) => info.settable & bit != 0 && holds(&self.model, &info.var, v),
+                None => false,
+            })
+    }
+
     /// Every check of one element of `fmi2SetReal` (state `bit`, see `set_bit`).
     /// `Ok(None)`: the model holds the value already ([`Model::holds_real`]).
     #[inline(always)]
@@ -346,7 +370,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        set_values!(self, Op::SetReal, check_real_one, real, vrs, values, M::set_real, set_real_batch)
+        set_values!(self, Op::SetReal, check_real_one, real, vrs, values, M::holds_real, M::set_real, set_real_batch)
     }
 
     /// Inlined into `fmi2SetReal`, unlike the Integer and Boolean batches: an
@@ -358,7 +382,17 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
-        set_values!(self, Op::SetInteger, check_integer_one, integer, vrs, values, M::set_integer, set_integer_batch)
+        set_values!(
+            self,
+            Op::SetInteger,
+            check_integer_one,
+            integer,
+            vrs,
+            values,
+            M::holds_integer,
+            M::set_integer,
+            set_integer_batch
+        )
     }
 
     #[inline(never)]
@@ -368,8 +402,9 @@ impl<M: Model> Instance<M> {
 
     /// Booleans as `fmi2Boolean`; any non-zero value is true.
     pub fn set_boolean(&mut self, vrs: &[u32], values: &[c_int]) -> Status {
+        let holds = |m: &M, var: &M::Var, v: c_int| m.holds_boolean(var, v != 0);
         let apply = |m: &mut M, var: &M::Var, v: c_int| m.set_boolean(var, v != 0);
-        set_values!(self, Op::SetBoolean, check_boolean_one, boolean, vrs, values, apply, set_boolean_batch)
+        set_values!(self, Op::SetBoolean, check_boolean_one, boolean, vrs, values, holds, apply, set_boolean_batch)
     }
 
     #[inline(never)]

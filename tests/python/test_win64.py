@@ -5,8 +5,10 @@
 - One importer, tests/win/importer.c, compiled with gcc for the linux64 .so and
   with MinGW for the win64 DLL (run under wine), replays the same plans of FMI
   calls: a moving-posture 30 s work / 30 s rest sequence, and the paper's Table 6
-  endurance times. The two outputs must agree within 1e-12 relative; whether
-  they are bit-equal is reported (see test_moving_posture_matches_linux64).
+  endurance times. The two outputs must agree within 1e-12 relative (the
+  documented contract) and, since the model takes its transcendental functions
+  from the libm crate on both platforms instead of glibc and msvcrt
+  (src/math.rs), bit for bit.
 - examples/c/table6.c and tests/c/test_capi.c, built with MinGW against
   include/arm_fatigue.h and linked to the packaged DLL, run under wine.
 
@@ -398,6 +400,7 @@ def test_moving_posture_matches_linux64(runs, model):
     assert lin.shape == (steps + 1, len(names))
     n, equal, worst = compare_reals(lin, win, names, VECTORS)
     print(f"win64 vs linux64, moving posture: {equal} of {n} Reals bit-equal, largest relative difference {worst:.3g}")
+    assert equal == n, f"only {equal} of {n} Reals bit-equal (largest relative difference {worst:.3g})"
     # the run did move: the posture changed the loads, and the shoulder tired and recovered
     load, strength = win[:, names.index("shoulder.load")], win[:, names.index("shoulder.strength")]
     assert load.max() - load.min() > 0.2 * load.max()
@@ -428,7 +431,8 @@ def test_table6_endurance_through_the_dll(runs, model):
     linux = runs.native("table6", plan)
     compare(linux, windows)
     for command in ("get_real", "last_successful_time"):
-        compare_reals(real_rows(linux, command), real_rows(windows, command))
+        n, equal, _ = compare_reals(real_rows(linux, command), real_rows(windows, command))
+        assert equal == n, f"{command}: only {equal} of {n} Reals bit-equal"
     cases = iter([(m, iz) for m in (2.5, 3.5) for iz in range(len(ref.Z_VALUES))])
     checked = 0
     for i, line in enumerate(windows):

@@ -1,0 +1,224 @@
+//! No heap allocation in an importer's step loop (fmi2SetReal, fmi2SetBoolean,
+//! fmi2DoStep, fmi2GetReal) through ArmFatigue's C ABI, in the three cases an
+//! importer drives: the constant drilling posture with 30 s work / 30 s rest
+//! (the model's caches hold), the posture moving every step (q1 and q4 cycle
+//! through 64 postures, as `DRIVE_MOVING=1` in bench/drive.c: nothing can be
+//! cached) and joint moments streamed in every step (`load_source = external`,
+//! the OpenSim path). The global allocator counts calls per thread, so this is
+//! a test binary of its own and its tests may run in parallel. It counts calls,
+//! never time: nothing here depends on the machine's speed.
+
+#[path = "../bench/harness.rs"]
+#[allow(dead_code)]
+mod harness;
+
+use armfatigue::fmu;
+use fmi2::types::{CallbackFunctions, CallbackLogger, Component};
+use fmi2::Status;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::{c_char, c_int, c_void, CString};
+use std::ptr::null;
+
+struct Counting;
+
+thread_local! {
+    static HEAP_CALLS: Cell<u64> = const { Cell::new(0) };
+}
+
+fn count() {
+    let _ = HEAP_CALLS.try_with(|c| c.set(c.get() + 1));
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        count();
+        System.alloc(layout)
+    }
+    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
+        count();
+        System.alloc_zeroed(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        count();
+        System.dealloc(ptr, layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        count();
+        System.realloc(ptr, layout, new_size)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn heap_calls() -> u64 {
+    HEAP_CALLS.with(|c| c.get())
+}
+
+/// Fails the test on any message: the loop must run without a warning.
+unsafe extern "C" fn log_message(
+    _env: *mut c_void,
+    _instance: *const c_char,
+    status: Status,
+    _category: *const c_char,
+    _format: *const c_char,
+    message: *const c_char,
+) {
+    let text = if message.is_null() { "".into() } else { std::ffi::CStr::from_ptr(message).to_string_lossy() };
+    panic!("the FMU logged [{status:?}] {text}");
+}
+
+/// The variadic logger type, called with "%s" and one string (see fmi/tests/common).
+fn logger() -> CallbackLogger {
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, Status, *const c_char, *const c_char, *const c_char);
+    unsafe { std::mem::transmute::<Fixed, CallbackLogger>(log_message as Fixed) }
+}
+
+const DT: f64 = 0.1;
+const DEG: f64 = std::f64::consts::PI / 180.0;
+const INPUTS: [&str; 9] = ["q1", "q2", "q3", "q4", "q5", "load_mass", "thrust", "shoulder.torque", "elbow.torque"];
+const OUTPUTS: [&str; 10] = [
+    "tau1",
+    "tau4",
+    "shoulder.strength",
+    "elbow.strength",
+    "shoulder.U",
+    "elbow.U",
+    "shoulder.fatigue_level",
+    "elbow.fatigue_level",
+    "shoulder.endurance",
+    "stress_index",
+];
+
+/// How the inputs change from one step to the next.
+#[derive(Clone, Copy)]
+enum Drive {
+    Constant,
+    /// q1 through [-60, 0] deg in order, q4 through [-120, -30] deg in the
+    /// order k -> 23 k mod 64 (as bench/drive.c).
+    Moving,
+    /// load_source = external; both moments change every step.
+    External,
+}
+
+struct Importer {
+    c: Component,
+    in_vr: [u32; 9],
+    inputs: [f64; 9],
+    resting_vr: u32,
+    out_vr: [u32; 10],
+    out: [f64; 10],
+    drive: Drive,
+    step: u64,
+}
+
+impl Importer {
+    fn new(drive: Drive) -> Importer {
+        let xml = harness::model_description();
+        let guid = CString::new(harness::guid(&xml)).unwrap();
+        let name = CString::new("alloc").unwrap();
+        let callbacks = Box::leak(Box::new(CallbackFunctions { logger: Some(logger()), ..Default::default() }));
+        let c = unsafe { fmu::fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), callbacks, 0, 0) };
+        assert!(!c.is_null(), "fmi2Instantiate failed");
+        let imp = Importer {
+            c,
+            in_vr: INPUTS.map(|n| harness::real_vr(&xml, n)),
+            inputs: [-30.0 * DEG, 0.0, 0.0, -90.0 * DEG, 0.0, 3.5, 24.525, 0.0, 0.0],
+            resting_vr: harness::boolean_vr(&xml, "resting"),
+            out_vr: OUTPUTS.map(|n| harness::real_vr(&xml, n)),
+            out: [0.0; 10],
+            drive,
+            step: 0,
+        };
+        let (load_source, _) = harness::variable(&xml, "load_source");
+        unsafe {
+            if let Drive::External = drive {
+                assert_eq!(fmu::fmi2SetInteger(c, &load_source, 1, &fmu::variables::LOAD_EXTERNAL), Status::Ok);
+            }
+            assert_eq!(fmu::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(fmu::fmi2EnterInitializationMode(c), Status::Ok);
+            assert_eq!(fmu::fmi2SetReal(c, imp.in_vr.as_ptr(), 9, imp.inputs.as_ptr()), Status::Ok);
+            assert_eq!(fmu::fmi2ExitInitializationMode(c), Status::Ok);
+        }
+        imp
+    }
+
+    /// One importer step: all inputs set (as importers do, changed or not),
+    /// the resting flag, one step of 0.1 s, ten outputs read.
+    fn step(&mut self) {
+        let i = self.step;
+        self.step += 1;
+        match self.drive {
+            Drive::Constant => {}
+            Drive::Moving => {
+                let k = (i % 64) as f64;
+                self.inputs[0] = (-60.0 + 60.0 * k / 63.0) * DEG;
+                self.inputs[3] = (-120.0 + 90.0 * ((23 * (i % 64)) % 64) as f64 / 63.0) * DEG;
+            }
+            Drive::External => {
+                let phase = (i % 50) as f64 / 50.0;
+                self.inputs[7] = 20.0 + 8.0 * phase;
+                self.inputs[8] = 6.0 + 4.0 * (1.0 - phase);
+            }
+        }
+        let resting: c_int = (i % 600 >= 300) as c_int; // t mod 60 s >= 30 s
+        unsafe {
+            assert_eq!(fmu::fmi2SetReal(self.c, self.in_vr.as_ptr(), 9, self.inputs.as_ptr()), Status::Ok);
+            assert_eq!(fmu::fmi2SetBoolean(self.c, &self.resting_vr, 1, &resting), Status::Ok);
+            assert_eq!(fmu::fmi2DoStep(self.c, i as f64 * DT, DT, 1), Status::Ok, "step {i}");
+            assert_eq!(fmu::fmi2GetReal(self.c, self.out_vr.as_ptr(), 10, self.out.as_mut_ptr()), Status::Ok);
+        }
+    }
+
+    /// Heap calls in `n` steps after a warm-up of 1000 (which fills the caches).
+    fn heap_calls_in(&mut self, n: u64) -> u64 {
+        for _ in 0..1000 {
+            self.step();
+        }
+        let before = heap_calls();
+        for _ in 0..n {
+            self.step();
+        }
+        heap_calls() - before
+    }
+}
+
+impl Drop for Importer {
+    fn drop(&mut self) {
+        unsafe {
+            fmu::fmi2Terminate(self.c);
+            fmu::fmi2FreeInstance(self.c);
+        }
+    }
+}
+
+#[test]
+fn constant_posture_steps_do_not_allocate() {
+    let mut imp = Importer::new(Drive::Constant);
+    assert_eq!(imp.heap_calls_in(20_000), 0);
+    assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+}
+
+#[test]
+fn moving_posture_steps_do_not_allocate() {
+    let mut imp = Importer::new(Drive::Moving);
+    assert_eq!(imp.heap_calls_in(20_000), 0);
+    assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+}
+
+#[test]
+fn streamed_moments_steps_do_not_allocate() {
+    let mut imp = Importer::new(Drive::External);
+    assert_eq!(imp.heap_calls_in(20_000), 0);
+    assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+}
+
+/// The counter sees this thread's allocations (else the tests above prove nothing).
+#[test]
+fn the_counter_counts() {
+    let before = heap_calls();
+    let v = std::hint::black_box(vec![1u8; 16]);
+    drop(v);
+    assert_eq!(heap_calls() - before, 2);
+}
