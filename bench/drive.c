@@ -26,7 +26,12 @@
  *               deg, see moving_table) and are set every step with the other
  *               inputs, so nothing that depends on the posture can be cached;
  *   dither      q1 = -30 deg +- 1e-6 rad alternately (the earlier "uncached"
- *               variant, kept to compare with the numbers measured with it).
+ *               variant, kept to compare with the numbers measured with it);
+ *   external    load_source = external (set before initialization), the
+ *               drilling posture, and shoulder.torque / elbow.torque set with
+ *               the 7 inputs (one call, 9 values) from a table of 64 moment
+ *               pairs, a new pair every step: the streaming path of a human
+ *               model (OpenSim) handing in its joint moments.
  *
  * Build (bench/Makefile-free; see BENCHMARKS.md):
  *   cc -O2 -g -Wall -Wextra -I .venv/lib/python3.11/site-packages/fmpy/c-code \
@@ -52,6 +57,12 @@
 static const char *const IN_NAMES[] = {"q1", "q2", "q3", "q4", "q5", "load_mass", "thrust"};
 static const fmi2ValueReference IN_VR[] = {0, 1, 2, 3, 4, 15, 16};
 #define N_IN 7
+/* The external moments (DRIVE_MOVING=external) and the parameter selecting them. */
+static const char *const TORQUE_NAMES[] = {"shoulder.torque", "elbow.torque"};
+static const fmi2ValueReference TORQUE_VR[] = {20, 21};
+static const char *const LOAD_SOURCE_NAME = "load_source";
+static const fmi2ValueReference LOAD_SOURCE_VR = 3;
+#define LOAD_EXTERNAL 2 /* the enumeration item "external" */
 /* Boolean input. */
 static const char *const RESTING_NAME = "resting";
 static const fmi2ValueReference RESTING_VR = 0;
@@ -143,6 +154,8 @@ static void check_references(const char *path) {
     for (int i = 0; i < N_IN; i++) bad += check_one(xml, IN_NAMES[i], IN_VR[i], "Real");
     bad += check_one(xml, RESTING_NAME, RESTING_VR, "Boolean");
     for (int i = 0; i < N_OUT; i++) bad += check_one(xml, OUT_NAMES[i], OUT_VR[i], "Real");
+    for (int i = 0; i < 2; i++) bad += check_one(xml, TORQUE_NAMES[i], TORQUE_VR[i], "Real");
+    bad += check_one(xml, LOAD_SOURCE_NAME, LOAD_SOURCE_VR, "Enumeration");
     free(xml);
     if (bad) exit(3);
     fprintf(stderr, "value references checked against %s: OK\n", path);
@@ -195,12 +208,27 @@ int main(int argc, char **argv) {
     fmi2SetRealTYPE *set_real = (fmi2SetRealTYPE *)sym(lib, "fmi2SetReal");
     fmi2SetBooleanTYPE *set_boolean = (fmi2SetBooleanTYPE *)sym(lib, "fmi2SetBoolean");
     fmi2GetRealTYPE *get_real = (fmi2GetRealTYPE *)sym(lib, "fmi2GetReal");
+    fmi2SetIntegerTYPE *set_integer = (fmi2SetIntegerTYPE *)sym(lib, "fmi2SetInteger");
     fmi2DoStepTYPE *do_step = (fmi2DoStepTYPE *)sym(lib, "fmi2DoStep");
 
     fmi2CallbackFunctions cb = {logger, calloc, free, NULL, NULL};
     fmi2Component c = instantiate("drive", fmi2CoSimulation, GUID, NULL, &cb, fmi2False, fmi2False);
     if (!c) {
         fprintf(stderr, "fmi2Instantiate failed\n");
+        return 1;
+    }
+    const char *moving_env = getenv("DRIVE_MOVING");
+    enum { CONSTANT, MOVING, DITHER, EXTERNAL } mode = CONSTANT;
+    if (moving_env && strcmp(moving_env, "1") == 0) mode = MOVING;
+    else if (moving_env && strcmp(moving_env, "dither") == 0) mode = DITHER;
+    else if (moving_env && strcmp(moving_env, "external") == 0) mode = EXTERNAL;
+    else if (moving_env && moving_env[0] && strcmp(moving_env, "0") != 0) {
+        fprintf(stderr, "DRIVE_MOVING must be 0, 1, dither or external, got %s\n", moving_env);
+        return 2;
+    }
+    const fmi2Integer external = LOAD_EXTERNAL;
+    if (mode == EXTERNAL && set_integer(c, &LOAD_SOURCE_VR, 1, &external) != fmi2OK) {
+        fprintf(stderr, "setting load_source = external failed\n");
         return 1;
     }
     const double deg = acos(-1.0) / 180.0;
@@ -211,18 +239,23 @@ int main(int argc, char **argv) {
         return 1;
     }
 
-    const char *moving_env = getenv("DRIVE_MOVING");
-    enum { CONSTANT, MOVING, DITHER } mode = CONSTANT;
-    if (moving_env && strcmp(moving_env, "1") == 0) mode = MOVING;
-    else if (moving_env && strcmp(moving_env, "dither") == 0) mode = DITHER;
-    else if (moving_env && moving_env[0] && strcmp(moving_env, "0") != 0) {
-        fprintf(stderr, "DRIVE_MOVING must be 0, 1 or dither, got %s\n", moving_env);
-        return 2;
-    }
     double table_q1[N_MOVING], table_q4[N_MOVING];
     moving_table(deg, table_q1, table_q4);
-    fmi2Real q[N_IN];
-    memcpy(q, in, sizeof q);
+    /* the 7 inputs, then (external mode) the two moments: one fmi2SetReal */
+    fmi2ValueReference vr[N_IN + 2];
+    fmi2Real q[N_IN + 2];
+    memcpy(vr, IN_VR, sizeof IN_VR);
+    memcpy(q, in, sizeof in);
+    const size_t n_set = mode == EXTERNAL ? N_IN + 2 : N_IN;
+    double table_ts[N_MOVING], table_te[N_MOVING];
+    for (int k = 0; k < N_MOVING; k++) { /* 15..30 N m and 5..12 N m, in different orders */
+        table_ts[k] = 15.0 + 15.0 * k / (N_MOVING - 1);
+        table_te[k] = 5.0 + 7.0 * ((23 * k) % N_MOVING) / (N_MOVING - 1);
+    }
+    vr[N_IN] = TORQUE_VR[0];
+    vr[N_IN + 1] = TORQUE_VR[1];
+    q[N_IN] = table_ts[0];
+    q[N_IN + 1] = table_te[0];
     fmi2Real out[N_OUT] = {0};
     double t0 = now_s();
     for (long i = 0; i < n; i++) {
@@ -233,8 +266,11 @@ int main(int argc, char **argv) {
             q[3] = table_q4[i % N_MOVING];
         } else if (mode == DITHER) {
             q[0] = in[0] + ((i & 1) ? -1e-6 : 1e-6);
+        } else if (mode == EXTERNAL) {
+            q[N_IN] = table_ts[i % N_MOVING];
+            q[N_IN + 1] = table_te[i % N_MOVING];
         }
-        if (set_real(c, IN_VR, N_IN, q) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
+        if (set_real(c, vr, n_set, q) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
             do_step(c, t, DT, fmi2True) != fmi2OK || get_real(c, OUT_VR, N_OUT, out) != fmi2OK) {
             fprintf(stderr, "step %ld (t = %g s) failed\n", i, t);
             return 1;
@@ -248,6 +284,7 @@ int main(int argc, char **argv) {
            1e9 * wall / (double)n,
            mode == MOVING   ? "  (DRIVE_MOVING=1: q1, q4 cycle through 64 postures)"
            : mode == DITHER ? "  (DRIVE_MOVING=dither: q1 changes by 2e-6 every step)"
+           : mode == EXTERNAL ? "  (DRIVE_MOVING=external: a new pair of joint moments every step)"
                             : "");
     for (int k = 0; k < N_OUT; k++) printf("  %-24s %.17g\n", OUT_NAMES[k], out[k]);
     printf("checksum %.17g\n", checksum);
