@@ -97,6 +97,21 @@ pub fn bench<F: FnMut()>(name: &str, mut f: F) -> Option<Summary> {
 // ---------- reading modelDescription.xml (no XML dependency) ----------
 
 /// The crate's committed `modelDescription.xml`.
+/// The 10 outputs an importer step reads in the benchmarks and tests of the
+/// step (`bench/drive.c` reads the same, by value reference).
+pub const IMPORTER_OUTPUTS: [&str; 10] = [
+    "tau1",
+    "tau4",
+    "shoulder.strength",
+    "elbow.strength",
+    "shoulder.U",
+    "elbow.U",
+    "shoulder.fatigue_level",
+    "elbow.fatigue_level",
+    "shoulder.endurance",
+    "stress_index",
+];
+
 pub fn model_description() -> String {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml");
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"))

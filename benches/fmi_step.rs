@@ -90,18 +90,7 @@ type DoStepFn = unsafe extern "C" fn(Component, f64, f64, c_int) -> Status;
 
 const DT: f64 = 0.1;
 const INPUTS: [&str; 7] = ["q1", "q2", "q3", "q4", "q5", "load_mass", "thrust"];
-const OUTPUTS: [&str; 10] = [
-    "tau1",
-    "tau4",
-    "shoulder.strength",
-    "elbow.strength",
-    "shoulder.U",
-    "elbow.U",
-    "shoulder.fatigue_level",
-    "elbow.fatigue_level",
-    "shoulder.endurance",
-    "stress_index",
-];
+const OUTPUTS: [&str; 10] = harness::IMPORTER_OUTPUTS;
 
 /// An initialized instance and the importer's per-step data.
 struct Importer {

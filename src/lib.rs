@@ -28,6 +28,7 @@ pub mod segments;
 pub mod strength;
 pub mod three_compartment;
 
+pub mod arm_inputs;
 pub mod arm_model;
 pub mod capi;
 pub mod fmu;

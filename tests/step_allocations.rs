@@ -78,18 +78,7 @@ fn logger() -> CallbackLogger {
 const DT: f64 = 0.1;
 const DEG: f64 = std::f64::consts::PI / 180.0;
 const INPUTS: [&str; 9] = ["q1", "q2", "q3", "q4", "q5", "load_mass", "thrust", "shoulder.torque", "elbow.torque"];
-const OUTPUTS: [&str; 10] = [
-    "tau1",
-    "tau4",
-    "shoulder.strength",
-    "elbow.strength",
-    "shoulder.U",
-    "elbow.U",
-    "shoulder.fatigue_level",
-    "elbow.fatigue_level",
-    "shoulder.endurance",
-    "stress_index",
-];
+const OUTPUTS: [&str; 10] = harness::IMPORTER_OUTPUTS;
 
 /// How the inputs change from one step to the next.
 #[derive(Clone, Copy)]
