@@ -55,7 +55,7 @@ BOOT_TIMEOUT = 300  # s, for creating the wine prefix
 SYSTEM_DLLS = {
     "kernel32.dll",  # Rust's std: files, threads, memory
     "ntdll.dll",  # Rust's std: NtWriteFile, RtlNtStatusToDosError
-    "msvcrt.dll",  # the C runtime MinGW-w64 targets (math functions, malloc); part of Windows
+    "msvcrt.dll",  # the C runtime MinGW-w64 targets (malloc, memcpy, floor; the math is the libm crate's); part of Windows
     "userenv.dll",  # Rust's std: GetUserProfileDirectoryW (std::env::home_dir)
     "ws2_32.dll",  # Rust's std: sockets (linked in, unused)
     "bcryptprimitives.dll",  # Rust's std: ProcessPrng (hash map keys)
