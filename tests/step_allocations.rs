@@ -182,25 +182,26 @@ impl Drop for Importer {
     }
 }
 
-#[test]
-fn constant_posture_steps_do_not_allocate() {
-    let mut imp = Importer::new(Drive::Constant);
+/// 20 000 steps driven by `drive` make no heap call, and end with finite outputs.
+fn assert_steps_do_not_allocate(drive: Drive) {
+    let mut imp = Importer::new(drive);
     assert_eq!(imp.heap_calls_in(20_000), 0);
     assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+}
+
+#[test]
+fn constant_posture_steps_do_not_allocate() {
+    assert_steps_do_not_allocate(Drive::Constant);
 }
 
 #[test]
 fn moving_posture_steps_do_not_allocate() {
-    let mut imp = Importer::new(Drive::Moving);
-    assert_eq!(imp.heap_calls_in(20_000), 0);
-    assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+    assert_steps_do_not_allocate(Drive::Moving);
 }
 
 #[test]
 fn streamed_moments_steps_do_not_allocate() {
-    let mut imp = Importer::new(Drive::External);
-    assert_eq!(imp.heap_calls_in(20_000), 0);
-    assert!(imp.out.iter().all(|x| x.is_finite()), "{:?}", imp.out);
+    assert_steps_do_not_allocate(Drive::External);
 }
 
 /// The counter sees this thread's allocations (else the tests above prove nothing).

@@ -9,6 +9,12 @@ use crate::arm_model::{ArmModel, JointView, ELBOW, SHOULDER};
 /// Reads one output of the model.
 pub type Output = fn(&ArmModel) -> f64;
 
+/// `tau[K]`. Not simply `m.tau()[K]`: with the computation behind a tail call
+/// (`tau_computed`, which returns the `f64` itself) the known case compiles
+/// to a compare, a load and a return, with no stack frame (`m.tau()[K]`,
+/// whose cold call returns a reference indexed after it, costs 3 instructions
+/// more per read, measured with bench/callgrind.sh). The same for
+/// [`of_joint`] and the stress index.
 fn tau<const K: usize>(m: &ArmModel) -> f64 {
     match m.tau_if_known() {
         Some(tau) => tau[K],

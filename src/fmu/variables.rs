@@ -171,6 +171,10 @@ fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
     let param = |name: &str, unit: &str, start: f64, what: &str| {
         Variable::real(name, vr).parameter(Variability::Fixed, start).unit(unit).description(what)
     };
+    // a joint's rate: SI inside, per minute (the paper's unit) for display
+    let rate = |j: u8, name: &str, start: f64, what: &str| {
+        param(&format!("{}.{name}", JOINTS[j as usize]), "1/s", start, what).display_unit("1/min").min(0.0)
+    };
     let output = |name: String, unit: &str, what: &str| Variable::real(name, vr).output().unit(unit).description(what);
     let vr_of = |x: RealVar| all.iter().position(|&y| y == x).expect("state in the table") as u32;
     match var {
@@ -218,22 +222,12 @@ fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
             param("tool_offset", "m", p.tool_offset, "tool centre of mass beyond the wrist on the forearm axis")
                 .min(0.0)
         }
-        FatigueRate(j) => param(
-            &format!("{}.fatigue_rate", JOINTS[j as usize]),
-            "1/s",
-            p.rates[j as usize].fatigue,
-            "fatigue rate k (Eq. 2); the paper: 1 per minute",
-        )
-        .display_unit("1/min")
-        .min(0.0),
-        RecoveryRate(j) => param(
-            &format!("{}.recovery_rate", JOINTS[j as usize]),
-            "1/s",
-            p.rates[j as usize].recovery,
-            "recovery rate R (Eq. 3); the paper: 2.4 per minute",
-        )
-        .display_unit("1/min")
-        .min(0.0),
+        FatigueRate(j) => {
+            rate(j, "fatigue_rate", p.rates[j as usize].fatigue, "fatigue rate k (Eq. 2); the paper: 1 per minute")
+        }
+        RecoveryRate(j) => {
+            rate(j, "recovery_rate", p.rates[j as usize].recovery, "recovery rate R (Eq. 3); the paper: 2.4 per minute")
+        }
         StrengthZ(j) => param(
             &format!("{}.strength_z", JOINTS[j as usize]),
             "1",
