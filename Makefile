@@ -78,7 +78,7 @@ build-win64: toolchain-win64
 	$(CARGO) build --release --target $(WIN64_TARGET)
 
 model-description:
-	$(CARGO) run --release --example write_model_description > $(MODEL_DESCRIPTION)
+	$(CARGO) run --release --example write_model_description -- $(MODEL_DESCRIPTION)
 
 # --- FMU ----------------------------------------------------------------------
 # package_fmu.py uses the standard library only; it copies the committed

@@ -82,123 +82,123 @@
   <ModelVariables>
     <!-- Index 1 -->
     <ScalarVariable name="q1" valueReference="0" description="joint variable (modified DH; 0 = arm hanging, flexion negative); discrete: sets the strength in posture mode" causality="input" variability="discrete">
-      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988"/>
+      <Real unit="rad" displayUnit="deg" start="-0.5235987755982988" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 2 -->
     <ScalarVariable name="q2" valueReference="1" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 3 -->
     <ScalarVariable name="q3" valueReference="2" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 4 -->
     <ScalarVariable name="q4" valueReference="3" description="joint variable (modified DH; 0 = arm hanging, flexion negative); discrete: sets the strength in posture mode" causality="input" variability="discrete">
-      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 5 -->
     <ScalarVariable name="q5" valueReference="4" description="joint variable (modified DH; 0 = arm hanging, flexion negative)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 6 -->
     <ScalarVariable name="qd1" valueReference="5" description="joint velocity" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-200.0" max="200.0"/>
     </ScalarVariable>
     <!-- Index 7 -->
     <ScalarVariable name="qd2" valueReference="6" description="joint velocity" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-200.0" max="200.0"/>
     </ScalarVariable>
     <!-- Index 8 -->
     <ScalarVariable name="qd3" valueReference="7" description="joint velocity" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-200.0" max="200.0"/>
     </ScalarVariable>
     <!-- Index 9 -->
     <ScalarVariable name="qd4" valueReference="8" description="joint velocity" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-200.0" max="200.0"/>
     </ScalarVariable>
     <!-- Index 10 -->
     <ScalarVariable name="qd5" valueReference="9" description="joint velocity" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0" min="-200.0" max="200.0"/>
     </ScalarVariable>
     <!-- Index 11 -->
     <ScalarVariable name="qdd1" valueReference="10" description="joint acceleration" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 12 -->
     <ScalarVariable name="qdd2" valueReference="11" description="joint acceleration" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 13 -->
     <ScalarVariable name="qdd3" valueReference="12" description="joint acceleration" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 14 -->
     <ScalarVariable name="qdd4" valueReference="13" description="joint acceleration" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 15 -->
     <ScalarVariable name="qdd5" valueReference="14" description="joint acceleration" causality="input" variability="continuous">
-      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
     </ScalarVariable>
     <!-- Index 16 -->
     <ScalarVariable name="load_mass" valueReference="15" description="tool mass held in the hand" causality="input" variability="continuous">
-      <Real unit="kg" start="2.5" min="0.0"/>
+      <Real unit="kg" start="2.5" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 17 -->
     <ScalarVariable name="thrust" valueReference="16" description="drilling thrust along the forearm axis, pushing the hand toward the elbow" causality="input" variability="continuous">
-      <Real unit="N" start="24.525"/>
+      <Real unit="N" start="24.525" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 18 -->
     <ScalarVariable name="force_x" valueReference="17" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 19 -->
     <ScalarVariable name="force_y" valueReference="18" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 20 -->
     <ScalarVariable name="force_z" valueReference="19" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 21 -->
     <ScalarVariable name="shoulder.torque" valueReference="20" description="external flexion moment, positive = flexion (as OpenSim&apos;s inverse dynamics); the load when load_source = external, ignored otherwise" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 22 -->
     <ScalarVariable name="elbow.torque" valueReference="21" description="external flexion moment, positive = flexion (as OpenSim&apos;s inverse dynamics); the load when load_source = external, ignored otherwise" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" start="0.0" min="-10000.0" max="10000.0"/>
     </ScalarVariable>
     <!-- Index 23 -->
     <ScalarVariable name="body_mass" valueReference="22" description="body mass M (Eq. 7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="70.0" min="0.0"/>
+      <Real unit="kg" start="70.0" min="1.0" max="500.0"/>
     </ScalarVariable>
     <!-- Index 24 -->
     <ScalarVariable name="body_height" valueReference="23" description="body height H (Eq. 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.7" min="0.0"/>
+      <Real unit="m" start="1.7" min="0.3" max="3.0"/>
     </ScalarVariable>
     <!-- Index 25 -->
     <ScalarVariable name="gravity" valueReference="24" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.81" min="0.0"/>
+      <Real unit="m/s2" start="9.81" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- Index 26 -->
     <ScalarVariable name="tool_offset" valueReference="25" description="tool centre of mass beyond the wrist on the forearm axis" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02" min="0.0"/>
+      <Real unit="m" start="0.02" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 27 -->
     <ScalarVariable name="shoulder.fatigue_rate" valueReference="26" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" displayUnit="1/min" start="0.016666666666666666" min="0.0"/>
+      <Real unit="1/s" displayUnit="1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 28 -->
     <ScalarVariable name="shoulder.recovery_rate" valueReference="27" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" displayUnit="1/min" start="0.04" min="0.0"/>
+      <Real unit="1/s" displayUnit="1/min" start="0.04" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 29 -->
     <ScalarVariable name="elbow.fatigue_rate" valueReference="28" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" displayUnit="1/min" start="0.016666666666666666" min="0.0"/>
+      <Real unit="1/s" displayUnit="1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 30 -->
     <ScalarVariable name="elbow.recovery_rate" valueReference="29" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/s" displayUnit="1/min" start="0.04" min="0.0"/>
+      <Real unit="1/s" displayUnit="1/min" start="0.04" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- Index 31 -->
     <ScalarVariable name="shoulder.strength_z" valueReference="30" description="population position z of this joint: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact">
@@ -206,11 +206,11 @@
     </ScalarVariable>
     <!-- Index 32 -->
     <ScalarVariable name="shoulder.strength_mean" valueReference="31" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="75.62" min="0.0"/>
+      <Real unit="N.m" start="75.62" min="1.0" max="1000.0"/>
     </ScalarVariable>
     <!-- Index 33 -->
     <ScalarVariable name="shoulder.strength_sd" valueReference="32" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="17.476" min="0.0"/>
+      <Real unit="N.m" start="17.476" min="0.0" max="500.0"/>
     </ScalarVariable>
     <!-- Index 34 -->
     <ScalarVariable name="elbow.strength_z" valueReference="33" description="population position z of this joint: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact">
@@ -218,51 +218,51 @@
     </ScalarVariable>
     <!-- Index 35 -->
     <ScalarVariable name="elbow.strength_mean" valueReference="34" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="75.141" min="0.0"/>
+      <Real unit="N.m" start="75.141" min="1.0" max="1000.0"/>
     </ScalarVariable>
     <!-- Index 36 -->
     <ScalarVariable name="elbow.strength_sd" valueReference="35" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="18.47" min="0.0"/>
+      <Real unit="N.m" start="18.47" min="0.0" max="500.0"/>
     </ScalarVariable>
     <!-- Index 37 -->
     <ScalarVariable name="strength.shoulder_angle_offset" valueReference="36" description="posture mode: Chaffin&apos;s shoulder angle at q1 = 0 (assumption, docs/model.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.0471975511965976"/>
+      <Real unit="rad" displayUnit="deg" start="1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 38 -->
     <ScalarVariable name="endurance_cap" valueReference="37" description="endurance reported when the joint never exhausts" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="86400.0" min="0.0"/>
+      <Real unit="s" start="86400.0" min="1.0" max="1000000000.0"/>
     </ScalarVariable>
     <!-- Index 39 -->
     <ScalarVariable name="discomfort.shoulder.lower" valueReference="38" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="-1.0471975511965976"/>
+      <Real unit="rad" displayUnit="deg" start="-1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 40 -->
     <ScalarVariable name="discomfort.shoulder.upper" valueReference="39" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+      <Real unit="rad" displayUnit="deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 41 -->
     <ScalarVariable name="discomfort.shoulder.neutral" valueReference="40" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 42 -->
     <ScalarVariable name="discomfort.shoulder.weight" valueReference="41" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
+      <Real unit="1" start="1.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 43 -->
     <ScalarVariable name="discomfort.elbow.lower" valueReference="42" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 44 -->
     <ScalarVariable name="discomfort.elbow.upper" valueReference="43" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="2.6179938779914944"/>
+      <Real unit="rad" displayUnit="deg" start="2.6179938779914944" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 45 -->
     <ScalarVariable name="discomfort.elbow.neutral" valueReference="44" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="1.2217304763960306"/>
+      <Real unit="rad" displayUnit="deg" start="1.2217304763960306" min="-6.283185307179586" max="6.283185307179586"/>
     </ScalarVariable>
     <!-- Index 46 -->
     <ScalarVariable name="discomfort.elbow.weight" valueReference="45" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
+      <Real unit="1" start="1.0" min="0.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- Index 47 -->
     <ScalarVariable name="tau1" valueReference="46" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated">

@@ -7,7 +7,7 @@ mod harness;
 
 use std::hint::black_box;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters};
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input};
 use armfatigue::muscle::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
 use harness::bench;
 
@@ -37,7 +37,7 @@ fn main() {
     // Both joints through the model, 30 s work / 30 s rest in 0.1 s steps; the
     // inputs do not change, so the inverse dynamics stay cached.
     let mut model = ArmModel::new(ArmParameters::default()).unwrap();
-    model.set_inputs(ArmInputs { load_mass: 3.5, ..ArmInputs::default() }).unwrap();
+    model.set_inputs(ArmInputs::default().with(Input::LoadMass, 3.5)).unwrap();
     let mut i: u64 = 0;
     bench("ArmModel::step 0.1 s, both joints, 30/30 cycle", || {
         let resting = i % 600 >= 300;

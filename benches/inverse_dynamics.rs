@@ -10,17 +10,17 @@ mod harness;
 
 use std::hint::black_box;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters};
-use armfatigue::arm::torques;
 use armfatigue::arm::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::arm::kinematics::JointTrig;
 use armfatigue::arm::segments::BodySegments;
+use armfatigue::arm::torques;
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input};
 use harness::bench;
 use nalgebra::Vector3;
 
 fn main() {
     let dynamics = ArmDynamics::new(BodySegments::from_body(70.0, 1.70).unwrap(), 9.81).unwrap();
-    let q = ArmInputs::default().q; // drilling posture: q1 = -30 deg, q4 = -90 deg
+    let q = ArmInputs::default().q(); // drilling posture: q1 = -30 deg, q4 = -90 deg
     let zero = [0.0; 5];
     let loads = ExternalLoads { tool_mass: 3.5, tool_offset: 0.02, thrust: 24.525, hand_force: Vector3::zeros() };
 
@@ -58,8 +58,8 @@ fn main() {
     // What a changed input costs the model: ArmModel::set_inputs re-evaluates
     // the Instant (inverse dynamics and everything derived from the posture).
     let mut model = ArmModel::new(ArmParameters::default()).unwrap();
-    let a = ArmInputs { load_mass: 3.5, ..ArmInputs::default() };
-    let b = ArmInputs { load_mass: 3.6, ..ArmInputs::default() };
+    let a = ArmInputs::default().with(Input::LoadMass, 3.5);
+    let b = ArmInputs::default().with(Input::LoadMass, 3.6);
     let mut flip = false;
     bench("ArmModel::set_inputs (changed: full evaluation)", || {
         flip = !flip;

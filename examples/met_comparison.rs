@@ -27,10 +27,10 @@ use std::fmt::Display;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use armfatigue::muscle::endurance::endurance_time;
 use armfatigue::evidence::endurance_models::{EnduranceModels, MetModel};
 use armfatigue::evidence::rate_fit::{mean_and_sd, FitRange, Grid, RateFit};
 use armfatigue::evidence::three_compartment::{self, Integration};
+use armfatigue::muscle::endurance::endurance_time;
 use armfatigue::units::{per_minute, to_per_minute};
 
 const ICC_THRESHOLD: f64 = 0.9;

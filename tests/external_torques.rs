@@ -11,7 +11,7 @@
 
 mod common;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, LoadSource, StepOutcome, ELBOW, SHOULDER};
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, LoadSource, StepOutcome, ELBOW, SHOULDER};
 use armfatigue::muscle::fatigue::Rates;
 use armfatigue::muscle::strength::{StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
 use common::{rel, TABLE5_LOADS};
@@ -63,9 +63,7 @@ fn external(params: ArmParameters) -> ArmModel {
 }
 
 fn set_moments(m: &mut ArmModel, shoulder: f64, elbow: f64, resting: bool) {
-    let mut inputs = *m.inputs();
-    inputs.external_torque[SHOULDER] = shoulder;
-    inputs.external_torque[ELBOW] = elbow;
+    let mut inputs = m.inputs().with(Input::moment(SHOULDER), shoulder).with(Input::moment(ELBOW), elbow);
     inputs.resting = resting;
     m.set_inputs(inputs).unwrap();
 }
@@ -111,7 +109,7 @@ fn the_arms_torques_are_reported_but_do_not_drive_the_fatigue() {
     set_moments(&mut m, 10.0, 5.0, false);
     let i = m.instant().unwrap();
     // Table 5 at the default posture and 2.5 kg tool: τ1 = −23.043, τ4 = −7.394.
-    assert_eq!(m.inputs().load_mass, mass);
+    assert_eq!(m.inputs().get(Input::LoadMass), mass);
     assert!((i.tau[0] + shoulder).abs() < 2e-3 && (i.tau[3] + elbow).abs() < 2e-3);
     assert_eq!(i.loads, [10.0, 5.0]);
     // Stress index Eq. 11 from the external loads.
@@ -161,7 +159,10 @@ fn posture_mode_strength_follows_the_posture_in_external_mode() {
     // the loads are the external ones.
     let strength = StrengthModel::Posture(StrengthCoefficients::stobbe_scaled_to_table5());
     let params = ArmParameters { strength, strength_z: [0.7, -1.2], ..ArmParameters::default() };
-    let inputs = ArmInputs { q: [-0.9, 0.1, 0.0, -1.3, 0.0], external_torque: [12.0, 9.0], ..ArmInputs::default() };
+    let inputs = ArmInputs::default()
+        .with_posture([-0.9, 0.1, 0.0, -1.3, 0.0])
+        .with(Input::ShoulderMoment, 12.0)
+        .with(Input::ElbowMoment, 9.0);
     let mut arm = ArmModel::new(params).unwrap();
     let mut ext = external(params);
     arm.set_inputs(inputs).unwrap();
@@ -170,7 +171,7 @@ fn posture_mode_strength_follows_the_posture_in_external_mode() {
     assert_eq!(a.strengths, e.strengths);
     assert_eq!(a.tau, e.tau);
     assert_eq!(e.loads, [12.0, 9.0]);
-    let (s, el) = strength.populations(inputs.q[0], inputs.q[3]).unwrap();
+    let (s, el) = strength.populations(inputs.get(Input::Q1), inputs.get(Input::Q4)).unwrap();
     assert!(rel(e.strengths.shoulder, s.mean + 0.7 * s.sd) < 1e-15);
     assert!(rel(e.strengths.elbow, el.mean - 1.2 * el.sd) < 1e-15);
 }
@@ -181,10 +182,9 @@ fn non_finite_torques_are_refused_and_change_nothing() {
     set_moments(&mut m, 25.0, 8.0, false);
     m.step(12.0, false).unwrap();
     let (inputs, instant, state) = (*m.inputs(), m.instant().unwrap(), m.state());
-    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e12, -1e300] {
         for j in [SHOULDER, ELBOW] {
-            let mut x = inputs;
-            x.external_torque[j] = bad;
+            let x = inputs.with(Input::moment(j), bad);
             assert!(m.set_inputs(x).is_err(), "{bad} at joint {j}");
             assert_eq!(*m.inputs(), inputs);
             assert_eq!(m.instant().unwrap(), instant);

@@ -4,7 +4,7 @@
 
 mod common;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, ELBOW, SHOULDER};
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, ELBOW, SHOULDER};
 use armfatigue::muscle::fatigue::Rates;
 use armfatigue::muscle::strength::{TABLE5_ELBOW, TABLE5_SHOULDER};
 use armfatigue::Error;
@@ -12,7 +12,7 @@ use common::rel;
 
 fn model(params: ArmParameters) -> ArmModel {
     let mut m = ArmModel::new(params).unwrap();
-    m.set_inputs(ArmInputs { load_mass: 3.5, ..ArmInputs::default() }).unwrap();
+    m.set_inputs(ArmInputs::default().with(Input::LoadMass, 3.5)).unwrap();
     m
 }
 

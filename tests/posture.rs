@@ -2,9 +2,9 @@
 //! working-distance sweep (Eq. 10) of Sec. 5.1.3.
 
 use approx::assert_relative_eq;
+use armfatigue::arm::dynamics::ExternalLoads;
 use armfatigue::arm_model::{ArmModel, ArmParameters, PAPER_THRUST};
 use armfatigue::posture::discomfort::{stress_index, DiscomfortParameters, JointRange, PenaltyForm, G};
-use armfatigue::arm::dynamics::ExternalLoads;
 use armfatigue::posture::working_distance::{posture_at, HoleGeometry, PostureStudy};
 use std::f64::consts::PI;
 

@@ -106,14 +106,14 @@ fn shortest_rest_is_the_boundary_of_sustainability() {
 
 mod shift {
     use super::rel;
-    use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, ELBOW, SHOULDER};
+    use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, ELBOW, SHOULDER};
     use armfatigue::muscle::fatigue::{JointState, Rates};
     use armfatigue::muscle::schedule::{holes_in_shift, run_shift, Schedule, SHIFT};
 
     fn arm(mass: f64, height: f64, z: [f64; 2], load: f64) -> ArmModel {
         let params = ArmParameters { body_mass: mass, body_height: height, strength_z: z, ..ArmParameters::default() };
         let mut m = ArmModel::new(params).unwrap();
-        m.set_inputs(ArmInputs { load_mass: load, ..ArmInputs::default() }).unwrap();
+        m.set_inputs(ArmInputs::default().with(Input::LoadMass, load)).unwrap();
         m
     }
 

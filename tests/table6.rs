@@ -5,7 +5,7 @@
 
 mod common;
 
-use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, ELBOW, SHOULDER};
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, ELBOW, SHOULDER};
 use armfatigue::muscle::endurance::{capacity_after_work_euler, endurance_time, holes, recovery_time};
 use armfatigue::muscle::fatigue::{step, Exertion, JointState, Rates, RecoveryMode};
 use armfatigue::muscle::strength::{TABLE5_ELBOW, TABLE5_SHOULDER};
@@ -14,7 +14,7 @@ use common::{rel, TABLE6, Z};
 /// (shoulder, elbow) flexion loads of the model at the paper's posture.
 fn model_loads(mass: f64) -> (f64, f64) {
     let mut m = ArmModel::new(ArmParameters::default()).unwrap();
-    m.set_inputs(ArmInputs { load_mass: mass, ..ArmInputs::default() }).unwrap();
+    m.set_inputs(ArmInputs::default().with(Input::LoadMass, mass)).unwrap();
     let i = m.instant().unwrap();
     (i.loads[SHOULDER], i.loads[ELBOW])
 }
@@ -162,7 +162,7 @@ fn the_model_stops_at_the_exact_endurance_time() {
         for z in Z {
             let params = ArmParameters { strength_z: [z, z], ..ArmParameters::default() };
             let mut m = ArmModel::new(params).unwrap();
-            m.set_inputs(ArmInputs { load_mass: t.mass, ..ArmInputs::default() }).unwrap();
+            m.set_inputs(ArmInputs::default().with(Input::LoadMass, t.mass)).unwrap();
             let f = m.instant().unwrap().load_ratio(SHOULDER);
             let expected = endurance_time(f, k);
             match m.step(10_000.0, true).unwrap() {

@@ -6,11 +6,11 @@
 
 mod common;
 
-use armfatigue::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters};
-use armfatigue::arm::torques;
 use armfatigue::arm::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::arm::kinematics::{ArmChain, JointTrig, N_JOINTS};
 use armfatigue::arm::segments::BodySegments;
+use armfatigue::arm::torques;
+use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input};
 use common::Rng;
 use nalgebra::{Matrix3, Vector3};
 
@@ -131,27 +131,37 @@ fn model_evaluation_equals_the_general_algorithms() {
     let mut rng = Rng(3);
     let mut model = ArmModel::new(ArmParameters::default()).unwrap();
     let params = *model.parameters();
-    let inputs = ArmInputs { load_mass: 3.5, hand_force: [1.0, -2.0, 3.0], ..ArmInputs::default() };
+    let inputs = ArmInputs::default()
+        .with(Input::LoadMass, 3.5)
+        .with(Input::ForceX, 1.0)
+        .with(Input::ForceY, -2.0)
+        .with(Input::ForceZ, 3.0);
     model.set_inputs(inputs).unwrap();
     for i in 0..400 {
         let j = i % N_JOINTS;
-        model.set_input(ArmInput::q(j as u8), rng.next(-2.0, 1.0));
+        model.set_input(Input::q(j), rng.next(-2.0, 1.0)).unwrap();
         if i.is_multiple_of(3) {
-            model.set_input(ArmInput::qd(j as u8), rng.next(-2.0, 2.0));
+            model.set_input(Input::qd(j), rng.next(-2.0, 2.0)).unwrap();
         }
         if i.is_multiple_of(50) {
-            model.set_inputs(ArmInputs { qd: [0.0; 5], ..*model.inputs() }).unwrap();
+            let still = (0..N_JOINTS).fold(*model.inputs(), |x, k| x.with(Input::qd(k), 0.0));
+            model.set_inputs(still).unwrap();
         }
         let x = *model.inputs();
         let loads = ExternalLoads {
-            tool_mass: x.load_mass,
+            tool_mass: x.get(Input::LoadMass),
             tool_offset: params.tool_offset,
-            thrust: x.thrust,
-            hand_force: x.hand_force.into(),
+            thrust: x.get(Input::Thrust),
+            hand_force: x.hand_force().into(),
         };
         let instant = model.instant().unwrap();
-        assert_eq!(instant.tau, model.dynamics().joint_torques(&x.q, &x.qd, &x.qdd, &loads), "step {i}");
-        let hand = model.dynamics().chain().hand_position(&x.q);
+        assert_eq!(instant.tau, model.dynamics().joint_torques(&x.q(), &x.qd(), &x.qdd(), &loads), "step {i}");
+        if i.is_multiple_of(7) {
+            // a step keeps the torques; what it keeps is what was computed
+            model.step(0.1, false).unwrap();
+            assert_eq!(model.instant().unwrap().tau, instant.tau, "step {i}, kept");
+        }
+        let hand = model.dynamics().chain().hand_position(&x.q());
         assert_eq!(instant.hand, [hand.x, hand.y, hand.z], "step {i}");
     }
 }

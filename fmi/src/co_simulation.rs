@@ -29,6 +29,11 @@ impl<M: Model> Instance<M> {
             ));
         }
         let end = current_time + step;
+        if !end.is_finite() {
+            return self.fail(format_args!(
+                "fmi2DoStep: the step from {current_time:?} by {step:?} ends beyond the largest time representable"
+            ));
+        }
         match self.model.do_step(current_time, step, &self.log) {
             StepOutcome::Ok => {
                 self.w.time = end;
@@ -48,6 +53,9 @@ impl<M: Model> Instance<M> {
                 ));
                 Status::Discard
             }
+            StepOutcome::Refused(msg) => self.fail(format_args!(
+                "fmi2DoStep: step from t = {current_time:?} by {step:?} refused: {msg}; nothing was changed"
+            )),
             StepOutcome::Error(msg) => {
                 self.w.state = State::Error;
                 self.w.last_status = Status::Error;

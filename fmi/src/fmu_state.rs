@@ -104,7 +104,10 @@ impl<M: Model> Instance<M> {
                 self.interface.name()
             ));
         }
-        self.model.restore(&saved.snapshot);
+        if let Err(msg) = self.model.restore(&saved.snapshot) {
+            return self
+                .fail(format_args!("fmi2SetFMUstate: the FMU state cannot be restored: {msg}; nothing was changed"));
+        }
         self.w = saved.wrapper;
         self.after_restore();
         Status::Ok

@@ -256,7 +256,11 @@ impl<M: Model> Instance<M> {
                 Status::Ok
             }
             Err(msg) => {
-                self.model.restore(&before);
+                // `before` is the model's own snapshot of a moment ago
+                if let Err(e) = self.model.restore(&before) {
+                    self.w.state = State::Error;
+                    return self.fail(format_args!("fmi2ExitInitializationMode: {msg}; restoring failed: {e}"));
+                }
                 self.fail(format_args!("fmi2ExitInitializationMode: {msg}; still in initializationMode"))
             }
         }

@@ -79,7 +79,7 @@
 //!     }
 //!     fn reset(&mut self) { *self = Self::instantiate(None).unwrap(); }
 //!     fn snapshot(&self) -> Integrator { self.clone() }
-//!     fn restore(&mut self, s: &Integrator) { *self = s.clone(); }
+//!     fn restore(&mut self, s: &Integrator) -> Result<(), String> { *self = s.clone(); Ok(()) }
 //! }
 //!
 //! // in the cdylib crate: every fmi2* symbol
@@ -97,6 +97,7 @@
 
 pub mod attributes;
 mod co_simulation;
+pub mod declarations;
 pub mod description;
 pub mod exports;
 pub mod ffi;
@@ -118,6 +119,7 @@ mod values;
 pub mod variable;
 mod xml;
 
+pub use declarations::{Access, Accessor, Declarations, Inputs};
 pub use description::{
     BaseType, BaseUnit, Boolean, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Enumeration, Initial,
     Integer, Kind, LogCategory, ModelDescription, NamingConvention, Real, Start, Unit, Variability, Variable,

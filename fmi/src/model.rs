@@ -22,6 +22,11 @@ pub enum StepOutcome {
     /// instance goes to the `error` state (only reset, free, get (for debugging) and
     /// set-FMU-state are allowed after it).
     Error(String),
+    /// The step cannot be taken from this state (for example the inputs
+    /// would drive a value past what the model represents): `fmi2DoStep`
+    /// returns `fmi2Error` with the message, and the model must be unchanged
+    /// — the instance keeps its time and state, as for any refused call.
+    Refused(String),
 }
 
 /// The result of [`Model::event_update`]: what `fmi2NewDiscreteStates` reports.
@@ -161,8 +166,11 @@ pub trait Model: Send + Sized + 'static {
     /// A copy of the complete state (everything `do_step` and `get_*` depend on).
     fn snapshot(&self) -> Self::Snapshot;
     /// Back to a copy made by [`Model::snapshot`] (maybe by another instance
-    /// of the same model, maybe deserialized).
-    fn restore(&mut self, snapshot: &Self::Snapshot);
+    /// of the same model, maybe deserialized), exactly. `Err(reason)`: the
+    /// copy holds values the model cannot take (a deserialized state can be
+    /// corrupt despite its checksum); the wrapper returns `fmi2Error` with the
+    /// reason and the model must be unchanged.
+    fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), String>;
 
     // ---------- Model Exchange: continuous states and events ----------
 

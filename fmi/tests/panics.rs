@@ -70,8 +70,9 @@ impl Model for Panicky {
     fn snapshot(&self) -> f64 {
         self.x
     }
-    fn restore(&mut self, s: &f64) {
+    fn restore(&mut self, s: &f64) -> Result<(), String> {
         self.x = *s;
+        Ok(())
     }
 }
 
@@ -168,7 +169,9 @@ fn invalid_description_is_refused_at_instantiate() {
         }
         fn reset(&mut self) {}
         fn snapshot(&self) {}
-        fn restore(&mut self, _: &()) {}
+        fn restore(&mut self, _: &()) -> Result<(), String> {
+            Ok(())
+        }
     }
     let rec = Recorder::default();
     let cb = callbacks(&rec);

@@ -69,8 +69,9 @@ impl Model for Scaled {
     fn snapshot(&self) -> (f64, f64) {
         (self.f, self.g)
     }
-    fn restore(&mut self, s: &(f64, f64)) {
+    fn restore(&mut self, s: &(f64, f64)) -> Result<(), String> {
         (self.f, self.g) = *s;
+        Ok(())
     }
 }
 
@@ -144,7 +145,9 @@ fn a_model_that_does_not_know_a_variable_is_refused() {
         }
         fn reset(&mut self) {}
         fn snapshot(&self) {}
-        fn restore(&mut self, _: &()) {}
+        fn restore(&mut self, _: &()) -> Result<(), String> {
+            Ok(())
+        }
     }
     let rec = Recorder::default();
     let cb = callbacks(&rec);

@@ -19,9 +19,9 @@
 //! along the segment, Eq. 9). The result is the actuator torque in robotics
 //! convention, `τ = M(q) q̈ + C(q, q̇) q̇ + G(q) − Jᵀ F_ext`.
 
-use crate::error::{finite, non_negative, Result};
 use crate::arm::kinematics::{ArmChain, LinkTransform, N_JOINTS};
 use crate::arm::segments::BodySegments;
+use crate::error::{finite, non_negative, Result};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity used by the paper, m/s².

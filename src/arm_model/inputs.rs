@@ -1,37 +1,238 @@
-//! What the arm does now: the inputs of [`ArmModel`](crate::arm_model::ArmModel)
-//! (posture, its velocities and accelerations, the tool, the thrust, a hand
-//! force, the external joint moments, resting), held constant over a step, and
-//! [`ArmInput`], one Real input addressed by its position among them.
+//! What the arm does now: the inputs of [`ArmModel`](super::ArmModel), held
+//! constant over a step. The Real inputs are one array indexed by [`Input`];
+//! beside each input stand its unit's range and what a change of it makes
+//! stale ([`Input::affects`]).
 
 use serde::{Deserialize, Serialize};
+use std::f64::consts::TAU;
 
-use crate::error::{finite, non_negative, Result};
+use crate::arm::kinematics::N_JOINTS;
+use crate::error::{Error, Result};
 
-/// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2 (NOTES.md).
+/// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2 (Sec. 4.1: the
+/// drilling effort of about 49 N, shared by two arms).
 pub const PAPER_THRUST: f64 = 24.525;
-/// What the arm does now; held constant over a step. `repr(C)`: the Real
-/// inputs are consecutive (see [`ArmInput`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[repr(C)]
-pub struct ArmInputs {
-    /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion negative).
-    pub q: [f64; 5],
+
+/// One Real input of the arm: a named index into [`ArmInputs::values`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[repr(u8)]
+#[rustfmt::skip]
+pub enum Input {
+    /// Joint variables q1…q5 [rad] (modified DH; 0 = arm hanging, flexion negative).
+    Q1, Q2, Q3, Q4, Q5,
     /// Joint velocities [rad/s].
-    pub qd: [f64; 5],
+    Qd1, Qd2, Qd3, Qd4, Qd5,
     /// Joint accelerations [rad/s²].
-    pub qdd: [f64; 5],
+    Qdd1, Qdd2, Qdd3, Qdd4, Qdd5,
     /// Tool mass held in the hand [kg].
-    pub load_mass: f64,
+    LoadMass,
     /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
-    pub thrust: f64,
-    /// Extra force on the hand, base frame (x forward, z up) [N].
-    pub hand_force: [f64; 3],
-    /// Flexion moments of shoulder and elbow from outside [N·m], positive =
-    /// flexion (as OpenSim's inverse dynamics reports them), indexed by
-    /// [`SHOULDER`](crate::arm_model::SHOULDER) and [`ELBOW`](crate::arm_model::ELBOW);
-    /// the loads with [`LoadSource::External`](crate::arm_model::LoadSource::External),
-    /// ignored otherwise.
-    pub external_torque: [f64; 2],
+    Thrust,
+    /// Extra force on the hand, base frame (x forward, y left, z up) [N].
+    ForceX, ForceY, ForceZ,
+    /// Flexion moments of shoulder and elbow given from outside [N·m],
+    /// positive = flexion (as OpenSim's inverse dynamics reports them): the
+    /// loads with [`LoadSource::External`](super::LoadSource::External).
+    ShoulderMoment, ElbowMoment,
+}
+
+/// How many Real inputs there are.
+pub const N_INPUTS: usize = 22;
+
+/// What an input is, for what depends on it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputKind {
+    /// A joint angle: the torques, the hand, the discomfort, and (in
+    /// posture mode, q1 and q4) the strengths.
+    Posture,
+    /// A joint velocity or acceleration: the torques.
+    Motion,
+    /// What the hand carries or feels: the torques.
+    HandLoad,
+    /// A moment given from outside: the loads in external mode only.
+    ExternalMoment,
+}
+
+/// Parts of the model computed from the inputs ([`Input::affects`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Parts {
+    /// The built-in arm's torques (inverse dynamics).
+    pub torques: bool,
+    /// The loads, strengths and load ratios that drive the fatigue.
+    pub drivers: bool,
+}
+
+impl Input {
+    /// Every input in index order.
+    #[rustfmt::skip]
+    pub const ALL: [Input; N_INPUTS] = {
+        use Input::*;
+        [Q1, Q2, Q3, Q4, Q5, Qd1, Qd2, Qd3, Qd4, Qd5, Qdd1, Qdd2, Qdd3, Qdd4, Qdd5,
+         LoadMass, Thrust, ForceX, ForceY, ForceZ, ShoulderMoment, ElbowMoment]
+    };
+
+    /// q_{k+1} (k < 5).
+    pub const fn q(k: usize) -> Input {
+        Input::ALL[k]
+    }
+    /// q̇_{k+1} (k < 5).
+    pub const fn qd(k: usize) -> Input {
+        Input::ALL[N_JOINTS + k]
+    }
+    /// q̈_{k+1} (k < 5).
+    pub const fn qdd(k: usize) -> Input {
+        Input::ALL[2 * N_JOINTS + k]
+    }
+    /// Hand force component k (x, y, z).
+    pub const fn force(k: usize) -> Input {
+        Input::ALL[Input::ForceX as usize + k]
+    }
+    /// The external moment of joint j ([`SHOULDER`](super::SHOULDER) or [`ELBOW`](super::ELBOW)).
+    pub const fn moment(j: usize) -> Input {
+        Input::ALL[Input::ShoulderMoment as usize + j]
+    }
+
+    /// The position in [`ArmInputs::values`].
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    pub const fn kind(self) -> InputKind {
+        use Input::*;
+        match self {
+            Q1 | Q2 | Q3 | Q4 | Q5 => InputKind::Posture,
+            Qd1 | Qd2 | Qd3 | Qd4 | Qd5 | Qdd1 | Qdd2 | Qdd3 | Qdd4 | Qdd5 => InputKind::Motion,
+            LoadMass | Thrust | ForceX | ForceY | ForceZ => InputKind::HandLoad,
+            ShoulderMoment | ElbowMoment => InputKind::ExternalMoment,
+        }
+    }
+
+    /// What a change of this input makes stale, the loads coming from the
+    /// arm (`arm_loads`) or from the external moments. The strengths follow
+    /// the posture in every mode (in fixed mode they do not depend on it,
+    /// and recomputing them is skipped).
+    #[inline]
+    pub fn stale_after_change(self, arm_loads: bool) -> Parts {
+        AFFECTS[arm_loads as usize][self as usize]
+    }
+
+    /// What a change of this input makes stale, the loads coming from the
+    /// arm (`arm_loads`) or from the external moments (the table behind
+    /// [`Input::stale_after_change`]).
+    pub const fn affects(self, arm_loads: bool) -> Parts {
+        match self.kind() {
+            InputKind::Posture => Parts { torques: true, drivers: true },
+            InputKind::Motion | InputKind::HandLoad => Parts { torques: true, drivers: arm_loads },
+            InputKind::ExternalMoment => Parts { torques: false, drivers: !arm_loads },
+        }
+    }
+
+    /// The inclusive range the model represents, in SI units: generous
+    /// bounds of a human arm and a hand tool, chosen so that the dynamics
+    /// of any inputs within them stay finite.
+    pub const fn range(self) -> (f64, f64) {
+        match self {
+            Input::LoadMass => (0.0, MAX_LOAD_MASS),
+            _ => match self.kind() {
+                // one turn either way
+                InputKind::Posture => (-TAU, TAU),
+                InputKind::Motion if (self as usize) < Input::Qdd1 as usize => (-MAX_SPEED, MAX_SPEED),
+                InputKind::Motion => (-MAX_ACCELERATION, MAX_ACCELERATION),
+                InputKind::HandLoad => (-MAX_FORCE, MAX_FORCE),
+                InputKind::ExternalMoment => (-MAX_MOMENT, MAX_MOMENT),
+            },
+        }
+    }
+
+    /// The input's name, as in messages.
+    pub fn name(self) -> String {
+        let k = self as usize;
+        match self.kind() {
+            InputKind::Posture => format!("q{}", k + 1),
+            InputKind::Motion if k < Input::Qdd1 as usize => format!("qd{}", k - N_JOINTS + 1),
+            InputKind::Motion => format!("qdd{}", k - 2 * N_JOINTS + 1),
+            _ => match self {
+                Input::LoadMass => "load_mass".into(),
+                Input::Thrust => "thrust".into(),
+                Input::ShoulderMoment => "shoulder.torque".into(),
+                Input::ElbowMoment => "elbow.torque".into(),
+                _ => format!("force_{}", ["x", "y", "z"][k - Input::ForceX as usize]),
+            },
+        }
+    }
+
+    /// Whether `value` lies in [`Input::range`].
+    #[inline]
+    pub fn accepts(self, value: f64) -> bool {
+        let (lo, hi) = RANGES[self as usize];
+        value >= lo && value <= hi
+    }
+
+    /// Whether the input sets the strengths in posture mode (q1, q4).
+    #[inline]
+    pub fn sets_strength(self) -> bool {
+        matches!(self, Input::Q1 | Input::Q4)
+    }
+
+    /// `value` if it lies in [`Input::range`], else an error naming the
+    /// input and its range.
+    #[inline]
+    pub fn check(self, value: f64) -> Result<f64> {
+        if self.accepts(value) {
+            Ok(value)
+        } else {
+            Err(self.out_of_range(value))
+        }
+    }
+
+    #[cold]
+    fn out_of_range(self, value: f64) -> Error {
+        let (lo, hi) = self.range();
+        Error::OutOfRange { name: self.name(), value, lo, hi }
+    }
+}
+
+/// [`Input::affects`] of every input, by index, for external loads (`[0]`)
+/// and the arm's (`[1]`).
+const AFFECTS: [[Parts; N_INPUTS]; 2] = {
+    let mut table = [[Parts { torques: false, drivers: false }; N_INPUTS]; 2];
+    let mut k = 0;
+    while k < N_INPUTS {
+        table[0][k] = Input::ALL[k].affects(false);
+        table[1][k] = Input::ALL[k].affects(true);
+        k += 1;
+    }
+    table
+};
+
+/// [`Input::range`] of every input, by index.
+const RANGES: [(f64, f64); N_INPUTS] = {
+    let mut ranges = [(0.0, 0.0); N_INPUTS];
+    let mut k = 0;
+    while k < N_INPUTS {
+        ranges[k] = Input::ALL[k].range();
+        k += 1;
+    }
+    ranges
+};
+
+/// Fastest joint velocity represented [rad/s] (a baseball pitch's shoulder
+/// rotation peaks near 120 rad/s).
+pub const MAX_SPEED: f64 = 200.0;
+/// Largest joint acceleration represented [rad/s²].
+pub const MAX_ACCELERATION: f64 = 1e5;
+/// Heaviest tool held in the hand [kg].
+pub const MAX_LOAD_MASS: f64 = 100.0;
+/// Largest thrust or hand force component [N].
+pub const MAX_FORCE: f64 = 1e4;
+/// Largest external joint moment [N·m].
+pub const MAX_MOMENT: f64 = 1e4;
+
+/// What the arm does now; held constant over a step.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ArmInputs {
+    /// The Real inputs, indexed by [`Input`].
+    pub values: [f64; N_INPUTS],
     /// The arm rests: no fatigue, recovery by Eq. 3.
     pub resting: bool,
 }
@@ -40,133 +241,68 @@ impl Default for ArmInputs {
     /// The paper's drilling case (Table 5): Δq1 = −30°, Δq4 = −90°, 2.5 kg,
     /// 24.525 N thrust, static.
     fn default() -> Self {
-        ArmInputs {
-            q: [(-30f64).to_radians(), 0.0, 0.0, (-90f64).to_radians(), 0.0],
-            qd: [0.0; 5],
-            qdd: [0.0; 5],
-            load_mass: 2.5,
-            thrust: PAPER_THRUST,
-            hand_force: [0.0; 3],
-            external_torque: [0.0; 2],
-            resting: false,
-        }
+        ArmInputs::at_rest()
+            .with(Input::Q1, (-30f64).to_radians())
+            .with(Input::Q4, (-90f64).to_radians())
+            .with(Input::LoadMass, 2.5)
+            .with(Input::Thrust, PAPER_THRUST)
     }
 }
 
 impl ArmInputs {
-    /// Every value finite; load mass ≥ 0.
+    /// Every input zero: the arm hanging still, empty-handed, working.
+    pub const fn at_rest() -> Self {
+        ArmInputs { values: [0.0; N_INPUTS], resting: false }
+    }
+
+    /// These inputs with `input` set to `value`.
+    pub const fn with(mut self, input: Input, value: f64) -> Self {
+        self.values[input as usize] = value;
+        self
+    }
+
+    /// These inputs with the posture `q` [rad].
+    pub fn with_posture(mut self, q: [f64; N_JOINTS]) -> Self {
+        self.values[..N_JOINTS].copy_from_slice(&q);
+        self
+    }
+
+    /// The value of `input`.
+    #[inline]
+    pub fn get(&self, input: Input) -> f64 {
+        self.values[input as usize]
+    }
+
+    fn slice<const N: usize>(&self, first: Input) -> &[f64; N] {
+        let k = first as usize;
+        self.values[k..k + N].try_into().unwrap_or_else(|_| unreachable!("{N} inputs from {k}"))
+    }
+    /// q1…q5 [rad].
+    pub fn q(&self) -> &[f64; N_JOINTS] {
+        self.slice(Input::Q1)
+    }
+    /// q̇1…q̇5 [rad/s].
+    pub fn qd(&self) -> &[f64; N_JOINTS] {
+        self.slice(Input::Qd1)
+    }
+    /// q̈1…q̈5 [rad/s²].
+    pub fn qdd(&self) -> &[f64; N_JOINTS] {
+        self.slice(Input::Qdd1)
+    }
+    /// The hand force, base frame [N].
+    pub fn hand_force(&self) -> &[f64; 3] {
+        self.slice(Input::ForceX)
+    }
+    /// The external flexion moments of shoulder and elbow [N·m].
+    pub fn moments(&self) -> &[f64; 2] {
+        self.slice(Input::ShoulderMoment)
+    }
+
+    /// Every value within its input's range ([`Input::check`]).
     pub fn checked(self) -> Result<Self> {
-        for v in self.q.iter().chain(&self.qd).chain(&self.qdd).chain(&self.hand_force) {
-            finite("joint or force input", *v)?;
+        for input in Input::ALL {
+            input.check(self.get(input))?;
         }
-        for v in self.external_torque {
-            finite("external joint torque", v)?;
-        }
-        non_negative("load mass", self.load_mass)?;
-        finite("thrust", self.thrust)?;
         Ok(self)
-    }
-}
-
-/// One Real input of the arm, to set or read alone ([`ArmModel::set_input`](crate::arm_model::ArmModel::set_input)):
-/// its position among the Real fields of [`ArmInputs`] (`q`, `qd`, `qdd`,
-/// `load_mass`, `thrust`, `hand_force`, `external_torque`, in that order,
-/// contiguous in the `repr(C)` struct), so that finding it is one address
-/// computation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ArmInput(Position);
-
-/// A position `0..N_REAL_INPUTS`, as an enum so that the compiler knows its
-/// range.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[repr(u8)]
-#[rustfmt::skip]
-enum Position {
-    P0, P1, P2, P3, P4, P5, P6, P7, P8, P9, P10,
-    P11, P12, P13, P14, P15, P16, P17, P18, P19, P20, P21,
-}
-
-impl Position {
-    const ALL: [Position; N_REAL_INPUTS] = {
-        use Position::*;
-        [P0, P1, P2, P3, P4, P5, P6, P7, P8, P9, P10, P11, P12, P13, P14, P15, P16, P17, P18, P19, P20, P21]
-    };
-}
-
-impl ArmInput {
-    /// `load_mass`.
-    pub const LOAD_MASS: ArmInput = ArmInput(Position::P15);
-    /// `thrust`.
-    pub const THRUST: ArmInput = ArmInput(Position::P16);
-
-    /// The input at `offset + k` for `k < n`.
-    const fn at(offset: u8, k: u8, n: u8) -> ArmInput {
-        assert!(k < n, "input index out of range");
-        ArmInput(Position::ALL[(offset + k) as usize])
-    }
-    /// `q[k]` (k < 5).
-    pub const fn q(k: u8) -> ArmInput {
-        ArmInput::at(0, k, 5)
-    }
-    /// `qd[k]` (k < 5).
-    pub const fn qd(k: u8) -> ArmInput {
-        ArmInput::at(5, k, 5)
-    }
-    /// `qdd[k]` (k < 5).
-    pub const fn qdd(k: u8) -> ArmInput {
-        ArmInput::at(10, k, 5)
-    }
-    /// `hand_force[k]` (k < 3).
-    pub const fn hand_force(k: u8) -> ArmInput {
-        ArmInput::at(17, k, 3)
-    }
-    /// `external_torque[j]` ([`SHOULDER`](crate::arm_model::SHOULDER) or [`ELBOW`](crate::arm_model::ELBOW)).
-    pub const fn external_torque(j: u8) -> ArmInput {
-        ArmInput::at(20, j, 2)
-    }
-
-    /// The position, `0..N_REAL_INPUTS`.
-    #[inline(always)]
-    pub(crate) fn position(self) -> usize {
-        self.0 as usize
-    }
-}
-
-/// How many Real inputs [`ArmInputs`] has.
-const N_REAL_INPUTS: usize = 22;
-
-// The layout `ArmInputs::field` relies on: the Real inputs first, as
-// consecutive `f64`s without padding.
-const _: () = {
-    use std::mem::offset_of;
-    assert!(offset_of!(ArmInputs, q) == 0);
-    assert!(offset_of!(ArmInputs, qd) == 5 * 8);
-    assert!(offset_of!(ArmInputs, qdd) == 10 * 8);
-    assert!(offset_of!(ArmInputs, load_mass) == 15 * 8);
-    assert!(offset_of!(ArmInputs, thrust) == 16 * 8);
-    assert!(offset_of!(ArmInputs, hand_force) == 17 * 8);
-    assert!(offset_of!(ArmInputs, external_torque) == 20 * 8);
-    assert!(offset_of!(ArmInputs, resting) == N_REAL_INPUTS * 8);
-};
-
-impl ArmInputs {
-    /// The value of `input`: the `f64` at its position (one address
-    /// computation instead of a match over the fields).
-    #[inline(always)]
-    pub(crate) fn field(&self, input: ArmInput) -> f64 {
-        let k = input.position().min(N_REAL_INPUTS - 1);
-        // SAFETY: `ArmInputs` is `repr(C)` and begins with N_REAL_INPUTS
-        // `f64`s without padding (asserted above), so for k < N_REAL_INPUTS
-        // the k-th `f64` from its start lies inside one of its fields, and
-        // the pointer comes from `&self`, which covers them all.
-        unsafe { *(self as *const ArmInputs).cast::<f64>().add(k) }
-    }
-
-    /// [`ArmInputs::field`], to write.
-    #[inline(always)]
-    pub(crate) fn field_mut(&mut self, input: ArmInput) -> &mut f64 {
-        let k = input.position().min(N_REAL_INPUTS - 1);
-        // SAFETY: as in `field`, from `&mut self`.
-        unsafe { &mut *(self as *mut ArmInputs).cast::<f64>().add(k) }
     }
 }

@@ -5,35 +5,39 @@
 //! Per step: inverse dynamics (Sec. 4.4) gives the joint torques; the flexion
 //! loads Γ = max(0, −τ) of joints 1 (shoulder) and 4 (elbow) — or, with
 //! [`LoadSource::External`], the flexion moments given as inputs — against the
-//! strengths Γmax of Sec. 4.5 drive Eq. 1–3 exactly over the step. What
-//! depends only on the inputs (torques, strengths, stress, discomfort, hand
-//! position) is computed part by part when first asked for after a change of
-//! what it depends on (see [`ArmModel::drivers`]): a step computes only the
-//! fatigue's drivers (the two flexion loads and strengths), and the torques the
-//! external load source does not need, the hand position and the discomfort
-//! wait until someone reads them. The step's exponentials are kept while the
-//! step size and the exertions stay the same, one set working and one resting.
+//! strengths Γmax of Sec. 4.5 drive Eq. 1–3 exactly over the step.
+//!
+//! What the inputs determine is computed once per change ([`computed`]): an
+//! input marks stale what depends on it ([`Input::affects`]), a step brings
+//! the stale parts up to date, and a reader between a change and the next
+//! step computes what it reads without keeping it. The step's exponentials
+//! are kept while the step size and the load ratios stay the same
+//! ([`step_cache`]).
 
-use std::cell::{OnceCell, RefCell};
+mod computed;
+mod inputs;
+mod step_cache;
 
 use serde::{Deserialize, Serialize};
 
-mod inputs;
-
-pub use inputs::{ArmInput, ArmInputs, PAPER_THRUST};
-use crate::arm::torques;
-use crate::posture::discomfort::{stress_index, Discomfort, DiscomfortParameters};
 use crate::arm::dynamics::{ArmDynamics, ExternalLoads};
-use crate::error::{non_negative, positive, Error, Result};
-use crate::muscle::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
 use crate::arm::kinematics::JointTrig;
 use crate::arm::segments::BodySegments;
+use crate::arm::torques;
+use crate::error::{non_negative, positive, Error, Result};
+use crate::muscle::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
 use crate::muscle::strength::{check_z, JointStrengths, StrengthModel};
+use crate::posture::discomfort::{stress_index, Discomfort, DiscomfortParameters};
+use computed::Computed;
+pub use inputs::{ArmInputs, Input, InputKind, Parts, N_INPUTS, PAPER_THRUST};
+use step_cache::StepCache;
 
 /// Index of the shoulder and the elbow in per-joint arrays.
 pub const SHOULDER: usize = 0;
 /// See [`SHOULDER`].
 pub const ELBOW: usize = 1;
+/// The joints whose flexors fatigue, in index order.
+pub const JOINTS: [usize; 2] = [SHOULDER, ELBOW];
 
 /// Where the joint loads Γ that drive the fatigue come from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -42,9 +46,10 @@ pub enum LoadSource {
     /// joints 1 (shoulder) and 4 (elbow).
     #[default]
     Arm,
-    /// Flexion moments given as inputs ([`ArmInputs::external_torque`]), for
-    /// example by a digital human model: Γ = max(0, torque). The arm's torques
-    /// are still computed and reported but do not drive the fatigue.
+    /// Flexion moments given as inputs ([`Input::ShoulderMoment`],
+    /// [`Input::ElbowMoment`]), for example by a digital human model:
+    /// Γ = max(0, moment). The arm's torques are still computed and reported
+    /// but do not drive the fatigue.
     External,
 }
 
@@ -104,9 +109,60 @@ impl Default for ArmParameters {
     }
 }
 
-/// What depends on the inputs alone.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Instant {
+/// The loads against the strengths: what drives the fatigue at the current
+/// inputs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Loading {
+    /// Flexion loads Γ ≥ 0 of shoulder and elbow [N·m] (see [`LoadSource`]).
+    pub loads: [f64; 2],
+    /// Γmax of shoulder and elbow [N·m].
+    pub strengths: JointStrengths,
+    /// Γ/Γmax of shoulder and elbow.
+    pub load_ratios: [f64; 2],
+    /// Eq. 11.
+    pub stress_index: f64,
+}
+
+impl Loading {
+    /// The loading of `loads` against `strengths`; a load ratio that is not
+    /// finite (a load beyond what the model represents) is an error.
+    fn new(loads: [f64; 2], strengths: JointStrengths) -> Result<Loading> {
+        let load_ratios = [loads[SHOULDER] / strengths.shoulder, loads[ELBOW] / strengths.elbow];
+        for (j, f) in load_ratios.iter().enumerate() {
+            if !f.is_finite() {
+                return Err(not_finite(j, "load ratio", *f));
+            }
+        }
+        Ok(Loading { loads, strengths, load_ratios, stress_index: stress_index(&load_ratios) })
+    }
+
+    /// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]).
+    pub fn strength(&self, j: usize) -> f64 {
+        if j == SHOULDER {
+            self.strengths.shoulder
+        } else {
+            self.strengths.elbow
+        }
+    }
+
+    /// Γ/Γmax of joint `j`.
+    pub fn load_ratio(&self, j: usize) -> f64 {
+        self.load_ratios[j]
+    }
+}
+
+#[cold]
+fn not_finite(j: usize, what: &str, value: f64) -> Error {
+    Error::NotFinite {
+        name: format!("the {} {what}", ["shoulder", "elbow"][j]),
+        value,
+        cause: "the inputs overflow the model",
+    }
+}
+
+/// Everything that depends on the inputs alone, at once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
     /// Actuator torques of the built-in arm [N·m], robotics sign convention
     /// (computed whatever the [`LoadSource`]).
     pub tau: [f64; 5],
@@ -125,7 +181,7 @@ pub struct Instant {
     pub hand: [f64; 3],
 }
 
-impl Instant {
+impl Evaluation {
     /// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]).
     pub fn strength(&self, j: usize) -> f64 {
         if j == SHOULDER {
@@ -178,91 +234,6 @@ pub enum StepOutcome {
     Exhausted { elapsed: f64, joint: usize },
 }
 
-/// What drives the fatigue at the current inputs: the flexion loads against
-/// the strengths, and what follows from them alone.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Drivers {
-    /// Flexion loads Γ ≥ 0 of shoulder and elbow [N·m] (see [`LoadSource`]).
-    pub loads: [f64; 2],
-    /// Γmax of shoulder and elbow [N·m].
-    pub strengths: JointStrengths,
-    /// Γ/Γmax of shoulder and elbow.
-    pub load_ratios: [f64; 2],
-    /// Eq. 11.
-    pub stress_index: f64,
-}
-
-impl Drivers {
-    fn new(loads: [f64; 2], strengths: JointStrengths) -> Drivers {
-        let load_ratios = [loads[SHOULDER] / strengths.shoulder, loads[ELBOW] / strengths.elbow];
-        Drivers { loads, strengths, load_ratios, stress_index: stress_index(&load_ratios) }
-    }
-}
-
-/// What depends on the inputs alone, part by part: each part is computed when
-/// first asked for and kept until an input it depends on changes
-/// ([`ArmModel::set_input`] forgets only those).
-#[derive(Debug, Clone)]
-struct Parts {
-    /// The joint angles' trigonometry of the last evaluation, brought up to
-    /// date joint by joint (only a changed angle costs a `sin_cos`).
-    trig: RefCell<JointTrig>,
-    /// [`TAU`]: the arm's torques (posture, velocities, accelerations, tool,
-    /// forces).
-    tau: OnceCell<[f64; 5]>,
-    /// [`DRIVERS`]: loads and strengths (the torques or the external torques;
-    /// in posture mode, q1 and q4). Not kept when the strengths are invalid.
-    drivers: OnceCell<Drivers>,
-    /// [`HAND`]: the hand position (the posture).
-    hand: OnceCell<[f64; 3]>,
-    /// [`DISCOMFORT`]: the discomfort (q1 and q4).
-    discomfort: OnceCell<Discomfort>,
-}
-
-/// The parts, as bits for [`Parts::forget`].
-const TAU: u8 = 1;
-/// See [`TAU`].
-const DRIVERS: u8 = 2;
-/// See [`TAU`].
-const HAND: u8 = 4;
-/// See [`TAU`].
-const DISCOMFORT: u8 = 8;
-
-impl Parts {
-    fn new(q: &[f64; 5]) -> Parts {
-        Parts {
-            trig: RefCell::new(JointTrig::new(q)),
-            tau: OnceCell::new(),
-            drivers: OnceCell::new(),
-            hand: OnceCell::new(),
-            discomfort: OnceCell::new(),
-        }
-    }
-
-    /// Forgets the parts whose bits are set in `parts`.
-    #[inline(always)]
-    fn forget(&mut self, parts: u8) {
-        if parts & TAU != 0 {
-            self.tau = OnceCell::new();
-        }
-        if parts & DRIVERS != 0 {
-            self.drivers = OnceCell::new();
-        }
-        if parts & HAND != 0 {
-            self.hand = OnceCell::new();
-        }
-        if parts & DISCOMFORT != 0 {
-            self.discomfort = OnceCell::new();
-        }
-    }
-}
-
-/// Stores `value` in the empty `cell` and gives it back by reference.
-#[inline(always)]
-fn keep<T>(cell: &OnceCell<T>, value: T) -> &T {
-    cell.get_or_init(|| value)
-}
-
 /// The arm model: parameters, inputs, fatigue state.
 #[derive(Debug, Clone)]
 pub struct ArmModel {
@@ -272,11 +243,9 @@ pub struct ArmModel {
     state: [JointState; 2],
     /// Γmax when it does not depend on the posture (fixed mode), computed once.
     fixed_strengths: Option<JointStrengths>,
-    parts: Parts,
-    /// The exponentials of the last step working (index 0) and resting
-    /// (index 1), for the next one of the same size under the same exertions
-    /// (see [`StepFactors`]).
-    step_cache: [Option<StepFactors>; 2],
+    /// The torques and the loading of the inputs, with what is stale.
+    computed: Computed,
+    steps: StepCache,
 }
 
 impl ArmModel {
@@ -291,16 +260,16 @@ impl ArmModel {
             StrengthModel::Posture(_) => None,
         };
         let inputs = ArmInputs::default();
-        let model = ArmModel {
+        let mut model = ArmModel {
             params,
             dynamics,
             inputs,
             state: [JointState::FRESH; 2],
             fixed_strengths,
-            parts: Parts::new(&inputs.q),
-            step_cache: [None; 2],
+            computed: Computed::stale(&inputs.q()),
+            steps: StepCache::default(),
         };
-        model.drivers()?;
+        model.refresh()?;
         Ok(model)
     }
 
@@ -316,58 +285,69 @@ impl ArmModel {
         &self.inputs
     }
 
-    /// Replaces the inputs; on error (an invalid input, or a posture outside
-    /// the strength regression's domain) nothing changes.
+    /// Replaces the inputs; on error (an input outside its range, or a
+    /// posture outside the strength regression's domain) nothing changes.
     pub fn set_inputs(&mut self, inputs: ArmInputs) -> Result<()> {
         let inputs = inputs.checked()?;
+        self.strengths_at(&inputs)?;
         if inputs != self.inputs {
-            let old = std::mem::replace(&mut self.inputs, inputs);
-            self.parts.forget(!0);
-            if let Err(e) = self.drivers() {
-                self.inputs = old;
-                self.parts.forget(!0);
-                return Err(e);
-            }
+            self.inputs = inputs;
+            self.computed.mark_stale(Parts { torques: true, drivers: true });
         }
         Ok(())
     }
 
     /// The value of one Real input.
-    #[inline(always)]
-    pub fn input(&self, input: ArmInput) -> f64 {
-        self.inputs.field(input)
+    #[inline]
+    pub fn input(&self, input: Input) -> f64 {
+        self.inputs.get(input)
     }
 
-    /// Sets one Real input in place: the hot path of an importer setting the
-    /// inputs one value at a time. If the value changed, the parts that
-    /// depend on it are dropped. The caller keeps it valid (see
-    /// [`ArmInputs::checked`]; the FMU's wrapper rejects non-finite values).
-    #[inline(always)]
-    pub fn set_input(&mut self, input: ArmInput, value: f64) {
-        let slot = self.inputs.field_mut(input);
-        let changed = *slot != value;
-        *slot = value;
-        if changed {
-            self.forget(input);
+    /// Whether `value` is acceptable for `input` now: within its range
+    /// ([`Input::check`]) and, for q1 and q4 in posture mode, a posture whose
+    /// strengths are positive ([`ArmModel::check_posture`]). Nothing changes.
+    pub fn check_input(&self, input: Input, value: f64) -> Result<()> {
+        input.check(value)?;
+        if self.fixed_strengths.is_none() && input.sets_strength() {
+            self.strengths_at(&self.inputs.with(input, value))?;
         }
+        Ok(())
     }
 
-    /// Forgets the parts that a change of `input` makes stale (not inlined:
-    /// an unchanged input forgets nothing).
-    #[inline(never)]
-    fn forget(&mut self, input: ArmInput) {
-        let arm_loads = self.params.load_source == LoadSource::Arm;
-        let stale = match input.position() {
-            0..=4 => TAU | DRIVERS | HAND | DISCOMFORT,
-            20.. if arm_loads => 0,
-            20.. => DRIVERS,
-            _ if arm_loads => TAU | DRIVERS,
-            _ => TAU,
-        };
-        self.parts.forget(stale);
+    /// [`ArmModel::check_input`] as a yes or no (an importer's hot path; the
+    /// reason of a no is `check_input`'s error).
+    #[inline(always)]
+    pub fn accepts(&self, input: Input, value: f64) -> bool {
+        input.accepts(value) && self.accepts_posture(input, value)
     }
 
-    /// Sets `resting`, which changes the fatigue law, not the inputs' parts.
+    /// The part of [`ArmModel::accepts`] beyond the input's range: in posture
+    /// mode, q1 and q4 must give positive strengths.
+    #[inline(always)]
+    pub fn accepts_posture(&self, input: Input, value: f64) -> bool {
+        self.fixed_strengths.is_some()
+            || !input.sets_strength()
+            || self.strengths_at(&self.inputs.with(input, value)).is_ok()
+    }
+
+    /// Sets one Real input (an importer setting the inputs one value at a
+    /// time): checked as [`ArmModel::check_input`] says; if the value changed,
+    /// what depends on it is marked stale. On error nothing changes.
+    #[inline(always)]
+    pub fn set_input(&mut self, input: Input, value: f64) -> Result<()> {
+        if !self.accepts(input, value) {
+            return self.check_input(input, value);
+        }
+        let slot = &mut self.inputs.values[input.index()];
+        if slot.to_bits() != value.to_bits() {
+            *slot = value;
+            self.computed.mark_stale(input.stale_after_change(self.params.load_source == LoadSource::Arm));
+        }
+        Ok(())
+    }
+
+    /// Sets `resting`, which changes the fatigue law, not what the inputs
+    /// determine.
     #[inline]
     pub fn set_resting(&mut self, resting: bool) {
         self.inputs.resting = resting;
@@ -378,17 +358,16 @@ impl ArmModel {
         self.state
     }
 
-    /// Restores fatigue states; capacities must lie in (0, 1], U ≥ 0.
+    /// The fatigue state of joint `j`.
+    #[inline]
+    pub fn joint_state(&self, j: usize) -> &JointState {
+        &self.state[j]
+    }
+
+    /// Restores fatigue states; capacities must lie in (0, 1], U finite and ≥ 0.
     pub fn set_state(&mut self, state: [JointState; 2]) -> Result<()> {
-        for s in &state {
-            if !(s.capacity > 0.0 && s.capacity <= 1.0) {
-                return Err(Error::InvalidParameter {
-                    name: "capacity Γcem/Γmax",
-                    value: s.capacity,
-                    expected: "0 < x <= 1",
-                });
-            }
-            non_negative("fatigue index U", s.fatigue_index)?;
+        for (j, s) in state.iter().enumerate() {
+            check_state(j, s)?;
         }
         self.state = state;
         Ok(())
@@ -396,211 +375,254 @@ impl ArmModel {
 
     /// Torques, loads, strengths, stress, discomfort and hand position for the
     /// current inputs, all of them.
-    pub fn instant(&self) -> Result<Instant> {
-        let d = *self.drivers()?;
-        let discomfort = *self.discomfort();
-        Ok(Instant {
-            tau: *self.tau(),
-            loads: d.loads,
-            strengths: d.strengths,
-            stress_index: d.stress_index,
+    pub fn instant(&self) -> Result<Evaluation> {
+        let loading = self.loading()?;
+        let discomfort = self.discomfort();
+        Ok(Evaluation {
+            tau: self.tau(),
+            loads: loading.loads,
+            strengths: loading.strengths,
+            stress_index: loading.stress_index,
             discomfort: discomfort.total,
             joint_discomfort: [discomfort.shoulder, discomfort.elbow],
-            hand: *self.hand(),
+            hand: self.hand(),
         })
     }
 
-    /// The loads and strengths that drive the fatigue (computed on the first
-    /// call after a change of what they depend on). An error when the posture
-    /// is outside the strength regression's domain.
-    #[inline(always)]
-    pub fn drivers(&self) -> Result<&Drivers> {
-        match self.parts.drivers.get() {
-            Some(d) => Ok(d),
-            None => self.evaluate_drivers(),
+    /// The loads against the strengths at the current inputs. An error when
+    /// the posture is outside the strength regression's domain or a load
+    /// ratio overflows.
+    #[inline]
+    pub fn loading(&self) -> Result<Loading> {
+        match self.computed.loading() {
+            Some(loading) => Ok(*loading),
+            None => self.evaluate_loading(&self.tau()),
         }
     }
 
-    /// [`ArmModel::drivers`] when they are not known.
-    #[cold]
-    #[inline(never)]
-    fn evaluate_drivers(&self) -> Result<&Drivers> {
-        let inputs = &self.inputs;
-        let loads = match self.params.load_source {
-            // Flexion is negative q in this chain, so the flexion moment is −τ.
-            LoadSource::Arm => {
-                let tau = self.tau();
-                [flexion_load(-tau[0]), flexion_load(-tau[3])]
-            }
-            LoadSource::External => inputs.external_torque.map(flexion_load),
-        };
-        let strengths = match self.fixed_strengths {
-            Some(s) => s,
-            None => self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?,
-        };
-        Ok(keep(&self.parts.drivers, Drivers::new(loads, strengths)))
-    }
-
-    /// The arm's actuator torques [N·m] (computed whatever the [`LoadSource`],
-    /// when first asked for after a change).
-    #[inline(always)]
-    pub fn tau(&self) -> &[f64; 5] {
-        match self.parts.tau.get() {
-            Some(t) => t,
-            None => self.evaluate_tau(),
+    /// The arm's actuator torques [N·m] (computed whatever the [`LoadSource`]).
+    #[inline]
+    pub fn tau(&self) -> [f64; 5] {
+        match self.computed.torques() {
+            Some(tau) => *tau,
+            None => self.evaluate_torques(&self.computed.trig_at(&self.inputs.q())),
         }
     }
 
-    #[cold]
-    #[inline(never)]
-    fn evaluate_tau(&self) -> &[f64; 5] {
-        let inputs = &self.inputs;
-        let loads = ExternalLoads {
-            tool_mass: inputs.load_mass,
-            tool_offset: self.params.tool_offset,
-            thrust: inputs.thrust,
-            hand_force: inputs.hand_force.into(),
-        };
-        let tau = torques::joint_torques(&self.dynamics, &self.trig(), &inputs.qd, &inputs.qdd, &loads);
-        keep(&self.parts.tau, tau)
-    }
-
-    /// The trigonometry of the current posture, brought up to date.
-    fn trig(&self) -> std::cell::Ref<'_, JointTrig> {
-        self.parts.trig.borrow_mut().update(&self.inputs.q);
-        self.parts.trig.borrow()
+    /// τ of joint `k` (index 0…4) [N·m]: [`ArmModel::tau`]`()[k]`.
+    #[inline]
+    pub fn torque(&self, k: usize) -> f64 {
+        match self.computed.torques() {
+            Some(tau) => tau[k],
+            None => self.tau()[k],
+        }
     }
 
     /// The wrist position, base frame [m].
-    #[inline(always)]
-    pub fn hand(&self) -> &[f64; 3] {
-        match self.parts.hand.get() {
-            Some(h) => h,
-            None => self.evaluate_hand(),
-        }
-    }
-
-    #[cold]
-    #[inline(never)]
-    fn evaluate_hand(&self) -> &[f64; 3] {
-        let h = self.dynamics.chain().hand_of(&self.trig());
-        keep(&self.parts.hand, [h.x, h.y, h.z])
+    pub fn hand(&self) -> [f64; 3] {
+        let h = self.dynamics.chain().hand_of(&self.computed.trig_at(&self.inputs.q()));
+        [h.x, h.y, h.z]
     }
 
     /// Eq. 12 of shoulder and elbow and their sum.
+    pub fn discomfort(&self) -> Discomfort {
+        let q = &self.inputs.values;
+        self.params.discomfort.evaluate(-q[Input::Q1.index()], -q[Input::Q4.index()])
+    }
+
+    /// The loading, the stale parts brought up to date with the inputs first.
     #[inline(always)]
-    pub fn discomfort(&self) -> &Discomfort {
-        match self.parts.discomfort.get() {
-            Some(d) => d,
-            None => self.evaluate_discomfort(),
+    fn refreshed(&mut self) -> Result<&Loading> {
+        if self.computed.loading().is_none() {
+            self.refresh()?;
+        }
+        self.computed.loading().ok_or_else(|| unreachable!("refreshed"))
+    }
+
+    /// Brings the stale parts up to date with the inputs.
+    #[cold]
+    fn refresh(&mut self) -> Result<()> {
+        if self.computed.torques().is_none() {
+            let trig = self.computed.trig_mut(self.inputs.q());
+            let tau = evaluate_torques(&self.dynamics, &self.params, &self.inputs, trig);
+            self.computed.keep_torques(tau);
+        }
+        if self.computed.loading().is_none() {
+            let loading = self.evaluate_loading(self.computed.kept_torques())?;
+            self.computed.keep_loading(loading);
+        }
+        Ok(())
+    }
+
+    /// Inverse dynamics at the current inputs, with `trig` of their posture.
+    fn evaluate_torques(&self, trig: &JointTrig) -> [f64; 5] {
+        evaluate_torques(&self.dynamics, &self.params, &self.inputs, trig)
+    }
+
+    /// The loading at the current inputs, the arm's torques being `tau`.
+    fn evaluate_loading(&self, tau: &[f64; 5]) -> Result<Loading> {
+        let loads = match self.params.load_source {
+            // Flexion is negative q in this chain, so the flexion moment is −τ.
+            LoadSource::Arm => [flexion_load(-tau[0]), flexion_load(-tau[3])],
+            LoadSource::External => self.inputs.moments().map(flexion_load),
+        };
+        for (j, load) in loads.iter().enumerate() {
+            if !load.is_finite() {
+                return Err(not_finite(j, "load", *load));
+            }
+        }
+        Loading::new(loads, self.strengths_at(&self.inputs)?)
+    }
+
+    /// Γmax of shoulder and elbow for `inputs` (their posture, in posture mode).
+    fn strengths_at(&self, inputs: &ArmInputs) -> Result<JointStrengths> {
+        match self.fixed_strengths {
+            Some(s) => Ok(s),
+            None => {
+                self.params.strength.strengths(inputs.get(Input::Q1), inputs.get(Input::Q4), self.params.strength_z)
+            }
         }
     }
 
-    #[cold]
-    #[inline(never)]
-    fn evaluate_discomfort(&self) -> &Discomfort {
-        let d = self.params.discomfort.evaluate(-self.inputs.q[0], -self.inputs.q[3]);
-        keep(&self.parts.discomfort, d)
-    }
-
-    /// Advances both joints by `dt` seconds (> 0), exactly. With
+    /// Advances both joints by `dt` seconds (finite, > 0), exactly. With
     /// `stop_at_exhaustion`, stops at the first instant a joint's Γcem reaches
-    /// its load, if that falls inside the step.
+    /// its load, if that falls inside the step. On error (a step size out of
+    /// its domain, inputs that overflow, a state that would overflow: a joint
+    /// driven far past exhaustion) nothing changes.
     #[inline(always)]
     pub fn step(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
-        // The common step, inlined: a valid size (two comparisons, false for
-        // 0, negative, NaN and +∞) and no stop to look for.
+        // The common step: a valid size (false for 0, negative, NaN, +∞) and
+        // no stop to look for.
         if !stop_at_exhaustion && dt > 0.0 && dt <= f64::MAX {
-            let ratios = self.drivers()?.load_ratios;
-            let resting = self.inputs.resting;
-            self.advance(ratios, resting, dt);
+            let ratios = self.refreshed()?.load_ratios;
+            self.advance(ratios, dt, None)?;
             return Ok(StepOutcome::Completed);
         }
         self.step_in_full(dt, stop_at_exhaustion)
     }
 
-    /// [`ArmModel::step`], all cases.
-    #[inline(never)]
+    /// [`ArmModel::step`], every case.
     fn step_in_full(&mut self, dt: f64, stop_at_exhaustion: bool) -> Result<StepOutcome> {
         if !(dt > 0.0 && dt <= f64::MAX) {
             return Err(Error::InvalidParameter { name: "step size", value: dt, expected: "a finite number > 0" });
         }
-        let ratios = self.drivers()?.load_ratios;
+        self.refresh()?;
+        let ratios = self.computed.loading().map_or([0.0; 2], |l| l.load_ratios);
         let resting = self.inputs.resting;
-        let exertions = ratios.map(|load_ratio| Exertion { load_ratio, resting });
-        let mut outcome = StepOutcome::Completed;
-        let mut h = dt;
+        let (mut h, mut outcome) = (dt, StepOutcome::Completed);
         if stop_at_exhaustion {
-            let (rates, mode) = (self.params.rates, self.params.recovery_mode);
-            for j in [SHOULDER, ELBOW] {
+            let (rates, mode) = (&self.params.rates, self.params.recovery_mode);
+            for j in JOINTS {
+                let exertion = Exertion { load_ratio: ratios[j], resting };
                 // A step that starts exhausted (t = 0) or ends exactly at
                 // exhaustion (t = h) stops too.
-                if let Some(t) = fatigue::time_to_exhaustion(&self.state[j], &rates[j], mode, &exertions[j]) {
+                if let Some(t) = fatigue::time_to_exhaustion(&self.state[j], &rates[j], mode, &exertion) {
                     if t <= h {
-                        h = t;
-                        outcome = StepOutcome::Exhausted { elapsed: t, joint: j };
+                        (h, outcome) = (t, StepOutcome::Exhausted { elapsed: t, joint: j });
                     }
                 }
             }
         }
         if h > 0.0 {
-            self.advance(ratios, resting, h);
-            if let StepOutcome::Exhausted { joint, .. } = outcome {
-                // Land exactly on the load, free of rounding in the exponential.
-                self.state[joint].capacity = exertions[joint].load_ratio;
-            }
+            let exhausted = match outcome {
+                StepOutcome::Exhausted { joint, .. } => Some(joint),
+                StepOutcome::Completed => None,
+            };
+            self.advance(ratios, h, exhausted)?;
         }
         Ok(outcome)
     }
 
-    /// Both joints by `h` under `exertions`: [`fatigue::step`] bit for bit,
-    /// with the step's exponentials reused while `h` and the effective load
-    /// ratios stay the same (an importer's fixed communication step at a
-    /// constant posture evaluates none, and while resting none either: the
-    /// rest law does not depend on the load).
+    /// Both joints by `h` under `ratios` (the joint `exhausted`, if any,
+    /// landing exactly on its load, free of rounding in the exponential); a
+    /// state that would leave the model's domain changes nothing.
     #[inline(always)]
-    fn advance(&mut self, ratios: [f64; 2], resting: bool, h: f64) {
-        let slot = &mut self.step_cache[resting as usize];
-        // Resting, the effective ratios are 0 whatever the load; working,
-        // they are the load ratios.
-        let factors = match slot {
-            Some(c) if c.dt == h && (resting || c.ratios == ratios) => c,
-            _ => slot.insert(StepFactors::new(&self.params.rates, self.params.recovery_mode, ratios, resting, h)),
-        };
-        for j in [SHOULDER, ELBOW] {
-            self.state[j] = factors.joints[j].apply(&self.state[j]);
+    fn advance(&mut self, ratios: [f64; 2], h: f64, exhausted: Option<usize>) -> Result<()> {
+        let maps = self.steps.maps(&self.params.rates, self.params.recovery_mode, ratios, self.inputs.resting, h);
+        let mut next = [maps[SHOULDER].apply(&self.state[SHOULDER]), maps[ELBOW].apply(&self.state[ELBOW])];
+        if let Some(j) = exhausted {
+            next[j].capacity = ratios[j];
         }
+        // A step keeps the capacity ≤ 1 and U growing; what it can do is
+        // underflow the capacity or overflow U (false for NaN too).
+        let within = |s: &JointState| s.capacity > 0.0 && s.fatigue_index <= f64::MAX;
+        if !(within(&next[SHOULDER]) && within(&next[ELBOW])) {
+            return self.refuse_step(&next);
+        }
+        self.state = next;
+        Ok(())
     }
 
     /// All outputs of one joint.
     pub fn joint_outputs(&self, j: usize) -> Result<JointOutputs> {
-        self.joint(j).map(|o| o.outputs())
+        self.with_joint(j, |o| o.outputs())
     }
 
-    /// One joint's outputs one at a time, each computing only what it needs
-    /// (an importer's `fmi2GetReal` asks for a few of them).
-    #[inline(always)]
-    pub fn joint(&self, j: usize) -> Result<JointView<'_>> {
-        Ok(JointView { model: self, drivers: self.drivers()?, j })
+    /// `read` of joint `j`'s outputs, each computed only when read (an
+    /// importer's `fmi2GetReal` asks for a few of them). An error when the
+    /// loading cannot be computed (see [`ArmModel::loading`]).
+    #[inline]
+    pub fn with_joint<T>(&self, j: usize, read: impl FnOnce(&JointView) -> T) -> Result<T> {
+        match self.computed.loading() {
+            Some(loading) => Ok(read(&JointView { model: self, loading, j })),
+            None => self.with_joint_computed(j, read),
+        }
     }
 
-    /// [`ArmModel::joint`] if the drivers are known already (`None`: ask
-    /// `joint`, which computes them).
-    #[inline(always)]
-    pub fn joint_if_known(&self, j: usize) -> Option<JointView<'_>> {
-        self.parts.drivers.get().map(|drivers| JointView { model: self, drivers, j })
+    /// [`ArmModel::with_joint`] between an input change and the next step.
+    #[cold]
+    fn with_joint_computed<T>(&self, j: usize, read: impl FnOnce(&JointView) -> T) -> Result<T> {
+        let loading = self.evaluate_loading(&self.tau())?;
+        Ok(read(&JointView { model: self, loading: &loading, j }))
     }
+}
 
-    /// [`ArmModel::tau`] if known already.
-    #[inline(always)]
-    pub fn tau_if_known(&self) -> Option<&[f64; 5]> {
-        self.parts.tau.get()
+/// The arm's torques for `inputs`, `trig` being their posture's trigonometry.
+fn evaluate_torques(dynamics: &ArmDynamics, params: &ArmParameters, inputs: &ArmInputs, trig: &JointTrig) -> [f64; 5] {
+    let loads = ExternalLoads {
+        tool_mass: inputs.get(Input::LoadMass),
+        tool_offset: params.tool_offset,
+        thrust: inputs.get(Input::Thrust),
+        hand_force: (*inputs.hand_force()).into(),
+    };
+    torques::joint_torques(dynamics, trig, inputs.qd(), inputs.qdd(), &loads)
+}
+
+impl ArmModel {
+    /// The error of a step that would leave `next`.
+    #[cold]
+    fn refuse_step(&self, next: &[JointState; 2]) -> Result<()> {
+        for (j, s) in next.iter().enumerate() {
+            check_state(j, s)?;
+        }
+        Ok(())
     }
+}
 
-    /// [`ArmModel::drivers`] if they are known already.
-    #[inline(always)]
-    pub fn drivers_if_known(&self) -> Option<&Drivers> {
-        self.parts.drivers.get()
+/// A fatigue state the model represents: capacity in (0, 1], U finite ≥ 0.
+/// A step that would leave another (a joint driven so far past exhaustion
+/// that its capacity underflows or U overflows) is refused.
+#[inline]
+fn check_state(j: usize, s: &JointState) -> Result<()> {
+    if s.capacity > 0.0 && s.capacity <= 1.0 && s.fatigue_index >= 0.0 && s.fatigue_index <= f64::MAX {
+        Ok(())
+    } else {
+        Err(bad_state(j, s))
+    }
+}
+
+#[cold]
+fn bad_state(j: usize, s: &JointState) -> Error {
+    let name = ["shoulder", "elbow"][j];
+    if !(s.capacity > 0.0 && s.capacity <= 1.0) {
+        Error::OutOfRange {
+            name: format!("the {name} capacity Γcem/Γmax"),
+            value: s.capacity,
+            lo: f64::MIN_POSITIVE,
+            hi: 1.0,
+        }
+    } else {
+        Error::OutOfRange { name: format!("the {name} fatigue index U"), value: s.fatigue_index, lo: 0.0, hi: f64::MAX }
     }
 }
 
@@ -609,46 +631,38 @@ impl ArmModel {
 #[derive(Debug, Clone, Copy)]
 pub struct JointView<'a> {
     model: &'a ArmModel,
-    drivers: &'a Drivers,
+    loading: &'a Loading,
     j: usize,
 }
 
 impl JointView<'_> {
-    #[inline(always)]
     fn state(&self) -> JointState {
         self.model.state[self.j]
     }
-    #[inline(always)]
     fn exertion(&self) -> Exertion {
         Exertion { load_ratio: self.load_ratio(), resting: self.model.inputs.resting }
     }
-    #[inline(always)]
     pub fn load(&self) -> f64 {
-        self.drivers.loads[self.j]
+        self.loading.loads[self.j]
     }
-    #[inline(always)]
     pub fn strength_max(&self) -> f64 {
-        if self.j == SHOULDER {
-            self.drivers.strengths.shoulder
-        } else {
-            self.drivers.strengths.elbow
-        }
+        self.loading.strength(self.j)
     }
-    #[inline(always)]
     pub fn strength(&self) -> f64 {
         self.state().capacity * self.strength_max()
     }
-    #[inline(always)]
     pub fn fatigue_index(&self) -> f64 {
         self.state().fatigue_index
     }
-    #[inline(always)]
     pub fn fatigue_level(&self) -> f64 {
         self.state().fatigue_level()
     }
-    #[inline(always)]
     pub fn load_ratio(&self) -> f64 {
-        self.drivers.load_ratios[self.j]
+        self.loading.load_ratios[self.j]
+    }
+    /// The stress index of the whole arm (Eq. 11).
+    pub fn stress_index(&self) -> f64 {
+        self.loading.stress_index
     }
     pub fn endurance(&self) -> f64 {
         // No exhaustion while resting or unloaded: the cap.
@@ -656,12 +670,10 @@ impl JointView<'_> {
         fatigue::time_to_exhaustion(&self.state(), &p.rates[self.j], p.recovery_mode, &self.exertion())
             .map_or(p.endurance_cap, |t| t.min(p.endurance_cap))
     }
-    #[inline]
     pub fn exhausted(&self) -> bool {
         let (s, f) = (self.state(), self.load_ratio());
         s.capacity <= f && f > 0.0 && !self.model.inputs.resting
     }
-    #[inline]
     pub fn discomfort(&self) -> f64 {
         let d = self.model.discomfort();
         if self.j == SHOULDER {
@@ -675,7 +687,6 @@ impl JointView<'_> {
         let law = fatigue::ExponentialLaw::new(&p.rates[self.j], p.recovery_mode, &self.exertion());
         self.strength_max() * law.rate * (law.target - self.state().capacity)
     }
-    #[inline]
     pub fn fatigue_index_rate(&self) -> f64 {
         let s = self.state();
         self.exertion().effective_ratio() / (s.capacity * s.capacity)
@@ -699,33 +710,6 @@ impl JointView<'_> {
     }
 }
 
-/// The step maps of both joints, kept while the step size and the effective
-/// load ratios ([`Exertion::effective_ratio`], 0 while resting) stay the same:
-/// with `resting`, they are all a [`fatigue::StepMap`] depends on (the rates
-/// and recovery mode are fixed for the model's life).
-#[derive(Debug, Clone, Copy)]
-struct StepFactors {
-    dt: f64,
-    ratios: [f64; 2],
-    joints: [fatigue::StepMap; 2],
-}
-
-impl StepFactors {
-    #[cold]
-    #[inline(never)]
-    fn new(rates: &[Rates; 2], mode: RecoveryMode, ratios: [f64; 2], resting: bool, dt: f64) -> Self {
-        let exertions = ratios.map(|load_ratio| Exertion { load_ratio, resting });
-        StepFactors {
-            dt,
-            ratios: exertions.map(|e| e.effective_ratio()),
-            joints: [
-                fatigue::StepMap::new(&rates[SHOULDER], mode, &exertions[SHOULDER], dt),
-                fatigue::StepMap::new(&rates[ELBOW], mode, &exertions[ELBOW], dt),
-            ],
-        }
-    }
-}
-
 fn check_parameters(p: ArmParameters) -> Result<ArmParameters> {
     positive("body mass", p.body_mass)?;
     positive("body height", p.body_height)?;
@@ -733,7 +717,7 @@ fn check_parameters(p: ArmParameters) -> Result<ArmParameters> {
     non_negative("tool offset", p.tool_offset)?;
     const RATES: [[&str; 2]; 2] =
         [["shoulder fatigue rate k", "shoulder recovery rate R"], ["elbow fatigue rate k", "elbow recovery rate R"]];
-    for j in [SHOULDER, ELBOW] {
+    for j in JOINTS {
         positive(RATES[j][0], p.rates[j].fatigue)?;
         positive(RATES[j][1], p.rates[j].recovery)?;
     }
@@ -745,7 +729,7 @@ fn check_parameters(p: ArmParameters) -> Result<ArmParameters> {
 }
 
 #[cfg(test)]
-mod step_factor_tests {
+mod tests {
     use super::*;
 
     fn same(a: JointState, b: JointState) -> bool {
@@ -757,24 +741,61 @@ mod step_factor_tests {
     #[test]
     fn model_steps_match_fatigue_step() {
         let mut model = ArmModel::new(ArmParameters::default()).unwrap();
-        model.set_inputs(ArmInputs { load_mass: 3.5, ..ArmInputs::default() }).unwrap();
+        model.set_inputs(ArmInputs::default().with(Input::LoadMass, 3.5)).unwrap();
         let p = *model.parameters();
         let mut state = [JointState::FRESH; 2];
         for i in 0..3000u32 {
             if i == 1500 {
-                model.set_input(ArmInput::LOAD_MASS, 1.0);
+                model.set_input(Input::LoadMass, 1.0).unwrap();
             }
             model.set_resting(i % 600 >= 300);
             let dt = if i % 7 == 3 { 0.25 } else { 0.1 };
             let instant = model.instant().unwrap();
-            for j in [SHOULDER, ELBOW] {
+            for j in JOINTS {
                 let e = Exertion { load_ratio: instant.load_ratio(j), resting: model.inputs().resting };
                 state[j] = fatigue::step(&state[j], &p.rates[j], p.recovery_mode, &e, dt);
             }
             model.step(dt, false).unwrap();
-            for j in [SHOULDER, ELBOW] {
+            for j in JOINTS {
                 assert!(same(model.state()[j], state[j]), "step {i}, joint {j}");
             }
         }
+    }
+
+    /// A reader between an input change and the next step sees the new
+    /// inputs' values, computed without being kept; the step keeps them.
+    #[test]
+    fn readers_see_changed_inputs_before_the_step() {
+        let mut model = ArmModel::new(ArmParameters::default()).unwrap();
+        let before = model.tau();
+        model.set_input(Input::LoadMass, 3.5).unwrap();
+        let fresh = ArmModel::new(ArmParameters::default()).and_then(|mut m| {
+            m.set_inputs(ArmInputs::default().with(Input::LoadMass, 3.5))?;
+            Ok(m)
+        });
+        let expected = fresh.unwrap().tau();
+        assert_ne!(before, expected);
+        assert_eq!(model.tau(), expected);
+        assert!(model.computed.torques().is_none(), "a reader keeps nothing");
+        model.step(0.1, false).unwrap();
+        assert_eq!(model.computed.torques(), Some(&expected));
+    }
+
+    /// An input outside its range, or a state a step would overflow, is
+    /// refused and changes nothing.
+    #[test]
+    fn overflow_is_refused() {
+        let mut model = ArmModel::new(ArmParameters::default()).unwrap();
+        let inputs = *model.inputs();
+        assert!(matches!(model.set_input(Input::Qd2, 1e200), Err(Error::OutOfRange { .. })));
+        assert_eq!(*model.inputs(), inputs);
+        // 60 N·m external on a 3-sigma-weak shoulder for a day: U overflows.
+        let params = ArmParameters { load_source: LoadSource::External, strength_z: [-4.0, 0.0], ..Default::default() };
+        let mut model = ArmModel::new(params).unwrap();
+        model.set_input(Input::ShoulderMoment, 60.0).unwrap();
+        let state = model.state();
+        let err = model.step(86_400.0, false).unwrap_err();
+        assert!(err.to_string().contains("shoulder"), "{err}");
+        assert_eq!(model.state(), state);
     }
 }

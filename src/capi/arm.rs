@@ -7,10 +7,10 @@ use std::ffi::c_int;
 use super::arm_types::{AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
 use super::joint::AfJointState;
 use super::{all_finite, guard, input, input_array, null, output, AfStatus};
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
-use crate::arm::torques;
 use crate::arm::dynamics::ExternalLoads;
 use crate::arm::kinematics::JointTrig;
+use crate::arm::torques;
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
 use crate::muscle::schedule::{run_shift, Schedule};
 
 /// An arm: its parameters, current inputs and the fatigue state of shoulder

@@ -5,7 +5,7 @@ use std::ffi::c_int;
 
 use super::joint::{recovery_mode, AfRecoveryMode, AF_RECOVERY_PAPER, AF_RECOVERY_SIMULTANEOUS};
 use super::{invalid, Failure};
-use crate::arm_model::{ArmInputs, ArmParameters, JointOutputs, LoadSource, ELBOW, SHOULDER};
+use crate::arm_model::{ArmInputs, ArmParameters, Input, JointOutputs, LoadSource, ELBOW, N_INPUTS, SHOULDER};
 use crate::error::{non_negative, positive};
 use crate::muscle::fatigue::{Rates, RecoveryMode};
 use crate::muscle::schedule::ShiftOutcome;
@@ -205,30 +205,35 @@ pub struct AfArmInputs {
 
 impl AfArmInputs {
     pub(super) fn from_model(i: &ArmInputs) -> Self {
+        let [shoulder_torque, elbow_torque] = *i.moments();
         AfArmInputs {
-            q: i.q,
-            qd: i.qd,
-            qdd: i.qdd,
-            load_mass: i.load_mass,
-            thrust: i.thrust,
-            hand_force: i.hand_force,
-            shoulder_torque: i.external_torque[SHOULDER],
-            elbow_torque: i.external_torque[ELBOW],
+            q: *i.q(),
+            qd: *i.qd(),
+            qdd: *i.qdd(),
+            load_mass: i.get(Input::LoadMass),
+            thrust: i.get(Input::Thrust),
+            hand_force: *i.hand_force(),
+            shoulder_torque,
+            elbow_torque,
             resting: i.resting.into(),
         }
     }
 
     pub(super) fn to_model(self) -> ArmInputs {
-        ArmInputs {
-            q: self.q,
-            qd: self.qd,
-            qdd: self.qdd,
-            load_mass: self.load_mass,
-            thrust: self.thrust,
-            hand_force: self.hand_force,
-            external_torque: [self.shoulder_torque, self.elbow_torque],
-            resting: self.resting != 0,
+        let mut values = [0.0; N_INPUTS];
+        let groups: [&[f64]; 7] = [
+            &self.q,
+            &self.qd,
+            &self.qdd,
+            &[self.load_mass, self.thrust],
+            &self.hand_force,
+            &[self.shoulder_torque, self.elbow_torque],
+            &[],
+        ];
+        for (slot, v) in values.iter_mut().zip(groups.into_iter().flatten()) {
+            *slot = *v;
         }
+        ArmInputs { values, resting: self.resting != 0 }
     }
 }
 

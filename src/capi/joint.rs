@@ -5,11 +5,11 @@
 use std::ffi::c_int;
 
 use super::{all_finite, guard, input, invalid, output, AfStatus, Failure};
-use crate::posture::discomfort::{stress_index, DiscomfortParameters};
-use crate::muscle::endurance;
 use crate::error::{non_negative, positive};
+use crate::muscle::endurance;
 use crate::muscle::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
 use crate::muscle::schedule;
+use crate::posture::discomfort::{stress_index, DiscomfortParameters};
 
 /// When recovery acts; one of the `AF_RECOVERY_` constants. (An `int`, not a C
 /// enum, so that any value a caller passes can be checked and refused.)

@@ -18,11 +18,11 @@
 //! ranges are offered: each model's own validity range inside (0, 1)
 //! ([`FitRange::VALIDITY`]) and 0.15–0.80 ([`FitRange::FROM_15`]).
 
-use crate::evidence::agreement::icc_a1;
-use crate::muscle::endurance::endurance_time;
-use crate::evidence::endurance_models::MetModel;
 use crate::error::{Error, Result};
+use crate::evidence::agreement::icc_a1;
+use crate::evidence::endurance_models::MetModel;
 use crate::math;
+use crate::muscle::endurance::endurance_time;
 use crate::units::to_per_minute;
 
 /// Loads f = from, from + step, …, to (to within rounding).

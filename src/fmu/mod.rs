@@ -1,23 +1,22 @@
-//! The FMU: where the model meets the generic FMI 2.0 wrapper (`fmi2`,
-//! in `fmi/`) — the counterpart of a Reference FMU's `model.c`. The wrapper
+//! The FMU: where the model meets the generic FMI wrapper (`fmi2`, in
+//! `fmi/`) — the counterpart of a Reference FMU's `model.c`. The wrapper
 //! owns the state machines, time, checks, logging and state serialization;
-//! this file only maps variables to [`ArmModel`], steps it (co-simulation) and
-//! gives its continuous states and event indicators (Model Exchange, in
-//! `model_exchange.rs`).
+//! this module declares the variables (`variables.rs`, each once, with how
+//! it is read and written), steps [`ArmModel`] (co-simulation) and gives its
+//! continuous states and event indicators (Model Exchange, `model_exchange.rs`).
 
 mod model_exchange;
-mod outputs;
 pub mod variables;
 
 use std::path::Path;
 use std::sync::OnceLock;
 
-use fmi2::{BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
+use fmi2::{Access, BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
 use serde::{Deserialize, Serialize};
 
-use crate::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters, LoadSource, StepOutcome as ArmStep};
-use crate::posture::discomfort::PenaltyForm;
-use crate::muscle::fatigue::{JointState, RecoveryMode};
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep};
+use crate::error::Error;
+use crate::muscle::fatigue::JointState;
 use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
 use variables::*;
 
@@ -27,18 +26,35 @@ pub const COEFFICIENTS_FILE: &str = "strength_coefficients.json";
 /// The parameters as the importer set them (the strength data of both modes
 /// are kept, so switching `strength_mode` loses nothing).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-struct Settings {
+pub struct Settings {
     params: ArmParameters,
     fixed: [Population; 2],
     coefficients: StrengthCoefficients,
+    /// Chaffin's shoulder angle at q1 = 0 [rad], as set (the coefficients
+    /// keep it in degrees).
+    shoulder_angle_offset: f64,
     strength_mode: i32,
     stop_at_exhaustion: bool,
 }
 
 impl Settings {
+    fn new(coefficients: StrengthCoefficients) -> Settings {
+        Settings {
+            params: ArmParameters::default(),
+            fixed: [TABLE5_SHOULDER, TABLE5_ELBOW],
+            coefficients,
+            shoulder_angle_offset: coefficients.angles.shoulder_offset_deg.to_radians(),
+            strength_mode: STRENGTH_FIXED,
+            stop_at_exhaustion: false,
+        }
+    }
+
+    /// The model's parameters.
     fn parameters(&self) -> ArmParameters {
         let strength = if self.strength_mode == STRENGTH_POSTURE {
-            StrengthModel::Posture(self.coefficients)
+            let mut c = self.coefficients;
+            c.angles.shoulder_offset_deg = self.shoulder_angle_offset.to_degrees();
+            StrengthModel::Posture(c)
         } else {
             StrengthModel::Fixed { shoulder: self.fixed[0], elbow: self.fixed[1] }
         };
@@ -58,134 +74,90 @@ pub struct Snapshot {
 #[derive(Debug, Clone)]
 pub struct ArmFmu {
     settings: Settings,
+    /// The settings at instantiation (`fmi2Reset` returns to them).
     initial: Settings,
+    /// The model of `settings`, or of the last settings that made one.
     model: ArmModel,
+    /// Why `settings` make no model, if they do not (checked when
+    /// initialization ends).
+    invalid: Option<String>,
 }
 
-/// A variable as the wrapper hands it to the model: resolved once from its
-/// value reference ([`Model::resolve`]). A Real input is resolved to the
-/// model's own [`ArmInput`] (setting or reading it is one address), an
-/// output to the function that computes it.
-#[derive(Debug, Clone, Copy)]
-pub enum Var {
-    Output(outputs::Output),
-    Input(ArmInput),
-    Parameter(RealVar),
-    Integer(IntVar),
-    Boolean(BoolVar),
+/// The declarations, built once for all instances.
+fn declared() -> &'static variables::Decl {
+    static DECLARATIONS: OnceLock<variables::Decl> = OnceLock::new();
+    DECLARATIONS.get_or_init(declarations)
 }
 
-/// The handle of a Real variable.
-fn resolve_real(var: RealVar) -> Var {
-    use RealVar::*;
-    if let Some(output) = outputs::output(var) {
-        return Var::Output(output);
-    }
-    match var {
-        Q(k) => Var::Input(ArmInput::q(k)),
-        Qd(k) => Var::Input(ArmInput::qd(k)),
-        Qdd(k) => Var::Input(ArmInput::qdd(k)),
-        LoadMass => Var::Input(ArmInput::LOAD_MASS),
-        Thrust => Var::Input(ArmInput::THRUST),
-        Force(k) => Var::Input(ArmInput::hand_force(k)),
-        Torque(j) => Var::Input(ArmInput::external_torque(j)),
-        _ => Var::Parameter(var),
-    }
-}
-
-fn real_table() -> &'static [RealVar] {
-    static TABLE: OnceLock<Vec<RealVar>> = OnceLock::new();
-    TABLE.get_or_init(reals)
+/// The FMU's model description (what `modelDescription.xml` says).
+pub fn model_description() -> &'static ModelDescription {
+    <ArmFmu as Model>::description()
 }
 
 impl ArmFmu {
     fn new(coefficients: StrengthCoefficients) -> Result<Self, String> {
-        let settings = Settings {
-            params: ArmParameters::default(),
-            fixed: [TABLE5_SHOULDER, TABLE5_ELBOW],
-            coefficients,
-            strength_mode: STRENGTH_FIXED,
-            stop_at_exhaustion: false,
-        };
+        let settings = Settings::new(coefficients);
         let model = ArmModel::new(settings.parameters()).map_err(|e| e.to_string())?;
-        Ok(ArmFmu { settings, initial: settings, model })
+        Ok(ArmFmu { settings, initial: settings, model, invalid: None })
     }
 
-    /// Rebuilds the model after a parameter change, keeping inputs and state;
-    /// an invalid combination keeps the previous model (checked again when
-    /// initialization ends).
-    fn rebuild(&mut self) -> Result<(), String> {
-        self.model = model_from(&self.settings, self.model.inputs(), self.model.state()).map_err(|e| e.to_string())?;
-        Ok(())
+    /// An instance with the built-in coefficients: the start values of the
+    /// variables are read from it.
+    pub(crate) fn default_instance() -> ArmFmu {
+        ArmFmu::new(StrengthCoefficients::stobbe_scaled_to_table5()).expect("the defaults make a model")
     }
 
-    /// The value of a parameter (outputs and inputs are resolved to
-    /// [`Var::Output`] and [`Var::Input`]).
-    #[cold]
-    #[inline(never)]
-    fn parameter(&self, var: RealVar) -> f64 {
-        use RealVar::*;
-        let p = &self.settings.params;
-        match var {
-            BodyMass => p.body_mass,
-            BodyHeight => p.body_height,
-            Gravity => p.gravity,
-            ToolOffset => p.tool_offset,
-            FatigueRate(j) => p.rates[j as usize].fatigue,
-            RecoveryRate(j) => p.rates[j as usize].recovery,
-            StrengthZ(j) => p.strength_z[j as usize],
-            StrengthMean(j) => self.settings.fixed[j as usize].mean,
-            StrengthSd(j) => self.settings.fixed[j as usize].sd,
-            ShoulderAngleOffset => self.settings.coefficients.angles.shoulder_offset_deg.to_radians(),
-            EnduranceCap => p.endurance_cap,
-            Range(j, r) => {
-                let range = if j == 0 { &p.discomfort.shoulder } else { &p.discomfort.elbow };
-                match r {
-                    RangeVar::Lower => range.lower,
-                    RangeVar::Upper => range.upper,
-                    RangeVar::Neutral => range.neutral,
-                    RangeVar::Weight => range.weight,
-                }
+    /// Changes the settings and rebuilds the model from them, keeping inputs
+    /// and state. Settings that make no model (a combination: each value was
+    /// checked alone) keep the previous model and are reported when
+    /// initialization ends.
+    fn change_settings(&mut self, change: impl FnOnce(&mut Settings)) {
+        change(&mut self.settings);
+        self.invalid = match model_from(&self.settings, self.model.inputs(), self.model.state()) {
+            Ok(model) => {
+                self.model = model;
+                None
             }
-            _ => f64::NAN,
+            Err(e) => Some(e.to_string()),
+        };
+    }
+
+    /// Why the model refuses `value` for `input`.
+    #[cold]
+    fn refusal(&self, input: Input, value: f64) -> String {
+        self.model.check_input(input, value).err().map_or_else(String::new, |e| e.to_string())
+    }
+
+    /// `f` of joint `j`'s outputs; NaN if there are none (the model's loading
+    /// failed, which the checks of every input and parameter prevent).
+    #[inline]
+    fn joint_value(&self, j: usize, f: impl FnOnce(&JointView) -> f64) -> f64 {
+        self.model.with_joint(j, f).unwrap_or(f64::NAN)
+    }
+}
+
+/// The model's Real inputs, by [`Input`] index ([`Access::Input`]).
+impl fmi2::Inputs for ArmFmu {
+    type Index = Input;
+    #[inline(always)]
+    fn input(&self, input: Input) -> f64 {
+        self.model.input(input)
+    }
+    /// The wrapper has checked the declared range, which is [`Input::range`]:
+    /// what is left is the posture's (in posture mode).
+    #[inline(always)]
+    fn check_input(&self, input: Input, value: f64) -> Result<(), String> {
+        if self.model.accepts_posture(input, value) {
+            Ok(())
+        } else {
+            Err(self.refusal(input, value))
         }
     }
-
-    /// Stores a parameter value and rebuilds the model (see [`ArmFmu::rebuild`]).
-    #[cold]
-    #[inline(never)]
-    fn set_parameter(&mut self, var: RealVar, value: f64) {
-        self.store_parameter(var, value);
-        let _ = self.rebuild();
-    }
-
-    /// Stores a parameter value into `settings` (no validation).
-    fn store_parameter(&mut self, var: RealVar, value: f64) {
-        use RealVar::*;
-        let s = &mut self.settings;
-        let p = &mut s.params;
-        match var {
-            BodyMass => p.body_mass = value,
-            BodyHeight => p.body_height = value,
-            Gravity => p.gravity = value,
-            ToolOffset => p.tool_offset = value,
-            FatigueRate(j) => p.rates[j as usize].fatigue = value,
-            RecoveryRate(j) => p.rates[j as usize].recovery = value,
-            StrengthZ(j) => p.strength_z[j as usize] = value,
-            StrengthMean(j) => s.fixed[j as usize].mean = value,
-            StrengthSd(j) => s.fixed[j as usize].sd = value,
-            ShoulderAngleOffset => s.coefficients.angles.shoulder_offset_deg = value.to_degrees(),
-            EnduranceCap => p.endurance_cap = value,
-            Range(j, r) => {
-                let range = if j == 0 { &mut p.discomfort.shoulder } else { &mut p.discomfort.elbow };
-                match r {
-                    RangeVar::Lower => range.lower = value,
-                    RangeVar::Upper => range.upper = value,
-                    RangeVar::Neutral => range.neutral = value,
-                    RangeVar::Weight => range.weight = value,
-                }
-            }
-            _ => {}
+    /// An input the wrapper has had checked ([`ArmModel::check_input`]).
+    #[inline(always)]
+    fn set_input(&mut self, input: Input, value: f64) {
+        if let Err(e) = self.model.set_input(input, value) {
+            unreachable!("{} = {value:?} was accepted by its check: {e}", input.name());
         }
     }
 }
@@ -198,182 +170,111 @@ fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; 2]) -
     Ok(model)
 }
 
-/// Single-value checks the wrapper cannot know (combinations are checked when
-/// initialization ends): a strict `> 0`. The wrapper has checked `min`/`max`
-/// (`load_mass`, `tool_offset` and the SDs have `min = 0`), so the inputs need
-/// no check here.
-#[inline(always)]
-fn check_parameter(var: RealVar, value: f64) -> Result<(), String> {
-    use RealVar::*;
-    let positive = |what: &str| if value > 0.0 { Ok(()) } else { Err(format!("{what} must be > 0, got {value}")) };
-    match var {
-        BodyMass => positive("body_mass"),
-        BodyHeight => positive("body_height"),
-        Gravity => positive("gravity"),
-        FatigueRate(_) => positive("the fatigue rate"),
-        RecoveryRate(_) => positive("the recovery rate"),
-        EnduranceCap => positive("endurance_cap"),
-        StrengthMean(_) => positive("strength_mean"),
-        _ => Ok(()),
-    }
-}
-
 impl Model for ArmFmu {
     type Snapshot = Snapshot;
-    type Var = Var;
+    type Var = Access<ArmFmu>;
 
     fn description() -> &'static ModelDescription {
         static DESCRIPTION: OnceLock<ModelDescription> = OnceLock::new();
-        DESCRIPTION.get_or_init(description)
+        DESCRIPTION.get_or_init(|| variables::description(declared()))
     }
 
-    fn resolve(base_type: BaseType, value_reference: u32) -> Option<Var> {
-        let i = value_reference as usize;
-        match base_type {
-            BaseType::Real => real_table().get(i).copied().map(resolve_real),
-            BaseType::Integer => INTEGERS.get(i).copied().map(Var::Integer),
-            BaseType::Boolean => BOOLEANS.get(i).copied().map(Var::Boolean),
-        }
+    fn resolve(base_type: BaseType, value_reference: u32) -> Option<Access<ArmFmu>> {
+        declared().resolve(base_type, value_reference)
     }
 
+    /// The resource directory, if the importer gives one, must hold the
+    /// strength coefficients (an FMU's `resources/` always does): a missing
+    /// file is an error, not a silent fall-back to the built-in values.
     fn instantiate(resource_dir: Option<&Path>) -> Result<Self, String> {
-        let coefficients = match resource_dir.map(|d| d.join(COEFFICIENTS_FILE)) {
-            Some(path) if path.exists() => StrengthCoefficients::from_file(&path).map_err(|e| e.to_string())?,
-            _ => StrengthCoefficients::stobbe_scaled_to_table5(),
+        let coefficients = match resource_dir {
+            Some(dir) => StrengthCoefficients::from_file(&dir.join(COEFFICIENTS_FILE)).map_err(|e| e.to_string())?,
+            None => StrengthCoefficients::stobbe_scaled_to_table5(),
         };
         ArmFmu::new(coefficients)
     }
 
     #[inline(always)]
-    fn get_real(&self, var: &Var) -> Option<f64> {
-        match var {
-            Var::Output(f) => Some(f(&self.model)),
-            Var::Input(i) => Some(self.model.input(*i)),
-            Var::Parameter(p) => Some(self.parameter(*p)),
-            _ => None,
-        }
+    fn get_real(&self, var: &Access<ArmFmu>) -> Option<f64> {
+        var.get_real(self)
     }
-
-    fn get_integer(&self, var: &Var) -> Option<i32> {
-        let p = &self.settings.params;
-        let Var::Integer(var) = *var else { return None };
-        Some(match var {
-            IntVar::StrengthMode => self.settings.strength_mode,
-            IntVar::RecoveryMode => match p.recovery_mode {
-                RecoveryMode::Paper => RECOVERY_PAPER,
-                RecoveryMode::Simultaneous => RECOVERY_SIMULTANEOUS,
-            },
-            IntVar::PenaltyForm => match p.discomfort.penalty {
-                PenaltyForm::VanishingInside => PENALTY_VANISHING,
-                PenaltyForm::AsPrinted => PENALTY_AS_PRINTED,
-            },
-            IntVar::LoadSource => match p.load_source {
-                LoadSource::Arm => LOAD_ARM,
-                LoadSource::External => LOAD_EXTERNAL,
-            },
-        })
+    fn get_integer(&self, var: &Access<ArmFmu>) -> Option<i32> {
+        var.get_integer(self)
     }
-
-    fn get_boolean(&self, var: &Var) -> Option<bool> {
-        let Var::Boolean(var) = *var else { return None };
-        Some(match var {
-            BoolVar::Resting => self.model.inputs().resting,
-            BoolVar::StopAtExhaustion => self.settings.stop_at_exhaustion,
-            BoolVar::Exhausted(j) => self.model.joint(j as usize).map(|o| o.exhausted()).unwrap_or(false),
-        })
+    fn get_boolean(&self, var: &Access<ArmFmu>) -> Option<bool> {
+        var.get_boolean(self)
     }
 
     #[inline(always)]
-    fn check_real(&self, var: &Var, value: f64) -> Result<(), String> {
-        match *var {
-            Var::Parameter(p) => check_parameter(p, value),
-            _ => Ok(()),
-        }
+    fn check_real(&self, var: &Access<ArmFmu>, value: f64) -> Result<(), String> {
+        var.check_real(self, value)
     }
-
-    /// An input holds `value` when it has those bits (an input's value is
-    /// all there is to it; parameters are always set).
-    #[inline(always)]
-    fn holds_real(&self, var: &Var, value: f64) -> bool {
-        matches!(var, Var::Input(i) if self.model.input(*i).to_bits() == value.to_bits())
+    fn check_integer(&self, var: &Access<ArmFmu>, value: i32) -> Result<(), String> {
+        var.check_integer(self, value)
+    }
+    fn check_boolean(&self, var: &Access<ArmFmu>, value: bool) -> Result<(), String> {
+        var.check_boolean(self, value)
     }
 
     #[inline(always)]
-    fn holds_boolean(&self, var: &Var, value: bool) -> bool {
-        matches!(var, Var::Boolean(BoolVar::Resting)) && self.model.inputs().resting == value
+    fn holds_real(&self, var: &Access<ArmFmu>, value: f64) -> bool {
+        var.holds_real(self, value)
+    }
+    fn holds_integer(&self, var: &Access<ArmFmu>, value: i32) -> bool {
+        var.holds_integer(self, value)
+    }
+    fn holds_boolean(&self, var: &Access<ArmFmu>, value: bool) -> bool {
+        var.holds_boolean(self, value)
     }
 
     #[inline(always)]
-    fn set_real(&mut self, var: &Var, value: f64) {
-        match *var {
-            // Inputs one value at a time, without copying all of them (hot path).
-            Var::Input(i) => self.model.set_input(i, value),
-            Var::Parameter(p) => self.set_parameter(p, value),
-            _ => {}
-        }
+    fn set_real(&mut self, var: &Access<ArmFmu>, value: f64) {
+        var.set_real(self, value)
     }
-
-    fn set_integer(&mut self, var: &Var, value: i32) {
-        let p = &mut self.settings.params;
-        let Var::Integer(var) = *var else { return };
-        match var {
-            IntVar::StrengthMode => self.settings.strength_mode = value,
-            IntVar::RecoveryMode => {
-                p.recovery_mode =
-                    if value == RECOVERY_SIMULTANEOUS { RecoveryMode::Simultaneous } else { RecoveryMode::Paper }
-            }
-            IntVar::PenaltyForm => {
-                p.discomfort.penalty =
-                    if value == PENALTY_AS_PRINTED { PenaltyForm::AsPrinted } else { PenaltyForm::VanishingInside }
-            }
-            IntVar::LoadSource => {
-                p.load_source = if value == LOAD_EXTERNAL { LoadSource::External } else { LoadSource::Arm }
-            }
-        }
-        let _ = self.rebuild();
+    fn set_integer(&mut self, var: &Access<ArmFmu>, value: i32) {
+        var.set_integer(self, value)
     }
-
-    fn set_boolean(&mut self, var: &Var, value: bool) {
-        match *var {
-            Var::Boolean(BoolVar::Resting) => self.model.set_resting(value),
-            Var::Boolean(BoolVar::StopAtExhaustion) => self.settings.stop_at_exhaustion = value,
-            _ => {}
-        }
+    fn set_boolean(&mut self, var: &Access<ArmFmu>, value: bool) {
+        var.set_boolean(self, value)
     }
 
     fn exit_initialization(&mut self, _start_time: f64, _log: &Log) -> Result<(), String> {
-        self.rebuild()?;
-        self.model.drivers().map_err(|e| e.to_string())?;
-        Ok(())
+        match &self.invalid {
+            Some(reason) => Err(format!("the parameters make no model: {reason}")),
+            None => self.model.loading().map(|_| ()).map_err(|e| e.to_string()),
+        }
     }
 
-    #[inline(always)]
+    #[inline]
     fn do_step(&mut self, current_time: f64, step: f64, _log: &Log) -> StepOutcome {
         match self.model.step(step, self.settings.stop_at_exhaustion) {
             Ok(ArmStep::Completed) => StepOutcome::Ok,
             Ok(ArmStep::Exhausted { elapsed, .. }) => StepOutcome::Discard { end_time: current_time + elapsed },
-            Err(e) => StepOutcome::Error(format!("step from t = {current_time} s failed: {e}")),
+            Err(e) => StepOutcome::Refused(e.to_string()),
         }
     }
 
     fn reset(&mut self) {
-        if let Ok(fresh) = ArmFmu::new(self.initial.coefficients) {
-            *self = fresh;
-        }
+        let coefficients = self.initial.coefficients;
+        *self = ArmFmu::new(coefficients).unwrap_or_else(|e| unreachable!("it made a model before: {e}"));
     }
 
     fn snapshot(&self) -> Snapshot {
         Snapshot { settings: self.settings, inputs: *self.model.inputs(), state: self.model.state() }
     }
 
-    /// A snapshot made by `snapshot` always restores; one that does not fit
-    /// the model (impossible through the checksummed format) leaves the
-    /// instance unchanged.
-    fn restore(&mut self, snapshot: &Snapshot) {
-        if let Ok(model) = model_from(&snapshot.settings, &snapshot.inputs, snapshot.state) {
-            self.settings = snapshot.settings;
-            self.model = model;
-        }
+    /// Exactly the snapshot's settings, inputs and state, each checked as a
+    /// setter checks it (a deserialized state may be corrupt despite its
+    /// checksum); else an error and nothing changes.
+    fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
+        let mut candidate = self.clone();
+        candidate.settings = snapshot.settings;
+        check_settings(&candidate)?;
+        let model = model_from(&snapshot.settings, &snapshot.inputs, snapshot.state)
+            .map_err(|e| format!("its parameters, inputs and state make no model: {e}"))?;
+        (candidate.model, candidate.invalid) = (model, None);
+        *self = candidate;
+        Ok(())
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
@@ -387,6 +288,47 @@ impl Model for ArmFmu {
     fn event_update(&mut self, time: f64, _log: &Log) -> EventUpdate {
         EventUpdate { terminate: self.exhaustion_stop(time), ..EventUpdate::default() }
     }
+}
+
+/// Every parameter of `fmu` within its declared range and accepted by its
+/// check, as `fmi2SetReal` and its kin would have required.
+fn check_settings(fmu: &ArmFmu) -> Result<(), String> {
+    let d = declared();
+    for v in d.variables().iter().filter(|v| v.causality == fmi2::Causality::Parameter) {
+        let Some(access) = d.resolve(v.base_type(), v.value_reference) else { continue };
+        let refused = |why: String| format!("parameter {} {why}", v.name);
+        match access {
+            Access::Real(a) => {
+                let value = (a.get)(fmu, a.index);
+                if let fmi2::Kind::Real(r) = &v.kind {
+                    let (lo, hi) = (r.min.unwrap_or(f64::MIN), r.max.unwrap_or(f64::MAX));
+                    if !(value >= lo && value <= hi) {
+                        let e = Error::OutOfRange { name: v.name.clone(), value, lo, hi };
+                        return Err(e.to_string());
+                    }
+                }
+                access.check_real(fmu, value).map_err(|e| refused(format!("= {value:?} {e}")))?;
+            }
+            Access::Integer(a) => {
+                let value = (a.get)(fmu, a.index);
+                let known = match &v.kind {
+                    fmi2::Kind::Enumeration(e) => <ArmFmu as Model>::description()
+                        .type_definitions
+                        .iter()
+                        .filter(|t| t.name == e.type_name)
+                        .any(|t| t.items.iter().any(|i| i.value == value)),
+                    _ => true,
+                };
+                if !known {
+                    return Err(refused(format!("= {value} is not an item of its enumeration")));
+                }
+            }
+            // inputs and Booleans are never out of range: inputs are not
+            // parameters, and a Boolean is either value
+            Access::Input(_) | Access::Boolean(_) => {}
+        }
+    }
+    Ok(())
 }
 
 fmi2::export_fmi2!(ArmFmu);

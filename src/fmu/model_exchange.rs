@@ -15,13 +15,26 @@
 //! `stop_at_exhaustion` the event update asks the importer to end the
 //! simulation when a working, loaded joint has reached its load.
 
-use super::variables::{JointVar, JOINTS};
+use super::variables::JOINTS;
 use super::ArmFmu;
 use crate::arm_model::{ELBOW, SHOULDER};
 
+/// What a continuous state is of its joint.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateKind {
+    /// Γcem [N·m].
+    Strength,
+    /// U of Eq. 1 [s].
+    FatigueIndex,
+}
+
 /// The continuous states, in the order of the state vector.
-pub const CONTINUOUS_STATES: [(usize, JointVar); 4] =
-    [(SHOULDER, JointVar::Strength), (SHOULDER, JointVar::U), (ELBOW, JointVar::Strength), (ELBOW, JointVar::U)];
+pub const CONTINUOUS_STATES: [(usize, StateKind); 4] = [
+    (SHOULDER, StateKind::Strength),
+    (SHOULDER, StateKind::FatigueIndex),
+    (ELBOW, StateKind::Strength),
+    (ELBOW, StateKind::FatigueIndex),
+];
 
 /// A joint counts as exhausted at an event when Γcem ≤ Γ·(1 + this): the
 /// integrator locates the zero of Γcem − Γ only to its own tolerance.
@@ -39,7 +52,7 @@ impl ArmFmu {
     pub(super) fn take_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
         let mut state = self.model.state();
         for (&(j, what), &value) in CONTINUOUS_STATES.iter().zip(x) {
-            if what == JointVar::U {
+            if what == StateKind::FatigueIndex {
                 if value < 0.0 {
                     return Err(out_of_domain(JOINTS[j], "U", value, ">= 0"));
                 }
@@ -48,7 +61,7 @@ impl ArmFmu {
                 if value <= 0.0 {
                     return Err(out_of_domain(JOINTS[j], "strength", value, "> 0"));
                 }
-                let strength_max = self.model.joint(j).map_err(|e| e.to_string())?.strength_max();
+                let strength_max = self.model.with_joint(j, |o| o.strength_max()).map_err(|e| e.to_string())?;
                 state[j].capacity = (value / strength_max).min(1.0);
             }
         }
@@ -58,7 +71,7 @@ impl ArmFmu {
     /// `fmi2GetEventIndicators`: Γcem − Γ of shoulder and elbow.
     pub(super) fn exhaustion_margins(&self, z: &mut [f64]) {
         for (j, z) in z.iter_mut().enumerate().take(2) {
-            *z = self.model.joint(j).map_or(f64::NAN, |o| o.strength() - o.load());
+            *z = self.model.with_joint(j, |o| o.strength() - o.load()).unwrap_or(f64::NAN);
         }
     }
 
@@ -69,8 +82,7 @@ impl ArmFmu {
             return None;
         }
         [SHOULDER, ELBOW].into_iter().find_map(|j| {
-            let o = self.model.joint(j).ok()?;
-            let (strength, load) = (o.strength(), o.load());
+            let (strength, load) = self.model.with_joint(j, |o| (o.strength(), o.load())).ok()?;
             (load > 0.0 && strength - load <= EVENT_TOLERANCE * load).then(|| {
                 format!(
                     "the {} is exhausted at t = {time} s (strength {strength} N.m, load {load} N.m): stop_at_exhaustion",
@@ -92,7 +104,7 @@ mod tests {
         let names: Vec<&str> = d.states().iter().map(|&(s, _)| d.variables[s].name.as_str()).collect();
         let expected: Vec<String> = CONTINUOUS_STATES
             .iter()
-            .map(|&(j, x)| format!("{}.{}", JOINTS[j], if x == JointVar::U { "U" } else { "strength" }))
+            .map(|&(j, x)| format!("{}.{}", JOINTS[j], if x == StateKind::FatigueIndex { "U" } else { "strength" }))
             .collect();
         assert_eq!(names, expected);
     }

@@ -1,147 +1,28 @@
-//! The FMU's variable table — the one place where names, value references,
-//! units and start values are written down. `modelDescription.xml` is
-//! generated from it (`examples/write_model_description.rs`) and a test checks
-//! that the committed file agrees.
+//! The FMU's variables, each declared once: name, causality, variability,
+//! type, unit and display unit, range, start, description, and how the FMU
+//! reads and writes it (an [`Access`]: plain functions of [`ArmFmu`]). Start
+//! values are read from a default instance through the same functions.
+//! `modelDescription.xml` and the value-reference resolution are derived from
+//! [`declarations`] (value references count in declaration order, per base
+//! type); `examples/write_model_description.rs` writes the file and a test
+//! checks that the committed one agrees.
 
-use fmi2::{BaseUnit, Causality, EnumType, ModelDescription, Unit, Variability, Variable};
+use fmi2::{
+    Access, Accessor, BaseUnit, Causality, Declarations, EnumType, ModelDescription, Unit, Variability, Variable,
+};
 
-use crate::arm_model::{ArmInputs, ArmParameters, DEFAULT_ENDURANCE_CAP};
-use crate::posture::discomfort::DiscomfortParameters;
-use crate::muscle::strength::{AngleMap, MAX_ABS_Z, TABLE5_ELBOW, TABLE5_SHOULDER};
+use super::ArmFmu;
+use crate::arm_model::{Input, InputKind, LoadSource, ELBOW, JOINTS as JOINT_INDICES, SHOULDER};
+use crate::muscle::fatigue::RecoveryMode;
+use crate::muscle::strength::MAX_ABS_Z;
+use crate::posture::discomfort::PenaltyForm;
 
 /// The model's GUID, checked by `fmi2Instantiate`.
 pub const GUID: &str = "{bd7c19d8-8b28-45f1-b57b-bc14ade7ddac}";
 
-/// Per-joint outputs, for J in shoulder, elbow.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum JointVar {
-    Load,
-    StrengthMax,
-    Strength,
-    U,
-    FatigueLevel,
-    LoadRatio,
-    Endurance,
-    Discomfort,
-    DerStrength,
-    DerU,
-}
-
-const JOINT_VARS: [JointVar; 10] = [
-    JointVar::Load,
-    JointVar::StrengthMax,
-    JointVar::Strength,
-    JointVar::U,
-    JointVar::FatigueLevel,
-    JointVar::LoadRatio,
-    JointVar::Endurance,
-    JointVar::Discomfort,
-    JointVar::DerStrength,
-    JointVar::DerU,
-];
-
-/// What a range parameter of the discomfort index sets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RangeVar {
-    Lower,
-    Upper,
-    Neutral,
-    Weight,
-}
-
-/// Every Real variable; its value reference is its position in [`reals`].
-/// The indices are `u8` (a joint, a coordinate) so that the wrapper's handle
-/// of a variable ([`super::Var`]) is a few bytes, passed in a register.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RealVar {
-    Q(u8),
-    Qd(u8),
-    Qdd(u8),
-    LoadMass,
-    Thrust,
-    Force(u8),
-    Torque(u8),
-    BodyMass,
-    BodyHeight,
-    Gravity,
-    ToolOffset,
-    FatigueRate(u8),
-    RecoveryRate(u8),
-    StrengthZ(u8),
-    StrengthMean(u8),
-    StrengthSd(u8),
-    ShoulderAngleOffset,
-    EnduranceCap,
-    Range(u8, RangeVar),
-    Tau(u8),
-    Joint(u8, JointVar),
-    StressIndex,
-    Discomfort,
-    Hand(u8),
-}
-
-/// Integer-valued (enumeration) variables; value reference = position.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum IntVar {
-    StrengthMode,
-    RecoveryMode,
-    PenaltyForm,
-    LoadSource,
-}
-
-/// Boolean variables; value reference = position.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BoolVar {
-    Resting,
-    StopAtExhaustion,
-    Exhausted(u8),
-}
-
-/// Joint names in variable names, indexed by `arm_model::SHOULDER`/`ELBOW`.
+/// Joint names in variable names, indexed by
+/// [`SHOULDER`](crate::arm_model::SHOULDER) and [`ELBOW`](crate::arm_model::ELBOW).
 pub const JOINTS: [&str; 2] = ["shoulder", "elbow"];
-
-/// The joint variables that set Γmax in posture mode (q1 and q4, see
-/// `StrengthModel::strengths`): declared `discrete`, so that a Model Exchange
-/// importer changes them only in event mode, where the jump of Γcem = x·Γmax
-/// they cause can be reported (docs/fmu.md).
-pub const STRENGTH_POSTURE_INPUTS: [u8; 2] = [0, 3];
-
-/// All Real variables in value-reference order.
-pub fn reals() -> Vec<RealVar> {
-    use RealVar::*;
-    let mut v: Vec<RealVar> = Vec::new();
-    v.extend((0..5u8).map(Q));
-    v.extend((0..5u8).map(Qd));
-    v.extend((0..5u8).map(Qdd));
-    v.extend([LoadMass, Thrust]);
-    v.extend((0..3u8).map(Force));
-    v.extend((0..2u8).map(Torque));
-    v.extend([BodyMass, BodyHeight, Gravity, ToolOffset]);
-    for j in 0..2u8 {
-        v.extend([FatigueRate(j), RecoveryRate(j)]);
-    }
-    for j in 0..2u8 {
-        v.extend([StrengthZ(j), StrengthMean(j), StrengthSd(j)]);
-    }
-    v.extend([ShoulderAngleOffset, EnduranceCap]);
-    for j in 0..2u8 {
-        v.extend([RangeVar::Lower, RangeVar::Upper, RangeVar::Neutral, RangeVar::Weight].map(|r| Range(j, r)));
-    }
-    v.extend((0..5u8).map(Tau));
-    for j in 0..2u8 {
-        v.extend(JOINT_VARS.map(|x| Joint(j, x)));
-    }
-    v.extend([StressIndex, Discomfort]);
-    v.extend((0..3u8).map(Hand));
-    v
-}
-
-/// All Integer (enumeration) variables in value-reference order.
-pub const INTEGERS: [IntVar; 4] = [IntVar::StrengthMode, IntVar::RecoveryMode, IntVar::PenaltyForm, IntVar::LoadSource];
-
-/// All Boolean variables in value-reference order.
-pub const BOOLEANS: [BoolVar; 4] =
-    [BoolVar::Resting, BoolVar::StopAtExhaustion, BoolVar::Exhausted(0), BoolVar::Exhausted(1)];
 
 /// Enumeration values of `strength_mode`.
 pub const STRENGTH_POSTURE: i32 = 1;
@@ -160,163 +41,318 @@ pub const LOAD_ARM: i32 = 1;
 /// See [`LOAD_ARM`].
 pub const LOAD_EXTERNAL: i32 = 2;
 
-fn real_variable(vr: u32, var: RealVar, all: &[RealVar]) -> Variable {
-    use RealVar::*;
-    let p = ArmParameters::default();
-    let i = ArmInputs::default();
-    let d = DiscomfortParameters::default();
-    let input = |name: String, unit: &str, start: f64, what: &str| {
-        Variable::real(name, vr).input(start).unit(unit).description(what)
-    };
-    let param = |name: &str, unit: &str, start: f64, what: &str| {
-        Variable::real(name, vr).parameter(Variability::Fixed, start).unit(unit).description(what)
-    };
-    // a joint's rate: SI inside, per minute (the paper's unit) for display
-    let rate = |j: u8, name: &str, start: f64, what: &str| {
-        param(&format!("{}.{name}", JOINTS[j as usize]), "1/s", start, what).display_unit("1/min").min(0.0)
-    };
-    let output = |name: String, unit: &str, what: &str| Variable::real(name, vr).output().unit(unit).description(what);
-    let vr_of = |x: RealVar| all.iter().position(|&y| y == x).expect("state in the table") as u32;
-    match var {
-        Q(k) if STRENGTH_POSTURE_INPUTS.contains(&k) => input(
-            format!("q{}", k + 1),
-            "rad",
-            i.q[k as usize],
-            "joint variable (modified DH; 0 = arm hanging, flexion negative); discrete: sets the strength in posture mode",
+/// The ranges of the parameters (inclusive, SI units): what the model
+/// represents, generous for a human arm and a hand tool. The inputs' ranges
+/// are the model's own ([`Input::range`]).
+pub mod range {
+    /// Body mass M [kg] (the segments' upper limit, Eq. 7).
+    pub const BODY_MASS: (f64, f64) = (1.0, crate::arm::segments::MAX_BODY_MASS);
+    /// Body height H [m].
+    pub const BODY_HEIGHT: (f64, f64) = (0.3, crate::arm::segments::MAX_BODY_HEIGHT);
+    /// g [m/s²]: up to 10 g.
+    pub const GRAVITY: (f64, f64) = (0.0, 100.0);
+    /// The tool's centre of mass beyond the wrist [m].
+    pub const TOOL_OFFSET: (f64, f64) = (0.0, 1.0);
+    /// k and R [1/s]: up to 60 per minute (the paper: 1 and 2.4 per minute).
+    pub const RATE: (f64, f64) = (0.0, 1.0);
+    /// Mean strength [N·m].
+    pub const STRENGTH_MEAN: (f64, f64) = (1.0, 1000.0);
+    /// SD of strength [N·m].
+    pub const STRENGTH_SD: (f64, f64) = (0.0, 500.0);
+    /// An angle [rad]: one turn either way.
+    pub const ANGLE: (f64, f64) = (-std::f64::consts::TAU, std::f64::consts::TAU);
+    /// The endurance reported for a joint that never exhausts [s]: up to 30 years.
+    pub const ENDURANCE_CAP: (f64, f64) = (1.0, 1e9);
+    /// The weight γ of a joint's discomfort (Eq. 12).
+    pub const WEIGHT: (f64, f64) = (0.0, 1e6);
+}
+
+/// Inputs that never move a joint's rates, whatever the parameters: the other
+/// joint's external torque, and structural zeros of the chain. q5 turns the
+/// forearm about its own axis, an axis of symmetry of the forearm that also
+/// carries the tool and the thrust; the shoulder's flexion axis (joint 1) is
+/// the base y axis, along which `force_y` acts; the elbow's axis is
+/// perpendicular to the forearm (the thrust's line passes through the elbow)
+/// and to joint 3's axis, so that the forearm's inertia about it is the same in
+/// every posture (no `qd4` term) and couples with neither `qdd3` nor `qdd5`.
+pub const NO_EFFECT: [&[&str]; 2] =
+    [&["q5", "force_y", "elbow.torque"], &["q5", "qd4", "qdd3", "qdd5", "thrust", "shoulder.torque"]];
+
+/// The declarations of an [`ArmFmu`].
+pub type Decl = Declarations<Access<ArmFmu>>;
+
+/// The accessor of a Real setting: `$place` (a place in the settings `s`,
+/// for group index `i`) is read there and written there, and the model is
+/// rebuilt with the new settings ([`ArmFmu::change_settings`]).
+macro_rules! setting {
+    ($index:expr, |$s:ident, $i:ident| $place:expr) => {
+        Accessor::read_write(
+            $index,
+            |f: &ArmFmu, $i: usize| {
+                let $s = &f.settings;
+                $place
+            },
+            |f: &mut ArmFmu, $i: usize, v| f.change_settings(|$s| $place = v),
         )
-        .variability(Variability::Discrete)
-        .display_unit("deg"),
-        Q(k) => input(
-            format!("q{}", k + 1),
-            "rad",
-            i.q[k as usize],
-            "joint variable (modified DH; 0 = arm hanging, flexion negative)",
-        )
-        .display_unit("deg"),
-        Qd(k) => input(format!("qd{}", k + 1), "rad/s", 0.0, "joint velocity").display_unit("deg/s"),
-        Qdd(k) => input(format!("qdd{}", k + 1), "rad/s2", 0.0, "joint acceleration").display_unit("deg/s2"),
-        LoadMass => input("load_mass".into(), "kg", i.load_mass, "tool mass held in the hand").min(0.0),
-        Thrust => input(
-            "thrust".into(),
-            "N",
-            i.thrust,
-            "drilling thrust along the forearm axis, pushing the hand toward the elbow",
-        ),
-        Force(k) => input(
-            format!("force_{}", ["x", "y", "z"][k as usize]),
-            "N",
-            0.0,
-            "extra force on the hand, base frame (x forward, z up)",
-        ),
-        Torque(j) => input(
-            format!("{}.torque", JOINTS[j as usize]),
+    };
+}
+
+/// The builders of one declaration list, with the default instance whose
+/// values are the start values.
+struct Declare {
+    d: Decl,
+    defaults: ArmFmu,
+}
+
+impl Declare {
+    /// A fixed Real parameter in `range`, starting at its default.
+    fn parameter(
+        &mut self,
+        name: String,
+        unit: &str,
+        (min, max): (f64, f64),
+        what: &str,
+        a: Accessor<ArmFmu, f64>,
+    ) -> u32 {
+        let start = (a.get)(&self.defaults, a.index);
+        let v = real(name, unit).parameter(Variability::Fixed, start).min(min).max(max);
+        self.d.declare(v.description(what), Access::Real(a))
+    }
+
+    /// As [`Declare::parameter`], refusing values that are not > 0.
+    fn positive(&mut self, name: String, unit: &str, range: (f64, f64), what: &str, a: Accessor<ArmFmu, f64>) -> u32 {
+        self.parameter(name, unit, range, what, a.checked(|_, _, v| must_be_positive(v)))
+    }
+
+    /// A Real output.
+    fn output(&mut self, name: String, unit: &str, what: &str, index: usize, get: fn(&ArmFmu, usize) -> f64) -> u32 {
+        let v = real(name, unit).output().description(what);
+        self.d.declare(v, Access::Real(Accessor::read(index, get)))
+    }
+
+    /// A fixed enumeration parameter of type `type_name`.
+    fn enumeration(&mut self, name: &str, type_name: &str, what: &str, a: Accessor<ArmFmu, i32>) -> u32 {
+        let start = (a.get)(&self.defaults, a.index);
+        let v = Variable::enumeration(name, 0, type_name).parameter(Variability::Fixed, start).description(what);
+        self.d.declare(v, Access::Integer(a))
+    }
+}
+
+#[cold]
+fn must_be_positive(v: f64) -> Result<(), String> {
+    if v > 0.0 {
+        Ok(())
+    } else {
+        Err(format!("must be > 0, got {v:?}"))
+    }
+}
+
+/// The variable of a Real input.
+fn input_variable(input: Input, start: f64) -> Variable {
+    let (unit, what) = match input.kind() {
+        InputKind::Posture => ("rad", "joint variable (modified DH; 0 = arm hanging, flexion negative)"),
+        InputKind::Motion if input.index() < Input::Qdd1.index() => ("rad/s", "joint velocity"),
+        InputKind::Motion => ("rad/s2", "joint acceleration"),
+        InputKind::HandLoad => match input {
+            Input::LoadMass => ("kg", "tool mass held in the hand"),
+            Input::Thrust => ("N", "drilling thrust along the forearm axis, pushing the hand toward the elbow"),
+            _ => ("N", "extra force on the hand, base frame (x forward, z up)"),
+        },
+        InputKind::ExternalMoment => (
             "N.m",
-            i.external_torque[j as usize],
             "external flexion moment, positive = flexion (as OpenSim's inverse dynamics); \
              the load when load_source = external, ignored otherwise",
         ),
-        BodyMass => param("body_mass", "kg", p.body_mass, "body mass M (Eq. 7)").min(0.0),
-        BodyHeight => param("body_height", "m", p.body_height, "body height H (Eq. 8)").min(0.0),
-        Gravity => param("gravity", "m/s2", p.gravity, "gravitational acceleration").min(0.0),
-        ToolOffset => {
-            param("tool_offset", "m", p.tool_offset, "tool centre of mass beyond the wrist on the forearm axis")
-                .min(0.0)
+    };
+    let (min, max) = input.range();
+    let mut v = real(input.name(), unit).input(start).min(min).max(max);
+    if matches!(input, Input::Q1 | Input::Q4) {
+        // A posture change rescales Γcem = x·Γmax in posture mode, a jump a
+        // Model Exchange importer may make only in event mode (docs/fmu.md).
+        v = v.variability(Variability::Discrete);
+        return v.description(format!("{what}; discrete: sets the strength in posture mode"));
+    }
+    v.description(what)
+}
+
+/// Every variable of the FMU, in value-reference order.
+pub fn declarations() -> Decl {
+    let mut d = Declare { d: Decl::new(), defaults: ArmFmu::default_instance() };
+
+    for input in Input::ALL {
+        let start = d.defaults.model.input(input);
+        d.d.declare(input_variable(input, start), Access::Input(input));
+    }
+
+    use range::*;
+    d.positive("body_mass".into(), "kg", BODY_MASS, "body mass M (Eq. 7)", setting!(0, |s, _i| s.params.body_mass));
+    d.positive(
+        "body_height".into(),
+        "m",
+        BODY_HEIGHT,
+        "body height H (Eq. 8)",
+        setting!(0, |s, _i| s.params.body_height),
+    );
+    d.positive("gravity".into(), "m/s2", GRAVITY, "gravitational acceleration", setting!(0, |s, _i| s.params.gravity));
+    let what = "tool centre of mass beyond the wrist on the forearm axis";
+    d.parameter("tool_offset".into(), "m", TOOL_OFFSET, what, setting!(0, |s, _i| s.params.tool_offset));
+    for j in JOINT_INDICES {
+        let n = JOINTS[j];
+        // a joint's rates: SI inside, per minute (the paper's unit) for display
+        let what = "fatigue rate k (Eq. 2); the paper: 1 per minute";
+        d.positive(format!("{n}.fatigue_rate"), "1/s", RATE, what, setting!(j, |s, j| s.params.rates[j].fatigue));
+        let what = "recovery rate R (Eq. 3); the paper: 2.4 per minute";
+        d.positive(format!("{n}.recovery_rate"), "1/s", RATE, what, setting!(j, |s, j| s.params.rates[j].recovery));
+    }
+    for j in JOINT_INDICES {
+        let n = JOINTS[j];
+        let what = "population position z of this joint: strength = mean + z SD";
+        let z_range = (-MAX_ABS_Z, MAX_ABS_Z);
+        d.parameter(format!("{n}.strength_z"), "1", z_range, what, setting!(j, |s, j| s.params.strength_z[j]));
+        let what = "mean flexion strength (fixed mode; Table 5)";
+        d.positive(format!("{n}.strength_mean"), "N.m", STRENGTH_MEAN, what, setting!(j, |s, j| s.fixed[j].mean));
+        let what = "SD of flexion strength (fixed mode; Table 5)";
+        d.parameter(format!("{n}.strength_sd"), "N.m", STRENGTH_SD, what, setting!(j, |s, j| s.fixed[j].sd));
+    }
+    let what = "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)";
+    let a = setting!(0, |s, _i| s.shoulder_angle_offset);
+    d.parameter("strength.shoulder_angle_offset".into(), "rad", ANGLE, what, a);
+    let what = "endurance reported when the joint never exhausts";
+    d.positive("endurance_cap".into(), "s", ENDURANCE_CAP, what, setting!(0, |s, _i| s.params.endurance_cap));
+    for j in JOINT_INDICES {
+        let n = JOINTS[j];
+        let what = "discomfort (Eq. 12-15), flexion angle, flexion positive";
+        for (name, a) in [
+            ("lower", setting!(j, |s, j| s.params.discomfort[j].lower)),
+            ("upper", setting!(j, |s, j| s.params.discomfort[j].upper)),
+            ("neutral", setting!(j, |s, j| s.params.discomfort[j].neutral)),
+        ] {
+            d.parameter(format!("discomfort.{n}.{name}"), "rad", ANGLE, what, a);
         }
-        FatigueRate(j) => {
-            rate(j, "fatigue_rate", p.rates[j as usize].fatigue, "fatigue rate k (Eq. 2); the paper: 1 per minute")
-        }
-        RecoveryRate(j) => {
-            rate(j, "recovery_rate", p.rates[j as usize].recovery, "recovery rate R (Eq. 3); the paper: 2.4 per minute")
-        }
-        StrengthZ(j) => param(
-            &format!("{}.strength_z", JOINTS[j as usize]),
-            "1",
-            p.strength_z[j as usize],
-            "population position z of this joint: strength = mean + z SD",
-        )
-        .min(-MAX_ABS_Z)
-        .max(MAX_ABS_Z),
-        StrengthMean(j) => {
-            let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j as usize];
-            param(
-                &format!("{}.strength_mean", JOINTS[j as usize]),
-                "N.m",
-                pop.mean,
-                "mean flexion strength (fixed mode; Table 5)",
-            )
-            .min(0.0)
-        }
-        StrengthSd(j) => {
-            let pop = [TABLE5_SHOULDER, TABLE5_ELBOW][j as usize];
-            param(&format!("{}.strength_sd", JOINTS[j as usize]), "N.m", pop.sd, "SD of flexion strength (fixed mode; Table 5)")
-                .min(0.0)
-        }
-        ShoulderAngleOffset => param(
-            "strength.shoulder_angle_offset",
-            "rad",
-            AngleMap::default().shoulder_offset_deg.to_radians(),
-            "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)",
-        )
-        .display_unit("deg"),
-        EnduranceCap => {
-            param("endurance_cap", "s", DEFAULT_ENDURANCE_CAP, "endurance reported when the joint never exhausts")
-                .min(0.0)
-        }
-        Range(j, r) => {
-            let range = [d.shoulder, d.elbow][j as usize];
-            let (what, start, unit) = match r {
-                RangeVar::Lower => ("lower", range.lower, "rad"),
-                RangeVar::Upper => ("upper", range.upper, "rad"),
-                RangeVar::Neutral => ("neutral", range.neutral, "rad"),
-                RangeVar::Weight => ("weight", range.weight, "1"),
-            };
-            let v = param(
-                &format!("discomfort.{}.{what}", JOINTS[j as usize]),
-                unit,
-                start,
-                "discomfort (Eq. 12-15), flexion angle, flexion positive",
-            );
-            if unit == "rad" {
-                v.display_unit("deg")
-            } else {
-                v.min(0.0)
-            }
-        }
-        Tau(k) => output(
-            format!("tau{}", k + 1),
-            "N.m",
-            "actuator torque of the built-in arm, robotics sign convention (inverse dynamics)",
-        ),
-        Joint(j, x) => {
-            let n = JOINTS[j as usize];
-            match x {
-                JointVar::Load => output(format!("{n}.load"), "N.m", "flexion load (>= 0)"),
-                JointVar::StrengthMax => {
-                    output(format!("{n}.strength_max"), "N.m", "maximum strength now (mean + z SD)")
-                }
-                JointVar::Strength => output(format!("{n}.strength"), "N.m", "current strength (continuous state)"),
-                JointVar::U => output(format!("{n}.U"), "s", "fatigue index U (Eq. 1, continuous state)"),
-                JointVar::FatigueLevel => {
-                    output(format!("{n}.fatigue_level"), "1", "ln(strength_max/strength), Table 6 'U of 30 s'")
-                }
-                JointVar::LoadRatio => output(format!("{n}.load_ratio"), "1", "load / strength_max"),
-                JointVar::Endurance => {
-                    output(format!("{n}.endurance"), "s", "time left at this load until strength = load (capped)")
-                }
-                JointVar::Discomfort => output(format!("{n}.discomfort"), "1", "discomfort (Eq. 12) of this joint"),
-                JointVar::DerStrength => Variable::real(format!("der({n}.strength)"), vr)
-                    .unit("N.m/s")
-                    .derivative_of(vr_of(Joint(j, JointVar::Strength)))
-                    .description("rate of change of the strength"),
-                JointVar::DerU => Variable::real(format!("der({n}.U)"), vr)
-                    .unit("1")
-                    .derivative_of(vr_of(Joint(j, JointVar::U)))
-                    .description("rate of change of U (Eq. 1)"),
-            }
-        }
-        StressIndex => output("stress_index".into(), "1", "stress index (Eq. 11)"),
-        Discomfort => output("discomfort".into(), "1", "discomfort of shoulder plus elbow (Eq. 12)"),
-        Hand(k) => output(format!("hand_{}", ["x", "y", "z"][k as usize]), "m", "wrist position, base frame"),
+        let a = setting!(j, |s, j| s.params.discomfort[j].weight);
+        d.parameter(format!("discomfort.{n}.weight"), "1", WEIGHT, what, a);
+    }
+
+    // each with its index a constant (no bounds checks on the hot path of
+    // an importer reading outputs every step)
+    for declare in [torque::<0>, torque::<1>, torque::<2>, torque::<3>, torque::<4>] {
+        declare(&mut d);
+    }
+    joint_outputs::<SHOULDER>(&mut d);
+    joint_outputs::<ELBOW>(&mut d);
+    d.output("stress_index".into(), "1", "stress index (Eq. 11)", 0, |f, _| {
+        f.model.with_joint(0, |o| o.stress_index()).unwrap_or(f64::NAN)
+    });
+    d.output("discomfort".into(), "1", "discomfort of shoulder plus elbow (Eq. 12)", 0, |f, _| {
+        f.model.discomfort().total
+    });
+    for k in 0..3 {
+        d.output(format!("hand_{}", ["x", "y", "z"][k]), "m", "wrist position, base frame", k, |f, k| {
+            f.model.hand()[k]
+        });
+    }
+
+    d.enumeration(
+        "strength_mode",
+        "StrengthMode",
+        "strength model",
+        Accessor::read_write(0, |f, _| f.settings.strength_mode, |f, _, v| f.change_settings(|s| s.strength_mode = v)),
+    );
+    let recovery = |f: &ArmFmu, _| match f.settings.params.recovery_mode {
+        RecoveryMode::Paper => RECOVERY_PAPER,
+        RecoveryMode::Simultaneous => RECOVERY_SIMULTANEOUS,
+    };
+    let set_recovery = |f: &mut ArmFmu, _, v| {
+        let mode = if v == RECOVERY_SIMULTANEOUS { RecoveryMode::Simultaneous } else { RecoveryMode::Paper };
+        f.change_settings(|s| s.params.recovery_mode = mode)
+    };
+    d.enumeration("recovery_mode", "RecoveryMode", "recovery rule", Accessor::read_write(0, recovery, set_recovery));
+    let penalty = |f: &ArmFmu, _| match f.settings.params.discomfort.penalty {
+        PenaltyForm::VanishingInside => PENALTY_VANISHING,
+        PenaltyForm::AsPrinted => PENALTY_AS_PRINTED,
+    };
+    let set_penalty = |f: &mut ArmFmu, _, v| {
+        let form = if v == PENALTY_AS_PRINTED { PenaltyForm::AsPrinted } else { PenaltyForm::VanishingInside };
+        f.change_settings(|s| s.params.discomfort.penalty = form)
+    };
+    let what = "limit penalty form (docs/model.md)";
+    d.enumeration("discomfort.penalty_form", "PenaltyForm", what, Accessor::read_write(0, penalty, set_penalty));
+    let source = |f: &ArmFmu, _| match f.settings.params.load_source {
+        LoadSource::Arm => LOAD_ARM,
+        LoadSource::External => LOAD_EXTERNAL,
+    };
+    let set_source = |f: &mut ArmFmu, _, v| {
+        let source = if v == LOAD_EXTERNAL { LoadSource::External } else { LoadSource::Arm };
+        f.change_settings(|s| s.params.load_source = source)
+    };
+    let what = "where the joint loads come from";
+    d.enumeration("load_source", "LoadSource", what, Accessor::read_write(0, source, set_source));
+
+    let v = Variable::boolean("resting", 0).input(false).description("the arm rests: no fatigue, recovery by Eq. 3");
+    d.d.declare(
+        v,
+        Access::Boolean(Accessor::read_write(0, |f, _| f.model.inputs().resting, |f, _, v| f.model.set_resting(v))),
+    );
+    let v = Variable::boolean("stop_at_exhaustion", 0)
+        .parameter(Variability::Tunable, false)
+        .description("end a step at the exact exhaustion time with fmi2Discard");
+    let stop = Accessor::read_write(
+        0,
+        |f: &ArmFmu, _| f.settings.stop_at_exhaustion,
+        |f, _, v| f.settings.stop_at_exhaustion = v,
+    );
+    d.d.declare(v, Access::Boolean(stop));
+    for j in JOINT_INDICES {
+        let v = Variable::boolean(format!("{}.exhausted", JOINTS[j]), 0).output();
+        let exhausted = Accessor::read(j, |f: &ArmFmu, j| f.model.with_joint(j, |o| o.exhausted()).unwrap_or(false));
+        d.d.declare(v.description("strength has fallen to the load"), Access::Boolean(exhausted));
+    }
+
+    declare_derivative_dependencies(d.d.variables_mut());
+    d.d
+}
+
+/// The torque of joint `K + 1`.
+fn torque<const K: usize>(d: &mut Declare) {
+    let what = "actuator torque of the built-in arm, robotics sign convention (inverse dynamics)";
+    d.output(format!("tau{}", K + 1), "N.m", what, K, |f, _| f.model.torque(K));
+}
+
+/// The outputs of joint `J`, its two continuous states and their derivatives.
+fn joint_outputs<const J: usize>(d: &mut Declare) {
+    let n = JOINTS[J];
+    d.output(format!("{n}.load"), "N.m", "flexion load (>= 0)", J, |f, _| f.joint_value(J, |o| o.load()));
+    let what = "maximum strength now (mean + z SD)";
+    d.output(format!("{n}.strength_max"), "N.m", what, J, |f, _| f.joint_value(J, |o| o.strength_max()));
+    let what = "current strength (continuous state)";
+    let strength = d.output(format!("{n}.strength"), "N.m", what, J, |f, _| f.joint_value(J, |o| o.strength()));
+    let what = "fatigue index U (Eq. 1, continuous state)";
+    let u = d.output(format!("{n}.U"), "s", what, J, |f, _| f.model.joint_state(J).fatigue_index);
+    let what = "ln(strength_max/strength), Table 6 'U of 30 s'";
+    d.output(format!("{n}.fatigue_level"), "1", what, J, |f, _| f.model.joint_state(J).fatigue_level());
+    d.output(format!("{n}.load_ratio"), "1", "load / strength_max", J, |f, _| f.joint_value(J, |o| o.load_ratio()));
+    let what = "time left at this load until strength = load (capped)";
+    d.output(format!("{n}.endurance"), "s", what, J, |f, _| f.joint_value(J, |o| o.endurance()));
+    let what = "discomfort (Eq. 12) of this joint";
+    d.output(format!("{n}.discomfort"), "1", what, J, |f, _| f.joint_value(J, |o| o.discomfort()));
+    let v = real(format!("der({n}.strength)"), "N.m/s").derivative_of(strength);
+    let rate = Accessor::read(J, |f: &ArmFmu, _| f.joint_value(J, |o| o.strength_rate()));
+    d.d.declare(v.description("rate of change of the strength"), Access::Real(rate));
+    let v = real(format!("der({n}.U)"), "1").derivative_of(u);
+    let rate = Accessor::read(J, |f: &ArmFmu, _| f.joint_value(J, |o| o.fatigue_index_rate()));
+    d.d.declare(v.description("rate of change of U (Eq. 1)"), Access::Real(rate));
+}
+
+/// A Real variable in `unit`, shown in the unit users think in: angles in
+/// degrees, rates per minute (the paper's unit).
+fn real(name: String, unit: &str) -> Variable {
+    let v = Variable::real(name, 0).unit(unit);
+    match unit {
+        "rad" => v.display_unit("deg"),
+        "rad/s" => v.display_unit("deg/s"),
+        "rad/s2" => v.display_unit("deg/s2"),
+        "1/s" => v.display_unit("1/min"),
+        _ => v,
     }
 }
 
@@ -324,8 +360,8 @@ fn unit(name: &str, kg: i32, m: i32, s: i32, rad: i32, factor: f64) -> Unit {
     Unit::new(name, BaseUnit { kg, m, s, rad, factor, ..BaseUnit::default() })
 }
 
-/// The model description, built from the tables above.
-pub fn description() -> ModelDescription {
+/// Everything in the model description but the variables.
+fn header() -> ModelDescription {
     let mut d = ModelDescription::new("ArmFatigue", "ArmFatigue", GUID);
     d.description = "Muscle fatigue and recovery of shoulder and elbow flexion with a 5-joint arm \
                      (Ma, Chablat, Bennis, Zhang, Guillaume 2010)"
@@ -361,58 +397,16 @@ pub fn description() -> ModelDescription {
             .item("arm", LOAD_ARM, "the built-in arm: load = max(0, -tau) of its inverse dynamics")
             .item("external", LOAD_EXTERNAL, "the inputs shoulder.torque, elbow.torque: load = max(0, torque)"),
     ];
-    let all = reals();
-    let mut vars: Vec<Variable> = Vec::new();
-    vars.extend(all.iter().enumerate().map(|(vr, &v)| real_variable(vr as u32, v, &all)));
-    for (vr, v) in INTEGERS.iter().enumerate() {
-        let vr = vr as u32;
-        vars.push(match v {
-            IntVar::StrengthMode => Variable::enumeration("strength_mode", vr, "StrengthMode")
-                .parameter(Variability::Fixed, STRENGTH_FIXED)
-                .description("strength model"),
-            IntVar::RecoveryMode => Variable::enumeration("recovery_mode", vr, "RecoveryMode")
-                .parameter(Variability::Fixed, RECOVERY_PAPER)
-                .description("recovery rule"),
-            IntVar::PenaltyForm => Variable::enumeration("discomfort.penalty_form", vr, "PenaltyForm")
-                .parameter(Variability::Fixed, PENALTY_VANISHING)
-                .description("limit penalty form (docs/model.md)"),
-            IntVar::LoadSource => Variable::enumeration("load_source", vr, "LoadSource")
-                .parameter(Variability::Fixed, LOAD_ARM)
-                .description("where the joint loads come from"),
-        });
-    }
-    for (vr, v) in BOOLEANS.iter().enumerate() {
-        let vr = vr as u32;
-        vars.push(match v {
-            BoolVar::Resting => Variable::boolean("resting", vr)
-                .input(false)
-                .description("the arm rests: no fatigue, recovery by Eq. 3"),
-            BoolVar::StopAtExhaustion => Variable::boolean("stop_at_exhaustion", vr)
-                .parameter(Variability::Tunable, false)
-                .description("end a step at the exact exhaustion time with fmi2Discard"),
-            BoolVar::Exhausted(j) => Variable::boolean(format!("{}.exhausted", JOINTS[*j as usize]), vr)
-                .output()
-                .description("strength has fallen to the load"),
-        });
-    }
-    declare_derivative_dependencies(&mut vars);
-    d.variables = vars;
     d.default_experiment = Some(fmi2::DefaultExperiment::new(0.0, 600.0, 1.0));
     d.model_exchange = true;
-    d.number_of_event_indicators = 2;
+    d.number_of_event_indicators = JOINT_INDICES.len();
     d
 }
 
-/// Inputs that never move a joint's rates, whatever the parameters: the other
-/// joint's external torque, and structural zeros of the chain. q5 turns the
-/// forearm about its own axis, an axis of symmetry of the forearm that also
-/// carries the tool and the thrust; the shoulder's flexion axis (joint 1) is
-/// the base y axis, along which `force_y` acts; the elbow's axis is
-/// perpendicular to the forearm (the thrust's line passes through the elbow)
-/// and to joint 3's axis, so that the forearm's inertia about it is the same in
-/// every posture (no `qd4` term) and couples with neither `qdd3` nor `qdd5`.
-pub const NO_EFFECT: [&[&str]; 2] =
-    [&["q5", "force_y", "elbow.torque"], &["q5", "qd4", "qdd3", "qdd5", "thrust", "shoulder.torque"]];
+/// The model description, derived from [`declarations`].
+pub fn description(declarations: &Decl) -> ModelDescription {
+    declarations.describe(header())
+}
 
 /// `dependencies` of the four derivatives (Eq. 1–3): a joint's rates depend on
 /// its own Γcem (not on U, nor on the other joint's states) and on the inputs

@@ -225,6 +225,10 @@ enum IndexStep {
 }
 
 impl StepMap {
+    /// The step that changes nothing (a step of zero length).
+    pub const IDENTITY: StepMap =
+        StepMap { law: ExponentialLaw { target: 0.0, rate: 0.0 }, f: 0.0, dt: 0.0, decay: 1.0, index: IndexStep::Zero };
+
     /// The map of one step of `dt` seconds under `exertion`.
     pub fn new(rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> Self {
         let law = ExponentialLaw::new(rates, mode, exertion);

@@ -12,8 +12,8 @@
 
 use crate::arm_model::{ArmModel, StepOutcome, ELBOW, SHOULDER};
 use crate::error::{non_negative, positive, Error, Result};
-use crate::muscle::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
 use crate::math;
+use crate::muscle::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
 
 /// Seconds in the paper's 8-hour shift.
 pub const SHIFT: f64 = 8.0 * 3600.0;
@@ -266,7 +266,7 @@ impl ShiftOutcome {
 pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Result<ShiftOutcome> {
     let schedule = Schedule::new(schedule.work, schedule.rest)?;
     non_negative("shift duration", duration)?;
-    model.drivers()?;
+    model.loading()?;
     let resting = model.inputs().resting;
     let holes_planned = holes_in_shift(&schedule, duration);
     let mut outcome = ShiftOutcome { holes_planned, holes_completed: 0, exhaustion: None };
@@ -274,7 +274,7 @@ pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Re
     for hole in 0..holes_planned {
         model.set_resting(false);
         if let StepOutcome::Exhausted { elapsed, .. } = model.step(schedule.work, true)? {
-            let exhausted = |j| model.joint(j).map(|o| o.exhausted());
+            let exhausted = |j| model.with_joint(j, |o| o.exhausted());
             let joints = [exhausted(SHOULDER)?, exhausted(ELBOW)?];
             outcome.exhaustion = Some(ShiftExhaustion { time: t + elapsed, joints });
             break;

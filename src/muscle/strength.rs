@@ -199,7 +199,7 @@ impl Default for StrengthModel {
 }
 
 /// Shoulder and elbow flexion strength [N·m] at one posture.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct JointStrengths {
     pub shoulder: f64,
     pub elbow: f64,

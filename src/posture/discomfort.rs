@@ -186,6 +186,23 @@ pub struct Discomfort {
     pub total: f64,
 }
 
+/// The range of joint `j` (0 the shoulder, 1 the elbow).
+impl std::ops::Index<usize> for DiscomfortParameters {
+    type Output = JointRange;
+    fn index(&self, j: usize) -> &JointRange {
+        [&self.shoulder, &self.elbow][j]
+    }
+}
+
+impl std::ops::IndexMut<usize> for DiscomfortParameters {
+    fn index_mut(&mut self, j: usize) -> &mut JointRange {
+        match j {
+            0 => &mut self.shoulder,
+            _ => &mut self.elbow,
+        }
+    }
+}
+
 impl DiscomfortParameters {
     /// Validates both ranges.
     pub fn checked(self) -> Result<Self> {

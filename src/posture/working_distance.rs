@@ -13,10 +13,10 @@
 use crate::math;
 use serde::{Deserialize, Serialize};
 
-use crate::posture::discomfort::{combined_objective, stress_index, Discomfort, DiscomfortParameters};
 use crate::arm::dynamics::{ArmDynamics, ExternalLoads};
 use crate::error::{finite, positive, Error, Result};
 use crate::muscle::strength::StrengthModel;
+use crate::posture::discomfort::{combined_objective, stress_index, Discomfort, DiscomfortParameters};
 
 /// Where the hole is and how far the drill reaches.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -278,7 +278,8 @@ impl Model for Decay {
         self.clone()
     }
 
-    fn restore(&mut self, s: &Decay) {
+    fn restore(&mut self, s: &Decay) -> Result<(), String> {
         *self = s.clone();
+        Ok(())
     }
 }
