@@ -9,8 +9,8 @@ use std::f64::consts::TAU;
 use crate::arm::kinematics::N_JOINTS;
 use crate::error::{Error, Result};
 
-/// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2 (Sec. 4.1: the
-/// drilling effort of about 49 N, shared by two arms).
+/// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2, the value that
+/// reproduces Table 5's torques (docs/sources.md).
 pub const PAPER_THRUST: f64 = 24.525;
 
 /// One Real input of the arm: a named index into [`ArmInputs::values`].
