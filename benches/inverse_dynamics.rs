@@ -20,7 +20,7 @@ use nalgebra::Vector3;
 
 fn main() {
     let dynamics = ArmDynamics::new(BodySegments::from_body(70.0, 1.70).unwrap(), 9.81).unwrap();
-    let q = ArmInputs::default().q(); // drilling posture: q1 = -30 deg, q4 = -90 deg
+    let q = *ArmInputs::default().q(); // drilling posture: q1 = -30 deg, q4 = -90 deg
     let zero = [0.0; 5];
     let loads = ExternalLoads { tool_mass: 3.5, tool_offset: 0.02, thrust: 24.525, hand_force: Vector3::zeros() };
 

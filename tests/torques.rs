@@ -152,7 +152,7 @@ fn model_evaluation_equals_the_general_algorithms() {
             tool_mass: x.get(Input::LoadMass),
             tool_offset: params.tool_offset,
             thrust: x.get(Input::Thrust),
-            hand_force: x.hand_force().into(),
+            hand_force: (*x.hand_force()).into(),
         };
         let instant = model.instant().unwrap();
         assert_eq!(instant.tau, model.dynamics().joint_torques(&x.q(), &x.qd(), &x.qdd(), &loads), "step {i}");
