@@ -1,15 +1,20 @@
-//! The committed `modelDescription.xml` is the one generated from the variable
-//! table, and the table is valid FMI 2.0.
+//! The committed `modelDescription.xml` (FMI 2.0) and
+//! `modelDescription-fmi3.xml` (FMI 3.0) are the ones generated from the
+//! variable declarations, and the description is valid.
+
+fn committed(name: &str) -> String {
+    std::fs::read_to_string(format!("{}/{name}", env!("CARGO_MANIFEST_DIR"))).unwrap_or_default()
+}
 
 #[test]
-fn committed_model_description_is_current() {
-    let generated = armfatigue::fmu::model_description().to_xml();
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription.xml");
-    let committed = std::fs::read_to_string(path).unwrap_or_default();
-    assert!(
-        committed == generated,
-        "modelDescription.xml is stale: run `make model-description` (cargo run --release --example write_model_description -- modelDescription.xml)"
-    );
+fn committed_model_descriptions_are_current() {
+    let d = armfatigue::fmu::model_description();
+    for (name, generated) in [("modelDescription.xml", d.to_xml()), ("modelDescription-fmi3.xml", d.to_xml_fmi3())] {
+        assert!(
+            committed(name) == generated,
+            "{name} is stale: run `make model-description` (cargo run --release --example write_model_description -- .)"
+        );
+    }
 }
 
 #[test]

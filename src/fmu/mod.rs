@@ -14,7 +14,7 @@ use std::sync::OnceLock;
 use fmi2::{Access, BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
 use serde::{Deserialize, Serialize};
 
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep};
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep, JOINTS as JOINT_INDICES};
 use crate::error::Error;
 use crate::muscle::fatigue::JointState;
 use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
@@ -81,6 +81,8 @@ pub struct ArmFmu {
     /// Why `settings` make no model, if they do not (checked when
     /// initialization ends).
     invalid: Option<String>,
+    /// Which joints were exhausted at the last event update (bit per joint).
+    exhausted_at_event: u8,
 }
 
 /// The declarations, built once for all instances.
@@ -98,7 +100,7 @@ impl ArmFmu {
     fn new(coefficients: StrengthCoefficients) -> Result<Self, String> {
         let settings = Settings::new(coefficients);
         let model = ArmModel::new(settings.parameters()).map_err(|e| e.to_string())?;
-        Ok(ArmFmu { settings, initial: settings, model, invalid: None })
+        Ok(ArmFmu { settings, initial: settings, model, invalid: None, exhausted_at_event: 0 })
     }
 
     /// An instance with the built-in coefficients: the start values of the
@@ -120,6 +122,11 @@ impl ArmFmu {
             }
             Err(e) => Some(e.to_string()),
         };
+    }
+
+    /// The exhausted joints, a bit each.
+    fn exhausted_joints(&self) -> u8 {
+        JOINT_INDICES.iter().fold(0, |m, &j| m | (self.model.with_joint(j, |o| o.exhausted()).unwrap_or(false) as u8) << j)
     }
 
     /// Why the model refuses `value` for `input`.
@@ -285,8 +292,29 @@ impl Model for ArmFmu {
         self.exhaustion_margins(z)
     }
 
+    /// At an exhaustion (a joint's Γcem reaching its load, an event
+    /// indicator's zero) the importer is asked to restart its solver
+    /// (`derivatives_changed`): the states are unchanged, and a solver that
+    /// restarts only on `valuesOfContinuousStatesChanged` does not integrate
+    /// across the event.
     fn event_update(&mut self, time: f64, _log: &Log) -> EventUpdate {
-        EventUpdate { terminate: self.exhaustion_stop(time), ..EventUpdate::default() }
+        let exhausted = self.exhausted_joints();
+        let changed = exhausted != self.exhausted_at_event;
+        self.exhausted_at_event = exhausted;
+        EventUpdate { terminate: self.exhaustion_stop(time), derivatives_changed: changed, ..EventUpdate::default() }
+    }
+
+    /// `resting` switches the fatigue law (Eq. 2 or Eq. 3) and moves no
+    /// state; a posture change moves none either when the strengths do not
+    /// depend on the posture (fixed mode). A posture change in posture mode
+    /// rescales Γcem with Γmax: an event (docs/fmu.md).
+    fn continuous_time_change_harmless(&self, var: &Access<ArmFmu>, _value: fmi2::Value) -> bool {
+        match var {
+            // the only Boolean input is `resting`
+            Access::Boolean(_) => true,
+            Access::Input(input) => !input.sets_strength() || self.settings.strength_mode != STRENGTH_POSTURE,
+            Access::Real(_) | Access::Integer(_) => false,
+        }
     }
 }
 
@@ -332,3 +360,4 @@ fn check_settings(fmu: &ArmFmu) -> Result<(), String> {
 }
 
 fmi2::export_fmi2!(ArmFmu);
+fmi2::export_fmi3!(ArmFmu);

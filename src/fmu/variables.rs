@@ -368,7 +368,7 @@ fn header() -> ModelDescription {
         .into();
     d.author = "ArmFatigue developers".into();
     d.version = env!("CARGO_PKG_VERSION").into();
-    d.license = "MIT".into();
+    d.license = "MIT OR Apache-2.0".into();
     d.unit_definitions = vec![
         unit("rad", 0, 0, 0, 1, 1.0).display("deg", 180.0 / std::f64::consts::PI, 0.0),
         unit("rad/s", 0, 0, -1, 1, 1.0).display("deg/s", 180.0 / std::f64::consts::PI, 0.0),

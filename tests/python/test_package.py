@@ -109,16 +109,36 @@ def unit_of(v):
 # the archive
 # --------------------------------------------------------------------------
 
+def elf_section_names(elf: bytes) -> list[str]:
+    """The section names of a little-endian ELF64 file (its section header table)."""
+    u16 = lambda at: int.from_bytes(elf[at:at + 2], "little")
+    u32 = lambda at: int.from_bytes(elf[at:at + 4], "little")
+    u64 = lambda at: int.from_bytes(elf[at:at + 8], "little")
+    shoff, shentsize, shnum, shstrndx = u64(0x28), u16(0x3A), u16(0x3C), u16(0x3E)
+    strtab = shoff + shstrndx * shentsize
+    names_at = u64(strtab + 0x18)
+    names = []
+    for i in range(shnum):
+        start = names_at + u32(shoff + i * shentsize)
+        names.append(elf[start:elf.index(b"\0", start)].decode())
+    return names
+
+
 def test_archive_layout(fmu_path):
     with zipfile.ZipFile(fmu_path) as zf:
         names = zf.namelist()
         assert "modelDescription.xml" in names
         # one binary per platform, nothing else (no test-only DLL: see test_win64.py)
         assert [n for n in names if n.startswith("binaries/")] == [
+            "binaries/aarch64-linux/ArmFatigue.so",
             "binaries/linux64/ArmFatigue.so",
             "binaries/win64/ArmFatigue.dll",
         ]
-        assert "documentation/index.html" in names
+        # FMI 2.0 names documentation/_main.html the entry page
+        assert "documentation/_main.html" in names
+        assert "documentation/index.html" not in names
+        for name in ("LICENSE-MIT", "LICENSE-APACHE"):
+            assert zf.read(f"documentation/licenses/{name}") == (REPO / name).read_bytes()
         assert names == sorted(names), "entries are not sorted"
         assert len(set(names)) == len(names)
         for info in zf.infolist():
@@ -134,21 +154,23 @@ def test_archive_layout(fmu_path):
         win64 = next(p for p in win64 if p.is_file())
         assert zf.read("binaries/win64/ArmFatigue.dll") == win64.read_bytes()
         assert zf.read("binaries/win64/ArmFatigue.dll")[:2] == b"MZ"  # a PE image
-        html = zf.read("documentation/index.html").decode("utf-8")
+        aarch64 = [REPO / "target/aarch64-unknown-linux-gnu/release" / n for n in ("libArmFatigue.so", "libarmfatigue.so")]
+        aarch64 = next(p for p in aarch64 if p.is_file())
+        assert zf.read("binaries/aarch64-linux/ArmFatigue.so") == aarch64.read_bytes()
+        elf = zf.read("binaries/aarch64-linux/ArmFatigue.so")
+        assert elf[:4] == b"\x7fELF" and int.from_bytes(elf[18:20], "little") == 183  # EM_AARCH64
+        html = zf.read("documentation/_main.html").decode("utf-8")
         assert html.lstrip().lower().startswith("<!doctype html>")
         assert "ArmFatigue" in html
         for name in ("shoulder.strength", "elbow.endurance", "load_mass"):
             assert name in html, f"variable {name} missing from the documentation"
-        # resources/ of the repository, if it exists, is shipped whole
-        resources = REPO / "resources"
-        if resources.is_dir():
-            for path in resources.rglob("*"):
-                if path.is_file() and not any(p.startswith(".") for p in path.relative_to(resources).parts):
-                    arc = "resources/" + path.relative_to(resources).as_posix()
-                    assert arc in names, arc
-                    assert zf.read(arc) == path.read_bytes(), arc
-        else:
-            assert not any(n.startswith("resources/") for n in names)
+        # the one resource the FMU reads, and not the study's endurance-time models
+        assert [n for n in names if n.startswith("resources/")] == ["resources/strength_coefficients.json"]
+        assert zf.read("resources/strength_coefficients.json") == (REPO / "resources/strength_coefficients.json").read_bytes()
+        # no debug info in the shipped Linux binaries (no .debug_* section)
+        for n in ("binaries/linux64/ArmFatigue.so", "binaries/aarch64-linux/ArmFatigue.so"):
+            sections = elf_section_names(zf.read(n))
+            assert ".text" in sections and not [s for s in sections if s.startswith(".debug")], (n, sections)
 
 
 def test_packaging_is_deterministic(fmu_path, tmp_path):
@@ -166,10 +188,16 @@ def test_packaging_is_deterministic(fmu_path, tmp_path):
 
 
 def test_packaging_win64_options(tmp_path):
-    """--no-win64 packs linux64 only; a missing DLL is an error that names it."""
+    """--no-win64 leaves the DLL out, --no-aarch64 the aarch64 library; a missing DLL is an error that names it."""
     package = [sys.executable, str(REPO / "python" / "package_fmu.py"), "--root", str(REPO)]
     linux_only = tmp_path / "linux.fmu"
     subprocess.run([*package, "--no-win64", "--output", str(linux_only)], check=True, capture_output=True)
+    with zipfile.ZipFile(linux_only) as zf:
+        assert [n for n in zf.namelist() if n.startswith("binaries/")] == [
+            "binaries/aarch64-linux/ArmFatigue.so",
+            "binaries/linux64/ArmFatigue.so",
+        ]
+    subprocess.run([*package, "--no-win64", "--no-aarch64", "--output", str(linux_only)], check=True, capture_output=True)
     with zipfile.ZipFile(linux_only) as zf:
         assert [n for n in zf.namelist() if n.startswith("binaries/")] == ["binaries/linux64/ArmFatigue.so"]
     missing = tmp_path / "nowhere" / "ArmFatigue.dll"
