@@ -1,7 +1,9 @@
 //! Independent checks of `segments`, `kinematics` and `dynamics`.
 //!
 //! Everything the library is compared with is recomputed here from the paper
-//! (Table 3, Eq. 6–9) and from Table 5, with code that shares nothing with
+//! (Table 3, Eq. 6–9), from Table 5 and from the segment values of two OpenSim
+//! models (Hamner, Seth & Delp 2010's subject 02; OpenSim's arm26), with code
+//! that shares nothing with
 //! `src/`: the forward kinematics below composes elementary 4×4 transforms,
 //! it is generic over a scalar so that it runs on a tiny complex type, and
 //! derivatives are taken by complex-step differentiation,
@@ -15,9 +17,10 @@
 mod common;
 
 use approx::assert_relative_eq;
+use armfatigue::arm::base::BaseMotion;
 use armfatigue::arm::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::arm::kinematics::{ArmChain, N_JOINTS};
-use armfatigue::arm::segments::{BodySegments, Segment};
+use armfatigue::arm::segments::{ArmSegmentParameters, BodySegments, Segment, SegmentParameters};
 use common::Rng;
 use nalgebra::Vector3;
 use std::f64::consts::FRAC_PI_2;
@@ -129,19 +132,43 @@ fn trans<T: Num>(x: f64, z: f64) -> M4<T> {
     mat4([[1.0, 0.0, 0.0, x], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, z], [0.0, 0.0, 0.0, 1.0]])
 }
 
-/// The arm of the paper, retyped from Eq. 7–8 and Table 3.
+/// The test model's arm: masses, lengths, centres of mass from the
+/// proximal joint, principal moments about them (link axes, z along the segment).
 struct Arm {
     m_u: f64,
     m_f: f64,
     h_u: f64,
     h_f: f64,
-    r_u: f64,
-    r_f: f64,
+    c_u: f64,
+    c_f: f64,
+    i_u: [f64; 3],
+    i_f: [f64; 3],
 }
 
+/// The arm of the paper, retyped from Eq. 7–9 (radii h/8, centres at mid-length).
 fn arm() -> Arm {
     let (h_u, h_f) = (0.186 * BODY_HEIGHT, 0.146 * BODY_HEIGHT);
-    Arm { m_u: 0.549 * 0.051 * BODY_MASS, m_f: 0.451 * 0.051 * BODY_MASS, h_u, h_f, r_u: 0.125 * h_u, r_f: 0.125 * h_f }
+    let (m_u, m_f) = (0.549 * 0.051 * BODY_MASS, 0.451 * 0.051 * BODY_MASS);
+    let (i_u, i_f) = (cylinder(m_u, 0.125 * h_u, h_u), cylinder(m_f, 0.125 * h_f, h_f));
+    Arm { m_u, m_f, h_u, h_f, c_u: h_u / 2.0, c_f: h_f / 2.0, i_u, i_f }
+}
+
+/// An arm of random segments: the test model's and the library's from the
+/// same numbers.
+fn random_arm(rng: &mut Rng) -> (Arm, BodySegments) {
+    let mut one = || {
+        let (m, h) = (rng.next(0.5, 4.0), rng.next(0.15, 0.45));
+        let c = rng.next(0.0, 1.0) * h;
+        // A uniform box's principal moments, long side along z.
+        let (a, b, l) = (rng.next(0.02, 0.15), rng.next(0.02, 0.15), rng.next(0.5, 1.2) * h);
+        (m, h, c, [m * (b * b + l * l) / 12.0, m * (a * a + l * l) / 12.0, m * (a * a + b * b) / 12.0])
+    };
+    let ((m_u, h_u, c_u, i_u), (m_f, h_f, c_f, i_f)) = (one(), one());
+    let segments = BodySegments {
+        upper_arm: Segment::new(m_u, h_u, c_u, i_u).unwrap(),
+        forearm: Segment::new(m_f, h_f, c_f, i_f).unwrap(),
+    };
+    (Arm { m_u, m_f, h_u, h_f, c_u, c_f, i_u, i_f }, segments)
 }
 
 /// Frames 1..5 in base coordinates: `T_0j = Π Rx(α) Tx(d) Rz(q + θ_ini) Tz(r)`.
@@ -197,7 +224,8 @@ fn cylinder(m: f64, r: f64, h: f64) -> [f64; 3] {
 }
 
 /// The shoulder is o1, the elbow o3, the forearm runs from the elbow along
-/// −z5 to the hand; each centre of mass is at the middle of its segment.
+/// −z5 to the hand; each centre of mass is its distance from the proximal
+/// joint along the segment.
 fn bodies<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64) -> [Body<T>; 3] {
     let f = test_frames(arm, q);
     let (shoulder, elbow) = (origin(&f[0]), origin(&f[2]));
@@ -205,18 +233,12 @@ fn bodies<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64) -> [Body<T>; 3]
     [
         Body {
             mass: arm.m_u,
-            com: std::array::from_fn(|i| T::of(0.5) * (shoulder[i] + elbow[i])),
+            com: std::array::from_fn(|i| shoulder[i] + T::of(arm.c_u / arm.h_u) * (elbow[i] - shoulder[i])),
             axes: rot(&f[2]),
-            inertia: cylinder(arm.m_u, arm.r_u, arm.h_u),
+            inertia: arm.i_u,
             link: 2,
         },
-        Body {
-            mass: arm.m_f,
-            com: along(elbow, arm.h_f / 2.0, forearm_axis),
-            axes: rot(&f[4]),
-            inertia: cylinder(arm.m_f, arm.r_f, arm.h_f),
-            link: 4,
-        },
+        Body { mass: arm.m_f, com: along(elbow, arm.c_f, forearm_axis), axes: rot(&f[4]), inertia: arm.i_f, link: 4 },
         Body {
             mass: tool,
             com: along(elbow, arm.h_f + offset, forearm_axis),
@@ -281,16 +303,30 @@ fn mass_matrix<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64) -> [[T; 5]
     m
 }
 
-fn potential<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64, g: f64) -> T {
-    bodies(arm, q, tool, offset).iter().fold(T::of(0.0), |v, b| v + T::of(b.mass * g) * b.com[2])
+/// `V = −Σ m g·c` in the uniform field `g` (base coordinates; `(0, 0, −g)`
+/// for the paper's still, upright torso).
+fn potential<T: Num>(arm: &Arm, q: &[T; 5], tool: f64, offset: f64, g: [f64; 3]) -> T {
+    bodies(arm, q, tool, offset)
+        .iter()
+        .fold(T::of(0.0), |v, b| v - T::of(b.mass) * (0..3).fold(T::of(0.0), |s, i| s + T::of(g[i]) * b.com[i]))
 }
 
-/// `τ = M q̈ + (Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q) + ∂V/∂q − J_handᵀ F_hand`.
-fn euler_lagrange(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5], loads: &ExternalLoads, g: f64) -> [f64; 5] {
-    let a = arm();
+/// `τ = M q̈ + (Ṁ q̇ − ½ ∂(q̇ᵀ M q̇)/∂q) + ∂V/∂q − J_handᵀ F_hand` in the field `g`.
+fn euler_lagrange(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5], loads: &ExternalLoads, g: [f64; 3]) -> [f64; 5] {
+    euler_lagrange_of(&arm(), q, qd, qdd, loads, g)
+}
+
+fn euler_lagrange_of(
+    a: &Arm,
+    q: &[f64; 5],
+    qd: &[f64; 5],
+    qdd: &[f64; 5],
+    loads: &ExternalLoads,
+    g: [f64; 3],
+) -> [f64; 5] {
     let (tool, off) = (loads.tool_mass, loads.tool_offset);
-    let m = mass_matrix(&a, &q.map(f64::of), tool, off);
-    let m_dot = mass_matrix(&a, &perturbed(q, qd), tool, off);
+    let m = mass_matrix(a, &q.map(f64::of), tool, off);
+    let m_dot = mass_matrix(a, &perturbed(q, qd), tool, off);
     let mut tau = [0.0; 5];
     for r in 0..5 {
         for c in 0..5 {
@@ -298,15 +334,15 @@ fn euler_lagrange(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5], loads: &ExternalL
         }
     }
     for k in 0..5 {
-        let mk = mass_matrix(&a, &perturbed(q, &unit(k)), tool, off);
+        let mk = mass_matrix(a, &perturbed(q, &unit(k)), tool, off);
         let quad: f64 =
             (0..5).flat_map(|r| (0..5).map(move |c| (r, c))).map(|(r, c)| qd[r] * mk[r][c].im * qd[c]).sum();
-        tau[k] += -0.5 * quad / STEP + potential(&a, &perturbed(q, &unit(k)), tool, off, g).im / STEP;
+        tau[k] += -0.5 * quad / STEP + potential(a, &perturbed(q, &unit(k)), tool, off, g).im / STEP;
     }
-    let f5 = test_frames(&a, &q.map(f64::of));
+    let f5 = test_frames(a, &q.map(f64::of));
     let z5 = z_axis(&f5[4]);
     let force = std::array::from_fn(|i| loads.thrust * z5[i] + loads.hand_force[i]);
-    add_generalized(&mut tau, &point_jacobian(q, |q| hand(&a, q)), force);
+    add_generalized(&mut tau, &point_jacobian(q, |q| hand(a, q)), force);
     tau
 }
 
@@ -341,19 +377,109 @@ fn segments_follow_eq_7_to_9() {
     assert_relative_eq!(s.upper_arm.mass, 1.95993, max_relative = 1e-12);
     assert_relative_eq!(s.forearm.length, 0.2482, max_relative = 1e-12);
     assert_relative_eq!(s.upper_arm.length, 0.3162, max_relative = 1e-12);
-    assert_relative_eq!(s.forearm.radius, 0.031025, max_relative = 1e-12);
-    assert_relative_eq!(s.upper_arm.radius, 0.039525, max_relative = 1e-12);
     assert_relative_eq!(s.forearm.com, 0.1241, max_relative = 1e-12);
     assert_relative_eq!(s.upper_arm.com, 0.1581, max_relative = 1e-12);
-    // Eq. 9: m(3r² + h²)/12 and m r²/2, worked by hand.
+    // Eq. 9 with r_f = 0.031025, r_u = 0.039525 m: m(3r² + h²)/12 and m r²/2, worked by hand.
     let (u, f) = (s.upper_arm.inertia, s.forearm.inertia);
-    assert_relative_eq!(u[(0, 0)], 0.017_095_345_186_4, max_relative = 1e-10);
-    assert_relative_eq!(u[(1, 1)], 0.017_095_345_186_4, max_relative = 1e-10);
-    assert_relative_eq!(u[(2, 2)], 0.001_530_926_434_6, max_relative = 1e-10);
-    assert_relative_eq!(f[(0, 0)], 0.008_652_904_190_1, max_relative = 1e-10);
-    assert_relative_eq!(f[(2, 2)], 0.000_774_886_942_4, max_relative = 1e-10);
-    assert_eq!(u[(0, 1)], 0.0);
-    assert_eq!(f[(1, 2)], 0.0);
+    assert_relative_eq!(u[0], 0.017_095_345_186_4, max_relative = 1e-10);
+    assert_relative_eq!(u[1], 0.017_095_345_186_4, max_relative = 1e-10);
+    assert_relative_eq!(u[2], 0.001_530_926_434_6, max_relative = 1e-10);
+    assert_relative_eq!(f[0], 0.008_652_904_190_1, max_relative = 1e-10);
+    assert_relative_eq!(f[1], 0.008_652_904_190_1, max_relative = 1e-10);
+    assert_relative_eq!(f[2], 0.000_774_886_942_4, max_relative = 1e-10);
+    assert_eq!(s, BodySegments::from_parameters(BODY_MASS, BODY_HEIGHT, &ArmSegmentParameters::default()).unwrap());
+}
+
+/// The segments of two OpenSim models, as their users bring them (the
+/// models' own masses, joint-to-joint lengths and the forearm's centre of
+/// mass): what is given is kept, the rest follows from it (a centre at
+/// mid-length, Eq. 9's cylinder of the given mass and length with r = h/8),
+/// and what is not given of a segment comes from body mass and height.
+#[test]
+fn segments_of_opensim_models() {
+    let cylinder_of = |m: f64, h: f64| cylinder(m, 0.125 * h, h);
+    // Hamner, Seth & Delp 2010, subject 02 (65.9 kg, 1.83 m).
+    let given = ArmSegmentParameters {
+        upper_arm: SegmentParameters { mass: Some(1.782), length: Some(0.2724), ..SegmentParameters::default() },
+        forearm: SegmentParameters {
+            mass: Some(1.466),
+            length: Some(0.2685),
+            com: Some(0.1905),
+            ..SegmentParameters::default()
+        },
+    };
+    let s = BodySegments::from_parameters(65.9, 1.83, &given).unwrap();
+    assert_eq!((s.upper_arm.mass, s.upper_arm.length, s.upper_arm.com), (1.782, 0.2724, 0.2724 / 2.0));
+    assert_eq!((s.forearm.mass, s.forearm.length, s.forearm.com), (1.466, 0.2685, 0.1905));
+    assert_relative_eq!(Vector3::from(cylinder_of(1.782, 0.2724)), s.upper_arm.inertia, max_relative = 1e-15);
+    assert_relative_eq!(Vector3::from(cylinder_of(1.466, 0.2685)), s.forearm.inertia, max_relative = 1e-15);
+    // OpenSim's arm26: only the forearm's mass and centre and the upper arm's
+    // mass and length given; the forearm's length is Eq. 8's, 0.146 H.
+    let given = ArmSegmentParameters {
+        upper_arm: SegmentParameters { mass: Some(1.8646), length: Some(0.2907), ..SegmentParameters::default() },
+        forearm: SegmentParameters { mass: Some(1.5343), com: Some(0.1815), ..SegmentParameters::default() },
+    };
+    let s = BodySegments::from_parameters(70.0, 1.70, &given).unwrap();
+    assert_relative_eq!(s.forearm.length, 0.146 * 1.70, max_relative = 1e-15);
+    assert_relative_eq!(Vector3::from(cylinder_of(1.5343, 0.146 * 1.70)), s.forearm.inertia, max_relative = 1e-15);
+    // Its elbow at 90° (forearm horizontal, upper arm hanging): the forearm's
+    // weight at its centre, 1.5343 × 9.81 × 0.1815 = 2.7319 N·m (≈ 2.73).
+    let d = ArmDynamics::new(s, G).unwrap();
+    let tau = d.joint_torques(
+        &[0.0, 0.0, 0.0, -FRAC_PI_2, 0.0],
+        &[0.0; 5],
+        &[0.0; 5],
+        &ExternalLoads::default(),
+        &BaseMotion::default(),
+    );
+    assert_relative_eq!(tau[3], -1.5343 * G * 0.1815, max_relative = 1e-12);
+    assert_relative_eq!(-tau[3], 2.73, epsilon = 0.005);
+    // A given inertia is taken as given; one given out of the segment is an error, named.
+    let given = ArmSegmentParameters {
+        forearm: SegmentParameters { inertia: Some([0.009, 0.008, 0.0012]), ..SegmentParameters::default() },
+        ..ArmSegmentParameters::default()
+    };
+    assert_eq!(
+        BodySegments::from_parameters(70.0, 1.7, &given).unwrap().forearm.inertia,
+        Vector3::new(0.009, 0.008, 0.0012)
+    );
+    let given = ArmSegmentParameters {
+        forearm: SegmentParameters { com: Some(0.26), ..SegmentParameters::default() },
+        ..ArmSegmentParameters::default()
+    };
+    let e = BodySegments::from_parameters(70.0, 1.7, &given).unwrap_err().to_string();
+    assert!(e.contains("forearm centre of mass") && e.contains("0.26"), "{e}");
+}
+
+/// A torso that leans and accelerates but does not turn is, for the arm, a
+/// still base in the uniform field `Rᵀ (0, 0, −g) − a` (R = Ry(pitch)
+/// Rx(roll), built here from elementary rotations): the library's
+/// Newton–Euler with the base motion against the test model's
+/// Euler–Lagrange in that field, random segments of their own.
+#[test]
+fn tilted_accelerating_base_equals_euler_lagrange_in_the_equivalent_field() {
+    let mut rng = Rng(77);
+    let mut worst: f64 = 0.0;
+    for _ in 0..100 {
+        let (a, segments) = random_arm(&mut rng);
+        let dynamics = ArmDynamics::new(segments, G).unwrap();
+        let (pitch, roll) = (rng.next(-1.3, 1.3), rng.next(-1.3, 1.3));
+        let acc = [rng.next(-15.0, 15.0), rng.next(-15.0, 15.0), rng.next(-15.0, 15.0)];
+        let base = BaseMotion { pitch, roll, acceleration: acc, ..BaseMotion::default() };
+        let (c, s) = (roll.cos(), roll.sin());
+        let rx = [[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]];
+        let (c, s) = (pitch.cos(), pitch.sin());
+        let ry = [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]];
+        let r: [[f64; 3]; 3] =
+            std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| ry[i][k] * rx[k][j]).sum()));
+        let field: [f64; 3] = std::array::from_fn(|i| r[2][i] * -G - acc[i]);
+        let (q, qd, qdd) = (rng.array(-3.2, 3.2), rng.array(-4.0, 4.0), rng.array(-20.0, 20.0));
+        let loads = rng.loads();
+        let lib = dynamics.joint_torques(&q, &qd, &qdd, &loads, &base);
+        worst = worst.max(rel_err(&lib, &euler_lagrange_of(&a, &q, &qd, &qdd, &loads, field)));
+    }
+    eprintln!("tilted, accelerating base against Euler–Lagrange: worst relative error {worst:e}");
+    assert!(worst < 1e-9, "mismatch {worst:e}");
 }
 
 #[test]
@@ -431,7 +557,7 @@ fn table_5_torques() {
     let a = arm();
     let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
     for (tool, paper_shoulder, paper_elbow) in [(2.5, 23.043, 7.394), (3.5, 26.873, 9.672)] {
-        let tau = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &drilling(tool));
+        let tau = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &drilling(tool), &BaseMotion::default());
         // Hand statics in the sagittal plane: horizontal lever arms × weights;
         // the thrust along the forearm acts at RL3 from the shoulder, 0 from the elbow.
         let x_elbow = a.h_u * s;
@@ -462,7 +588,7 @@ fn statics_equal_sum_of_jacobian_transpose_forces() {
     for _ in 0..100 {
         let q = rng.array(-3.2, 3.2);
         let loads = rng.loads();
-        let lib = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &loads);
+        let lib = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &loads, &BaseMotion::default());
         let mut expected = [0.0; 5];
         for b in 0..3 {
             let jac = point_jacobian(&q, |q| bodies(&a, q, loads.tool_mass, loads.tool_offset)[b].com);
@@ -486,16 +612,16 @@ fn full_dynamics_equal_euler_lagrange() {
     for _ in 0..100 {
         let (q, qd, qdd) = (rng.array(-3.2, 3.2), rng.array(-4.0, 4.0), rng.array(-20.0, 20.0));
         let loads = rng.loads();
-        let lib = dynamics.joint_torques(&q, &qd, &qdd, &loads);
-        worst = worst.max(rel_err(&lib, &euler_lagrange(&q, &qd, &qdd, &loads, G)));
+        let lib = dynamics.joint_torques(&q, &qd, &qdd, &loads, &BaseMotion::default());
+        worst = worst.max(rel_err(&lib, &euler_lagrange(&q, &qd, &qdd, &loads, [0.0, 0.0, -G])));
     }
     // Pure velocity terms (q̈ = 0, no gravity, no loads) are small: check them alone.
     let no_gravity = ArmDynamics::new(BodySegments::from_body(BODY_MASS, BODY_HEIGHT).unwrap(), 0.0).unwrap();
     for _ in 0..50 {
         let (q, qd) = (rng.array(-3.2, 3.2), rng.array(-4.0, 4.0));
         let loads = ExternalLoads { tool_mass: rng.next(0.0, 5.0), ..ExternalLoads::default() };
-        let lib = no_gravity.joint_torques(&q, &qd, &[0.0; 5], &loads);
-        let el = euler_lagrange(&q, &qd, &[0.0; 5], &loads, 0.0);
+        let lib = no_gravity.joint_torques(&q, &qd, &[0.0; 5], &loads, &BaseMotion::default());
+        let el = euler_lagrange(&q, &qd, &[0.0; 5], &loads, [0.0; 3]);
         let scale = el.iter().fold(1e-3_f64, |s, v| s.max(v.abs()));
         let err = lib.iter().zip(&el).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs())) / scale;
         worst = worst.max(err);
@@ -526,7 +652,7 @@ fn bad_parameters_are_errors() {
     bad.forearm.mass = 0.0;
     assert!(ArmDynamics::new(bad, G).is_err());
     let mut bad = s;
-    bad.upper_arm.inertia[(0, 0)] = f64::NAN;
+    bad.upper_arm.inertia.x = f64::NAN;
     assert!(ArmDynamics::new(bad, G).is_err());
     assert!(Segment::cylinder(1.0, -0.3, 0.04).is_err());
     assert!(ArmChain::new(f64::NAN, 0.25).is_err());
@@ -535,6 +661,6 @@ fn bad_parameters_are_errors() {
     assert!(ExternalLoads { tool_mass: -1.0, ..ExternalLoads::default() }.validate().is_err());
     assert!(drilling(2.5).validate().is_ok());
     // Non-finite joint values do not panic; they give non-finite torques.
-    let tau = dynamics().joint_torques(&[f64::NAN; 5], &[0.0; 5], &[0.0; 5], &drilling(2.5));
+    let tau = dynamics().joint_torques(&[f64::NAN; 5], &[0.0; 5], &[0.0; 5], &drilling(2.5), &BaseMotion::default());
     assert!(tau.iter().any(|t| t.is_nan()));
 }

@@ -2,17 +2,19 @@
 //! joint trigonometry (`JointTrig`) and the chain-specific hand position
 //! against the general recursive Newton–Euler and kinematics of `dynamics`
 //! and `kinematics`, which tests/dynamics.rs checks against Euler–Lagrange
-//! and the statics Jᵀ F; and the model that uses them against both.
+//! and the statics Jᵀ F and tests/base_motion.rs against MuJoCo and a
+//! Newton–Euler of its own; and the model that uses them against both.
 
 mod common;
 
-use armfatigue::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters};
-use armfatigue::arm::torques;
+use armfatigue::arm::base::BaseMotion;
 use armfatigue::arm::dynamics::{ArmDynamics, ExternalLoads};
 use armfatigue::arm::kinematics::{ArmChain, JointTrig, N_JOINTS};
 use armfatigue::arm::segments::BodySegments;
+use armfatigue::arm::torques;
+use armfatigue::arm_model::{ArmInput, ArmInputs, ArmModel, ArmParameters};
 use common::Rng;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// `|a − b| ≤ 1e-12 max(1, |b|)` componentwise: 1e-12 relative, 1e-12 N·m
 /// absolute near zero.
@@ -20,22 +22,20 @@ fn within_1e12(a: &[f64; N_JOINTS], b: &[f64; N_JOINTS]) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * y.abs().max(1.0))
 }
 
-/// A symmetric 3×3 matrix with entries in ±`scale` (not an inertia tensor of
-/// any body: the algorithms take any matrix, so this exercises every entry).
-fn symmetric(rng: &mut Rng, scale: f64) -> Matrix3<f64> {
-    let m = Matrix3::from_fn(|_, _| rng.next(-scale, scale));
-    m + m.transpose()
-}
+type Case = (ArmDynamics, [f64; 5], [f64; 5], [f64; 5], ExternalLoads, BaseMotion);
 
-/// One random case: the arm, posture, velocities, accelerations and loads.
-/// Every fourth arm is still (q̇ = q̈ = 0), every third has no hand force,
-/// every fifth has full (non-diagonal) inertia tensors, every seventh no gravity.
-fn case(rng: &mut Rng, i: usize) -> (ArmDynamics, [f64; 5], [f64; 5], [f64; 5], ExternalLoads) {
-    let mut segments = BodySegments::from_body(rng.next(30.0, 150.0), rng.next(1.4, 2.1)).unwrap();
-    if i.is_multiple_of(5) {
-        segments.upper_arm.inertia += symmetric(rng, 0.01);
-        segments.forearm.inertia += symmetric(rng, 0.01);
-    }
+/// One random case: the arm, posture, velocities, accelerations, loads and
+/// the torso's motion. Every fourth arm is still (q̇ = q̈ = 0), every third
+/// has no hand force, every fifth has segments of its own (centre of mass
+/// off the middle, three different principal moments), every seventh no
+/// gravity. The torso, by `i mod 6`: still and upright; leaning only;
+/// accelerating only; both; turning only (ω, or ω and ω̇); everything.
+fn case(rng: &mut Rng, i: usize) -> Case {
+    let segments = if i.is_multiple_of(5) {
+        rng.segments()
+    } else {
+        BodySegments::from_body(rng.next(30.0, 150.0), rng.next(1.4, 2.1)).unwrap()
+    };
     let gravity = if i.is_multiple_of(7) { 0.0 } else { rng.next(0.0, 20.0) };
     let dynamics = ArmDynamics::new(segments, gravity).unwrap();
     let q = rng.array(-3.2, 3.2);
@@ -45,17 +45,32 @@ fn case(rng: &mut Rng, i: usize) -> (ArmDynamics, [f64; 5], [f64; 5], [f64; 5], 
     if i.is_multiple_of(3) {
         loads.hand_force = Vector3::zeros();
     }
-    (dynamics, q, qd, qdd, loads)
+    let full = rng.base();
+    let still = BaseMotion::default();
+    let base = match i % 6 {
+        0 => still,
+        1 => BaseMotion { pitch: full.pitch, roll: full.roll, ..still },
+        2 => BaseMotion { acceleration: full.acceleration, ..still },
+        3 => BaseMotion { angular_velocity: [0.0; 3], angular_acceleration: [0.0; 3], ..full },
+        4 if i.is_multiple_of(4) => BaseMotion { angular_velocity: full.angular_velocity, ..still },
+        4 => BaseMotion {
+            angular_velocity: full.angular_velocity,
+            angular_acceleration: full.angular_acceleration,
+            ..still
+        },
+        _ => full,
+    };
+    (dynamics, q, qd, qdd, loads, base)
 }
 
 #[test]
 fn specialised_newton_euler_equals_the_general_one() {
     let mut rng = Rng(9);
-    let (mut worst, mut exact, n) = (0.0_f64, 0, 2000);
+    let (mut worst, mut exact, n) = (0.0_f64, 0, 3000);
     for i in 0..n {
-        let (dynamics, q, qd, qdd, loads) = case(&mut rng, i);
-        let general = dynamics.joint_torques(&q, &qd, &qdd, &loads);
-        let special = torques::joint_torques(&dynamics, &JointTrig::new(&q), &qd, &qdd, &loads);
+        let (dynamics, q, qd, qdd, loads, base) = case(&mut rng, i);
+        let general = dynamics.joint_torques(&q, &qd, &qdd, &loads, &base);
+        let special = torques::joint_torques(&dynamics, &JointTrig::new(&q), &qd, &qdd, &loads, &base);
         assert!(within_1e12(&special, &general), "case {i}: {special:?} vs {general:?}");
         let scale = general.iter().fold(1.0_f64, |s, v| s.max(v.abs()));
         worst = worst.max(special.iter().zip(&general).fold(0.0_f64, |e, (a, b)| e.max((a - b).abs())) / scale);
@@ -63,8 +78,45 @@ fn specialised_newton_euler_equals_the_general_one() {
     }
     eprintln!("{n} cases: worst difference {worst:e} (relative to max(1, |τ|)); {exact} equal to the bit");
     // The pass leaves out only products by zero and keeps the order of the
-    // others, so it rounds as the general one does.
+    // others, so it rounds as the general one does, the torso moving or not.
     assert_eq!(exact, n, "the specialised pass no longer rounds as the general one");
+}
+
+/// A torso whose motion is NaN anywhere gives NaN torques, in both passes:
+/// no NaN is read as "still".
+#[test]
+fn non_finite_base_motion_gives_non_finite_torques() {
+    let dynamics = ArmDynamics::with_standard_gravity(BodySegments::from_body(70.0, 1.7).unwrap()).unwrap();
+    let (q, loads) = ([0.1, 0.4, 0.2, -1.0, 0.3], ExternalLoads::default());
+    let trig = JointTrig::new(&q);
+    for k in 0..11 {
+        for bad in [f64::NAN, f64::INFINITY] {
+            let mut base = BaseMotion::default();
+            match k {
+                0 => base.pitch = bad,
+                1 => base.roll = bad,
+                2..=4 => base.acceleration[k - 2] = bad,
+                5..=7 => base.angular_velocity[k - 5] = bad,
+                _ => base.angular_acceleration[k - 8] = bad,
+            }
+            assert!(!base.is_at_rest() && base.validate().is_err(), "{base:?}");
+            let special = torques::joint_torques(&dynamics, &trig, &[0.0; 5], &[0.0; 5], &loads, &base);
+            let general = dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &loads, &base);
+            assert!(special.iter().any(|t| t.is_nan()), "{base:?}: {special:?}");
+            assert!(general.iter().any(|t| t.is_nan()), "{base:?}: {general:?}");
+        }
+    }
+    // −0 is still and upright, and gives the same torques as +0.
+    let minus_zero = BaseMotion {
+        pitch: -0.0,
+        roll: -0.0,
+        acceleration: [-0.0, -0.0, -0.0],
+        angular_velocity: [-0.0, 0.0, -0.0],
+        angular_acceleration: [0.0, -0.0, -0.0],
+    };
+    assert!(minus_zero.is_at_rest() && !minus_zero.rotates());
+    let at = |b: &BaseMotion| torques::joint_torques(&dynamics, &trig, &[0.5; 5], &[0.0; 5], &loads, b);
+    assert_eq!(at(&minus_zero), at(&BaseMotion::default()));
 }
 
 #[test]
@@ -73,7 +125,14 @@ fn non_finite_posture_gives_non_finite_torques() {
     let loads = ExternalLoads::default();
     for bad in [f64::NAN, f64::INFINITY] {
         let q = [0.1, bad, 0.2, -1.0, 0.3];
-        let tau = torques::joint_torques(&dynamics, &JointTrig::new(&q), &[0.0; 5], &[0.0; 5], &loads);
+        let tau = torques::joint_torques(
+            &dynamics,
+            &JointTrig::new(&q),
+            &[0.0; 5],
+            &[0.0; 5],
+            &loads,
+            &BaseMotion::default(),
+        );
         assert!(tau.iter().any(|t| t.is_nan()), "{tau:?}");
     }
 }
@@ -150,7 +209,8 @@ fn model_evaluation_equals_the_general_algorithms() {
             hand_force: x.hand_force.into(),
         };
         let instant = model.instant().unwrap();
-        assert_eq!(instant.tau, model.dynamics().joint_torques(&x.q, &x.qd, &x.qdd, &loads), "step {i}");
+        let general = model.dynamics().joint_torques(&x.q, &x.qd, &x.qdd, &loads, &BaseMotion::default());
+        assert_eq!(instant.tau, general, "step {i}");
         let hand = model.dynamics().chain().hand_position(&x.q);
         assert_eq!(instant.hand, [hand.x, hand.y, hand.z], "step {i}");
     }

@@ -1,11 +1,15 @@
 //! Joint torques of the arm by recursive Newton–Euler (paper Sec. 4.4).
 //!
-//! Khalil & Dombre's algorithm in the modified-DH frames of
-//! [`crate::arm::kinematics`]: a forward pass carries angular velocity `ω_j`,
-//! angular acceleration `ω̇_j` and the acceleration `v̇_j` of each frame
-//! origin from the base to the hand, all in link coordinates; gravity enters
-//! as a base acceleration `v̇_0 = (0, 0, g)`. A backward pass sums the
-//! wrenches each link needs and projects them on the joint axes, `τ_j = n_j · z_j`.
+//! The algorithm of Khalil & Dombre (*Modeling, Identification and Control
+//! of Robots*, 2002, Ch. 9, the Newton–Euler formulation) in the
+//! modified-DH frames of [`crate::arm::kinematics`]: a forward pass carries
+//! angular velocity `ω_j`, angular acceleration `ω̇_j` and the acceleration
+//! `v̇_j` of each frame origin from the base to the hand, all in link
+//! coordinates. It starts from the torso's motion, [`BaseMotion`]: `ω₀`,
+//! `ω̇₀` and `v̇₀ = a − g_b`, gravity entering as an upward acceleration of
+//! the base ((B1)–(B3) of [`crate::arm::base`]; still and upright,
+//! `v̇₀ = (0, 0, g)`). A backward pass sums the wrenches each link needs and
+//! projects them on the joint axes, `τ_j = n_j · z_j`.
 //!
 //! Mass sits on two links; links 1, 2 and 4 are massless.
 //! - Link 3, the upper arm: it spans the shoulder, `o3 + h_u z3`, to the
@@ -15,13 +19,14 @@
 //!   the tool (a point mass on the axis, `tool_offset` beyond the hand) and
 //!   the external forces at the hand.
 //!
-//! Segment inertias are about their centres of mass in the link frame (z
-//! along the segment, Eq. 9). The result is the actuator torque in robotics
+//! Segment inertias are principal moments about their centres of mass in
+//! the link frame (z along the segment, Eq. 9 by default). The result is the actuator torque in robotics
 //! convention, `τ = M(q) q̈ + C(q, q̇) q̇ + G(q) − Jᵀ F_ext`.
 
-use crate::error::{finite, non_negative, Result};
+use crate::arm::base::BaseMotion;
 use crate::arm::kinematics::{ArmChain, LinkTransform, N_JOINTS};
 use crate::arm::segments::BodySegments;
+use crate::error::{finite, non_negative, Result};
 use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity used by the paper, m/s².
@@ -37,7 +42,7 @@ pub struct ExternalLoads {
     /// Thrust along the forearm axis pushing the hand toward the elbow, N:
     /// the force on the hand is `thrust · (−forearm_axis)`.
     pub thrust: f64,
-    /// Any further force on the hand point, base frame, N.
+    /// Any further force on the hand point, base (torso) frame, N.
     pub hand_force: Vector3<f64>,
 }
 
@@ -83,16 +88,19 @@ fn point_wrench(m: f64, c: &Vector3<f64>, (w, wd, vd): &Motion) -> Wrench {
 }
 
 /// Inertial wrench of a rigid body `(m, c, I_c)`: the point mass plus
-/// Euler's `I_c ω̇ + ω × I_c ω` (Newton–Euler).
-fn body_wrench(m: f64, c: &Vector3<f64>, inertia: &Matrix3<f64>, motion: &Motion) -> Wrench {
+/// Euler's `I_c ω̇ + ω × I_c ω` (Newton–Euler), `I_c` the tensor of the
+/// principal moments `inertia` in the link axes.
+fn body_wrench(m: f64, c: &Vector3<f64>, inertia: &Vector3<f64>, motion: &Motion) -> Wrench {
     let (w, wd, _) = motion;
     let (f, n) = point_wrench(m, c, motion);
+    let inertia = Matrix3::from_diagonal(inertia);
     (f, n + inertia * wd + w.cross(&(inertia * w)))
 }
 
 impl ArmDynamics {
     /// Inverse dynamics for `segments` under gravity `gravity` (m/s², ≥ 0,
-    /// pointing along −z of the base frame).
+    /// pointing down: along −z of the base frame when the torso is upright,
+    /// tilted into it by [`BaseMotion`]'s pitch and roll otherwise).
     pub fn new(segments: BodySegments, gravity: f64) -> Result<Self> {
         segments.validate()?;
         Ok(ArmDynamics {
@@ -123,16 +131,18 @@ impl ArmDynamics {
     }
 
     /// Actuator torques `τ` (N·m) at joint angles `q` (rad), velocities `qd`
-    /// (rad/s) and accelerations `qdd` (rad/s²) with `loads`. Never panics;
-    /// non-finite input gives non-finite output.
+    /// (rad/s) and accelerations `qdd` (rad/s²) with `loads`, the torso
+    /// moving as `base` says. Never panics; non-finite input gives
+    /// non-finite output.
     pub fn joint_torques(
         &self,
         q: &[f64; N_JOINTS],
         qd: &[f64; N_JOINTS],
         qdd: &[f64; N_JOINTS],
         loads: &ExternalLoads,
+        base: &BaseMotion,
     ) -> [f64; N_JOINTS] {
-        self.joint_torques_with(&self.chain.local_transforms(q), qd, qdd, loads)
+        self.joint_torques_with(&self.chain.local_transforms(q), qd, qdd, loads, base)
     }
 
     /// [`ArmDynamics::joint_torques`] with the link transforms of the posture
@@ -143,15 +153,20 @@ impl ArmDynamics {
         qd: &[f64; N_JOINTS],
         qdd: &[f64; N_JOINTS],
         loads: &ExternalLoads,
+        base: &BaseMotion,
     ) -> [f64; N_JOINTS] {
         let z = Vector3::z();
 
-        // Forward pass: ω_j = R_jᵀ ω_{j-1} + q̇_j z,
+        // Forward pass from the torso, (B1)–(B3): ω_j = R_jᵀ ω_{j-1} + q̇_j z,
         // ω̇_j = R_jᵀ ω̇_{j-1} + q̈_j z + (R_jᵀ ω_{j-1}) × q̇_j z,
         // v̇_j = R_jᵀ (v̇_{j-1} + ω̇_{j-1} × P_j + ω_{j-1} × (ω_{j-1} × P_j)).
-        // The hand force is carried along into frame 5 coordinates.
+        // The hand force (base coordinates) is carried along into frame 5's.
         let mut motion: [Motion; N_JOINTS] = [(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); N_JOINTS];
-        let (mut w, mut wd, mut vd) = (Vector3::zeros(), Vector3::zeros(), Vector3::new(0.0, 0.0, self.gravity));
+        let (mut w, mut wd, mut vd) = (
+            Vector3::from(base.angular_velocity),
+            Vector3::from(base.angular_acceleration),
+            base.linear_acceleration(self.gravity),
+        );
         let mut hand_force = loads.hand_force;
         for (j, LinkTransform { rot, pos }) in links.iter().enumerate() {
             let rt = rot.transpose();

@@ -11,9 +11,9 @@
 //! to the elbow and the forearm along −z5 from the elbow to the hand.
 //! Flexion is negative `q1` (shoulder) and negative `q4` (elbow).
 
+use crate::arm::segments::BodySegments;
 use crate::error::{positive, Result};
 use crate::math;
-use crate::arm::segments::BodySegments;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 use std::f64::consts::FRAC_PI_2;
 

@@ -8,19 +8,29 @@
 //!   two axes: `R v` and `Rᵀ v` take 4 products instead of 9;
 //! - only joint 3 has `r ≠ 0`: the frame origins of links 1, 2, 4 and 5
 //!   coincide with their parents', so only `v̇_3` and `n_2` carry a lever arm;
-//! - links 1, 2 and 4 are massless, and the centres of mass of links 3 and 5
-//!   (and the tool, and the hand) lie on their link's z axis;
-//! - the base is still: `ω_0 = ω̇_0 = 0`, and only `z · n_0`, τ1, is needed
-//!   from the last step of the backward pass.
+//! - links 1, 2 and 4 are massless, the centres of mass of links 3 and 5
+//!   (and the tool, and the hand) lie on their link's z axis, and the
+//!   segments' inertias are principal in the link axes (diagonal);
+//! - only `z · n_0`, τ1, is needed from the last step of the backward pass.
 //!
-//! The remaining products are taken in the order [`ArmDynamics::joint_torques_with`]
-//! takes them, so the torques are those of the general algorithm (the tests
-//! hold them to it within 1e-12). The segments' inertia tensors are used
-//! whole: [`BodySegments`](crate::arm::segments::BodySegments) may hold any.
+//! What the torso does ([`BaseMotion`], (B1)–(B3) of [`crate::arm::base`])
+//! picks one of three passes:
+//! - still and upright (the paper's case, checked by one `or` per value):
+//!   `ω_0 = ω̇_0 = 0`, `v̇_0 = (0, 0, g)`, so link 1 moves only by its joint;
+//! - tilted or accelerating but not turning: the same pass from `v̇_0` of (B3);
+//! - turning: link 1 takes `ω_0` and `ω̇_0` as every other link takes its
+//!   parent's (out of line, so the paper's case stays as small as it was).
+//!
+//! Within each, when every `q̇` and `q̈` is 0 and the torso does not turn,
+//! the terms in `ω` and `ω̇`, all zero, are skipped. The remaining products
+//! are taken in the order [`ArmDynamics::joint_torques_with`] takes them, so
+//! the torques are those of the general algorithm (the tests hold them to it
+//! within 1e-12 and count the cases equal to the bit).
 
+use crate::arm::base::{all_zero, BaseMotion};
 use crate::arm::dynamics::{ArmDynamics, ExternalLoads};
 use crate::arm::kinematics::{JointTrig, N_JOINTS, SIN_ALPHA};
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 /// `Rᵀ v` for the link rotation of [`crate::arm::kinematics::times_link`]:
 /// `(c v₀ + σ s v₂, −s v₀ + σ c v₂, −σ v₁)`.
@@ -77,12 +87,13 @@ fn axial_point_force<const MOVING: bool>(m: f64, l: f64, (w, wd, vd): &Motion) -
 }
 
 /// Inertial wrench `(F, N)` of a body of mass `m`, centre `(0, 0, l)` and
-/// inertia `inertia` about its centre: the point mass plus `I ω̇ + ω × I ω`.
+/// principal moments `inertia` about its centre (link axes): the point mass
+/// plus `I ω̇ + ω × I ω`, `I` diagonal.
 #[inline(always)]
 fn axial_body_wrench<const MOVING: bool>(
     m: f64,
     l: f64,
-    inertia: &Matrix3<f64>,
+    inertia: &Vector3<f64>,
     motion: &Motion,
 ) -> (Vector3<f64>, Vector3<f64>) {
     let (w, wd, _) = motion;
@@ -91,35 +102,69 @@ fn axial_body_wrench<const MOVING: bool>(
     if !MOVING {
         return (f, n);
     }
-    (f, n + inertia * wd + w.cross(&(inertia * w)))
+    (f, n + inertia.component_mul(wd) + w.cross(&inertia.component_mul(w)))
 }
 
 /// Actuator torques `τ` (N·m) of `dynamics`'s arm at the posture whose
 /// trigonometry is `trig`, with velocities `qd` (rad/s), accelerations `qdd`
-/// (rad/s²) and `loads`: [`ArmDynamics::joint_torques`] for this chain.
-/// When every `q̇` and `q̈` is 0 the terms in `ω` and `ω̇`, all zero, are
-/// skipped.
+/// (rad/s²) and `loads`, the torso moving as `base` says:
+/// [`ArmDynamics::joint_torques`] for this chain. Inlined into its caller
+/// (the model has one call): the checks of the torso and the joints are
+/// then all that is added to the paper's pass.
+#[inline(always)]
 pub fn joint_torques(
     dynamics: &ArmDynamics,
     trig: &JointTrig,
     qd: &[f64; N_JOINTS],
     qdd: &[f64; N_JOINTS],
     loads: &ExternalLoads,
+    base: &BaseMotion,
 ) -> [f64; N_JOINTS] {
-    if qd.iter().chain(qdd).all(|&v| v == 0.0) {
-        torques::<false>(dynamics, trig, (qd, qdd), loads)
+    if !base.is_at_rest() {
+        return with_moving_base(dynamics, trig, (qd, qdd), loads, base);
+    }
+    let start = (Vector3::zeros(), Vector3::zeros(), Vector3::new(0.0, 0.0, dynamics.gravity()));
+    if all_zero(&[qd[0], qd[1], qd[2], qd[3], qd[4], qdd[0], qdd[1], qdd[2], qdd[3], qdd[4]]) {
+        torques::<false, false>(dynamics, trig, (qd, qdd), loads, &start)
     } else {
-        torques::<true>(dynamics, trig, (qd, qdd), loads)
+        torques::<true, false>(dynamics, trig, (qd, qdd), loads, &start)
     }
 }
 
-/// [`joint_torques`], for a still arm (`MOVING = false`) or not.
+/// [`joint_torques`] with the torso not still or not upright: (B1)–(B3).
+#[inline(never)]
+fn with_moving_base(
+    dynamics: &ArmDynamics,
+    trig: &JointTrig,
+    joints: (&[f64; N_JOINTS], &[f64; N_JOINTS]),
+    loads: &ExternalLoads,
+    base: &BaseMotion,
+) -> [f64; N_JOINTS] {
+    let start = (
+        Vector3::from(base.angular_velocity),
+        Vector3::from(base.angular_acceleration),
+        base.linear_acceleration(dynamics.gravity()),
+    );
+    if base.rotates() {
+        torques::<true, true>(dynamics, trig, joints, loads, &start)
+    } else if all_zero(joints.0.iter().chain(joints.1)) {
+        torques::<false, false>(dynamics, trig, joints, loads, &start)
+    } else {
+        torques::<true, false>(dynamics, trig, joints, loads, &start)
+    }
+}
+
+/// [`joint_torques`] from the base motion `start = (ω_0, ω̇_0, v̇_0)`: an arm
+/// whose joints and torso are still (`MOVING = false`: `ω = ω̇ = 0`
+/// throughout) or not; a torso that turns (`ROTATING`, then `MOVING`) or
+/// not (`ω_0 = ω̇_0 = 0`, whatever `start` holds).
 #[inline(always)]
-fn torques<const MOVING: bool>(
+fn torques<const MOVING: bool, const ROTATING: bool>(
     dynamics: &ArmDynamics,
     trig: &JointTrig,
     (qd, qdd): (&[f64; N_JOINTS], &[f64; N_JOINTS]),
     loads: &ExternalLoads,
+    start: &Motion,
 ) -> [f64; N_JOINTS] {
     let rot: [(f64, f64, f64); N_JOINTS] = std::array::from_fn(|j| {
         let (s, c) = trig.sin_cos(j);
@@ -128,10 +173,14 @@ fn torques<const MOVING: bool>(
     // P_3 = (0, p, 0) in frame 2: p = −r_3 sin α_3 = −RL3.
     let p = dynamics.chain().upper_arm_length * SIN_ALPHA[2];
 
-    // Forward pass. Link 1 from the still base: ω_1 = q̇_1 z, ω̇_1 = q̈_1 z,
-    // v̇_1 = R_1ᵀ (0, 0, g).
-    let gravity = Vector3::new(0.0, 0.0, dynamics.gravity());
-    let m1: Motion = (Vector3::new(0.0, 0.0, qd[0]), Vector3::new(0.0, 0.0, qdd[0]), into_link(rot[0], &gravity));
+    // Forward pass. Link 1 from a torso that does not turn: ω_1 = q̇_1 z,
+    // ω̇_1 = q̈_1 z, v̇_1 = R_1ᵀ v̇_0 (P_1 = 0); from one that does, as every
+    // other link from its parent.
+    let m1: Motion = if ROTATING {
+        forward::<true>(rot[0], start, &start.2, qd[0], qdd[0])
+    } else {
+        (Vector3::new(0.0, 0.0, qd[0]), Vector3::new(0.0, 0.0, qdd[0]), into_link(rot[0], &start.2))
+    };
     let m2 = forward::<MOVING>(rot[1], &m1, &m1.2, qd[1], qdd[1]);
     // v̇ at o_3 = v̇_2 + ω̇_2 × P_3 + ω_2 × (ω_2 × P_3), with
     // ω × P_3 = (−ω_z p, 0, ω_x p) =: u and ω × u = (ω_y u_z, ω_z u_x − ω_x u_z, −ω_y u_x).
@@ -147,7 +196,7 @@ fn torques<const MOVING: bool>(
     let m5 = forward::<MOVING>(rot[4], &m4, &m4.2, qd[4], qdd[4]);
     // The hand force in frame 5 (zero stays zero).
     let mut hand_force = loads.hand_force;
-    if hand_force != Vector3::zeros() {
+    if !all_zero(&hand_force) {
         for r in rot {
             hand_force = into_link(r, &hand_force);
         }

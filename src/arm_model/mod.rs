@@ -461,7 +461,14 @@ impl ArmModel {
             thrust: inputs.thrust,
             hand_force: inputs.hand_force.into(),
         };
-        let tau = torques::joint_torques(&self.dynamics, &self.trig(), &inputs.qd, &inputs.qdd, &loads);
+        let tau = torques::joint_torques(
+            &self.dynamics,
+            &self.trig(),
+            &inputs.qd,
+            &inputs.qdd,
+            &loads,
+            &crate::arm::base::BaseMotion::default(),
+        );
         keep(&self.parts.tau, tau)
     }
 

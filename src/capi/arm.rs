@@ -109,7 +109,14 @@ pub unsafe extern "C" fn af_arm_joint_torques(
             hand_force: loads.hand_force.into(),
         };
         loads.validate()?;
-        tau_out.write(torques::joint_torques(arm.dynamics(), &JointTrig::new(&q), &qd, &qdd, &loads));
+        tau_out.write(torques::joint_torques(
+            arm.dynamics(),
+            &JointTrig::new(&q),
+            &qd,
+            &qdd,
+            &loads,
+            &crate::arm::base::BaseMotion::default(),
+        ));
         Ok(())
     })
 }

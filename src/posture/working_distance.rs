@@ -111,7 +111,13 @@ impl PostureStudy<'_> {
         let chain = self.dynamics.chain();
         let posture = posture_at(chain.upper_arm_length, chain.forearm_length, &self.geometry, distance)?;
         let q = posture.q();
-        let tau = self.dynamics.joint_torques(&q, &[0.0; 5], &[0.0; 5], &self.loads);
+        let tau = self.dynamics.joint_torques(
+            &q,
+            &[0.0; 5],
+            &[0.0; 5],
+            &self.loads,
+            &crate::arm::base::BaseMotion::default(),
+        );
         let loads = [(-tau[0]).max(0.0), (-tau[3]).max(0.0)];
         let s = self.strength.strengths(q[0], q[3], self.strength_z)?;
         Ok(SweepPoint {

@@ -2,7 +2,9 @@
 //! test cases, shared by the tests.
 #![allow(dead_code)]
 
+use armfatigue::arm::base::BaseMotion;
 use armfatigue::arm::dynamics::ExternalLoads;
+use armfatigue::arm::segments::{BodySegments, Segment};
 use nalgebra::Vector3;
 
 /// Population positions of Table 6's columns (header misprint fixed, NOTES.md).
@@ -77,5 +79,37 @@ impl Rng {
             thrust: self.next(-50.0, 50.0),
             hand_force: Vector3::new(self.next(-30.0, 30.0), self.next(-30.0, 30.0), self.next(-30.0, 30.0)),
         }
+    }
+    pub fn vector(&mut self, lo: f64, hi: f64) -> Vector3<f64> {
+        Vector3::new(self.next(lo, hi), self.next(lo, hi), self.next(lo, hi))
+    }
+    /// A segment of an arm-like body: mass 0.5–4 kg, length 0.15–0.45 m,
+    /// centre of mass anywhere in its middle 90 %, and the principal moments
+    /// of a uniform box (so a real body's: they obey the triangle
+    /// inequality), its long side along z, all three different.
+    pub fn segment(&mut self) -> Segment {
+        let (m, h) = (self.next(0.5, 4.0), self.next(0.15, 0.45));
+        let com = self.next(0.05, 0.95) * h;
+        let (a, b, c) = (self.next(0.02, 0.15), self.next(0.02, 0.15), self.next(0.5, 1.2) * h);
+        let inertia = [m * (b * b + c * c) / 12.0, m * (a * a + c * c) / 12.0, m * (a * a + b * b) / 12.0];
+        Segment::new(m, h, com, inertia).unwrap()
+    }
+    pub fn segments(&mut self) -> BodySegments {
+        BodySegments { upper_arm: self.segment(), forearm: self.segment() }
+    }
+    /// A torso leaning up to 75° either way, its shoulder accelerating up
+    /// to 15 m/s² on each axis, turning at up to 6 rad/s and 40 rad/s².
+    pub fn base(&mut self) -> BaseMotion {
+        BaseMotion {
+            pitch: self.next(-1.3, 1.3),
+            roll: self.next(-1.3, 1.3),
+            acceleration: self.vector(-15.0, 15.0).into(),
+            angular_velocity: self.vector(-6.0, 6.0).into(),
+            angular_acceleration: self.vector(-40.0, 40.0).into(),
+        }
+    }
+    /// [`Rng::base`] without the turning.
+    pub fn tilted_base(&mut self) -> BaseMotion {
+        BaseMotion { angular_velocity: [0.0; 3], angular_acceleration: [0.0; 3], ..self.base() }
     }
 }
