@@ -100,7 +100,7 @@ static const char *const OUT_NAMES[] = {
     "tau1", "tau4", "shoulder.strength", "elbow.strength", "shoulder.U", "elbow.U",
     "shoulder.fatigue_level", "elbow.fatigue_level", "shoulder.endurance", "stress_index",
 };
-static const fmi2ValueReference OUT_VR[] = {46, 49, 53, 63, 54, 64, 55, 65, 57, 71};
+static const fmi2ValueReference OUT_VR[] = {67, 70, 74, 84, 75, 85, 76, 86, 78, 92};
 #define N_OUT 10
 
 #ifdef DRIVE_FMI3

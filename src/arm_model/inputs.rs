@@ -4,8 +4,9 @@
 //! stale ([`Input::affects`]).
 
 use serde::{Deserialize, Serialize};
-use std::f64::consts::TAU;
+use std::f64::consts::{PI, TAU};
 
+use crate::arm::base::BaseMotion;
 use crate::arm::kinematics::N_JOINTS;
 use crate::error::{Error, Result};
 
@@ -34,10 +35,19 @@ pub enum Input {
     /// positive = flexion (as OpenSim's inverse dynamics reports them): the
     /// loads with [`LoadSource::External`](super::LoadSource::External).
     ShoulderMoment, ElbowMoment,
+    /// The torso's orientation to gravity [rad]: R = Ry(pitch)·Rx(roll),
+    /// pitch > 0 leans forward, roll > 0 to the right ([`BaseMotion`]).
+    BasePitch, BaseRoll,
+    /// The linear acceleration of the shoulder's centre, base frame [m/s²].
+    BaseAx, BaseAy, BaseAz,
+    /// The torso's angular velocity, base frame [rad/s].
+    BaseWx, BaseWy, BaseWz,
+    /// The torso's angular acceleration, base frame [rad/s²].
+    BaseDwx, BaseDwy, BaseDwz,
 }
 
 /// How many Real inputs there are.
-pub const N_INPUTS: usize = 22;
+pub const N_INPUTS: usize = 33;
 
 /// What an input is, for what depends on it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -51,6 +61,8 @@ pub enum InputKind {
     HandLoad,
     /// A moment given from outside: the loads in external mode only.
     ExternalMoment,
+    /// The torso's motion (orientation, acceleration, rotation): the torques.
+    Torso,
 }
 
 /// Parts of the model computed from the inputs ([`Input::affects`]).
@@ -68,7 +80,8 @@ impl Input {
     pub const ALL: [Input; N_INPUTS] = {
         use Input::*;
         [Q1, Q2, Q3, Q4, Q5, Qd1, Qd2, Qd3, Qd4, Qd5, Qdd1, Qdd2, Qdd3, Qdd4, Qdd5,
-         LoadMass, Thrust, ForceX, ForceY, ForceZ, ShoulderMoment, ElbowMoment]
+         LoadMass, Thrust, ForceX, ForceY, ForceZ, ShoulderMoment, ElbowMoment,
+         BasePitch, BaseRoll, BaseAx, BaseAy, BaseAz, BaseWx, BaseWy, BaseWz, BaseDwx, BaseDwy, BaseDwz]
     };
 
     /// q_{k+1} (k < 5).
@@ -104,6 +117,9 @@ impl Input {
             Qd1 | Qd2 | Qd3 | Qd4 | Qd5 | Qdd1 | Qdd2 | Qdd3 | Qdd4 | Qdd5 => InputKind::Motion,
             LoadMass | Thrust | ForceX | ForceY | ForceZ => InputKind::HandLoad,
             ShoulderMoment | ElbowMoment => InputKind::ExternalMoment,
+            BasePitch | BaseRoll | BaseAx | BaseAy | BaseAz | BaseWx | BaseWy | BaseWz | BaseDwx | BaseDwy | BaseDwz => {
+                InputKind::Torso
+            }
         }
     }
 
@@ -122,7 +138,7 @@ impl Input {
     pub const fn affects(self, arm_loads: bool) -> Parts {
         match self.kind() {
             InputKind::Posture => Parts { torques: true, drivers: true },
-            InputKind::Motion | InputKind::HandLoad => Parts { torques: true, drivers: arm_loads },
+            InputKind::Motion | InputKind::HandLoad | InputKind::Torso => Parts { torques: true, drivers: arm_loads },
             InputKind::ExternalMoment => Parts { torques: false, drivers: !arm_loads },
         }
     }
@@ -140,6 +156,12 @@ impl Input {
                 InputKind::Motion => (-MAX_ACCELERATION, MAX_ACCELERATION),
                 InputKind::HandLoad => (-MAX_FORCE, MAX_FORCE),
                 InputKind::ExternalMoment => (-MAX_MOMENT, MAX_MOMENT),
+                InputKind::Torso => match self {
+                    Input::BasePitch | Input::BaseRoll => (-PI, PI),
+                    Input::BaseAx | Input::BaseAy | Input::BaseAz => (-MAX_BASE_ACCELERATION, MAX_BASE_ACCELERATION),
+                    Input::BaseWx | Input::BaseWy | Input::BaseWz => (-MAX_SPEED, MAX_SPEED),
+                    _ => (-MAX_ACCELERATION, MAX_ACCELERATION),
+                },
             },
         }
     }
@@ -151,6 +173,10 @@ impl Input {
             InputKind::Posture => format!("q{}", k + 1),
             InputKind::Motion if k < Input::Qdd1 as usize => format!("qd{}", k - N_JOINTS + 1),
             InputKind::Motion => format!("qdd{}", k - 2 * N_JOINTS + 1),
+            InputKind::Torso => {
+                let names = ["pitch", "roll", "ax", "ay", "az", "wx", "wy", "wz", "dwx", "dwy", "dwz"];
+                format!("base.{}", names[k - Input::BasePitch as usize])
+            }
             _ => match self {
                 Input::LoadMass => "load_mass".into(),
                 Input::Thrust => "thrust".into(),
@@ -227,14 +253,35 @@ pub const MAX_LOAD_MASS: f64 = 100.0;
 pub const MAX_FORCE: f64 = 1e4;
 /// Largest external joint moment [N·m].
 pub const MAX_MOMENT: f64 = 1e4;
+/// Largest linear acceleration of the shoulder's centre [m/s²]: 50 g.
+pub const MAX_BASE_ACCELERATION: f64 = 500.0;
 
 /// What the arm does now; held constant over a step.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ArmInputs {
     /// The Real inputs, indexed by [`Input`].
+    #[serde(with = "as_sequence")]
     pub values: [f64; N_INPUTS],
     /// The arm rests: no fatigue, recovery by Eq. 3.
     pub resting: bool,
+}
+
+/// The Real inputs (de)serialized as a sequence of [`N_INPUTS`] numbers
+/// (serde's arrays stop at 32).
+mod as_sequence {
+    use super::N_INPUTS;
+    use serde::de::Error;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(values: &[f64; N_INPUTS], s: S) -> Result<S::Ok, S::Error> {
+        values.as_slice().serialize(s)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; N_INPUTS], D::Error> {
+        let values = Vec::<f64>::deserialize(d)?;
+        let n = values.len();
+        values.try_into().map_err(|_| D::Error::invalid_length(n, &"one number per input"))
+    }
 }
 
 impl Default for ArmInputs {
@@ -296,6 +343,28 @@ impl ArmInputs {
     /// The external flexion moments of shoulder and elbow [N·m].
     pub fn moments(&self) -> &[f64; 2] {
         self.slice(Input::ShoulderMoment)
+    }
+
+    /// The torso's motion.
+    pub fn base(&self) -> BaseMotion {
+        let v = self.slice::<11>(Input::BasePitch);
+        BaseMotion {
+            pitch: v[0],
+            roll: v[1],
+            acceleration: [v[2], v[3], v[4]],
+            angular_velocity: [v[5], v[6], v[7]],
+            angular_acceleration: [v[8], v[9], v[10]],
+        }
+    }
+
+    /// These inputs with the torso's motion `base`.
+    pub fn with_base(mut self, base: &BaseMotion) -> Self {
+        let v = [base.pitch, base.roll];
+        let all = v.iter().chain(&base.acceleration).chain(&base.angular_velocity).chain(&base.angular_acceleration);
+        for (slot, x) in self.values[Input::BasePitch as usize..].iter_mut().zip(all) {
+            *slot = *x;
+        }
+        self
     }
 
     /// Every value within its input's range ([`Input::check`]).

@@ -22,7 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::arm::dynamics::{ArmDynamics, ExternalLoads};
 use crate::arm::kinematics::JointTrig;
-use crate::arm::segments::BodySegments;
+use crate::arm::segments::{ArmSegmentParameters, BodySegments};
 use crate::arm::torques;
 use crate::error::{non_negative, positive, Error, Result};
 use crate::muscle::fatigue::{self, Exertion, JointState, Rates, RecoveryMode};
@@ -84,6 +84,10 @@ pub struct ArmParameters {
     pub discomfort: DiscomfortParameters,
     /// Value reported as endurance when Γcem never falls to the load [s].
     pub endurance_cap: f64,
+    /// The segments' values given by the caller (a human model's own); the
+    /// rest follow from the body mass and height (Eq. 7–9).
+    #[serde(default)]
+    pub segments: ArmSegmentParameters,
 }
 
 /// Default endurance cap: 24 hours.
@@ -105,6 +109,7 @@ impl Default for ArmParameters {
             recovery_mode: RecoveryMode::Paper,
             discomfort: DiscomfortParameters::default(),
             endurance_cap: DEFAULT_ENDURANCE_CAP,
+            segments: ArmSegmentParameters::default(),
         }
     }
 }
@@ -253,7 +258,7 @@ impl ArmModel {
     /// inputs.
     pub fn new(params: ArmParameters) -> Result<Self> {
         let params = check_parameters(params)?;
-        let segments = BodySegments::from_body(params.body_mass, params.body_height)?;
+        let segments = BodySegments::from_parameters(params.body_mass, params.body_height, &params.segments)?;
         let dynamics = ArmDynamics::new(segments, params.gravity)?;
         let fixed_strengths = match params.strength {
             StrengthModel::Fixed { .. } => Some(params.strength.strengths(0.0, 0.0, params.strength_z)?),
@@ -585,7 +590,7 @@ fn evaluate_torques(dynamics: &ArmDynamics, params: &ArmParameters, inputs: &Arm
         thrust: inputs.get(Input::Thrust),
         hand_force: (*inputs.hand_force()).into(),
     };
-    torques::joint_torques(dynamics, trig, inputs.qd(), inputs.qdd(), &loads)
+    torques::joint_torques(dynamics, trig, inputs.qd(), inputs.qdd(), &loads, &inputs.base())
 }
 
 impl ArmModel {

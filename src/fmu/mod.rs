@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep, JOINTS as JOINT_INDICES};
 use crate::error::Error;
+use crate::arm::segments::{ArmSegmentParameters, BodySegments, Segment, SegmentParameters};
 use crate::muscle::fatigue::JointState;
 use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
 use variables::*;
@@ -34,7 +35,41 @@ pub struct Settings {
     /// keep it in degrees).
     shoulder_angle_offset: f64,
     strength_mode: i32,
+    /// Where the segments come from: Eq. 7–9 of the body
+    /// ([`SEGMENTS_BODY_FRACTIONS`]) or `segments` ([`SEGMENTS_GIVEN`]).
+    segment_model: i32,
+    /// The upper arm's and the forearm's values for `segment_model = given`.
+    segments: [SegmentValues; 2],
     stop_at_exhaustion: bool,
+}
+
+/// One segment's values as the FMU's parameters give them: an axisymmetric
+/// body (the paper's cylinders), so that its inertia is one moment across the
+/// segment and one along it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SegmentValues {
+    mass: f64,
+    length: f64,
+    com: f64,
+    inertia_transverse: f64,
+    inertia_axial: f64,
+}
+
+impl SegmentValues {
+    fn of(s: &Segment) -> SegmentValues {
+        SegmentValues {
+            mass: s.mass,
+            length: s.length,
+            com: s.com,
+            inertia_transverse: s.inertia.x,
+            inertia_axial: s.inertia.z,
+        }
+    }
+
+    fn given(&self) -> SegmentParameters {
+        let (t, a) = (self.inertia_transverse, self.inertia_axial);
+        SegmentParameters { mass: Some(self.mass), length: Some(self.length), com: Some(self.com), inertia: Some([t, t, a]) }
+    }
 }
 
 impl Settings {
@@ -45,6 +80,13 @@ impl Settings {
             coefficients,
             shoulder_angle_offset: coefficients.angles.shoulder_offset_deg.to_radians(),
             strength_mode: STRENGTH_FIXED,
+            segment_model: SEGMENTS_BODY_FRACTIONS,
+            segments: {
+                let p = ArmParameters::default();
+                let body = BodySegments::from_body(p.body_mass, p.body_height)
+                    .unwrap_or_else(|e| unreachable!("the default body makes segments: {e}"));
+                [SegmentValues::of(&body.upper_arm), SegmentValues::of(&body.forearm)]
+            },
             stop_at_exhaustion: false,
         }
     }
@@ -58,7 +100,12 @@ impl Settings {
         } else {
             StrengthModel::Fixed { shoulder: self.fixed[0], elbow: self.fixed[1] }
         };
-        ArmParameters { strength, ..self.params }
+        let segments = if self.segment_model == SEGMENTS_GIVEN {
+            ArmSegmentParameters { upper_arm: self.segments[0].given(), forearm: self.segments[1].given() }
+        } else {
+            ArmSegmentParameters::default()
+        };
+        ArmParameters { strength, segments, ..self.params }
     }
 }
 

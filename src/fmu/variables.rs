@@ -36,6 +36,10 @@ pub const RECOVERY_SIMULTANEOUS: i32 = 2;
 pub const PENALTY_VANISHING: i32 = 1;
 /// See [`PENALTY_VANISHING`].
 pub const PENALTY_AS_PRINTED: i32 = 2;
+/// Enumeration values of `segment_model`.
+pub const SEGMENTS_BODY_FRACTIONS: i32 = 1;
+/// See [`SEGMENTS_BODY_FRACTIONS`].
+pub const SEGMENTS_GIVEN: i32 = 2;
 /// Enumeration values of `load_source`.
 pub const LOAD_ARM: i32 = 1;
 /// See [`LOAD_ARM`].
@@ -65,6 +69,13 @@ pub mod range {
     pub const ENDURANCE_CAP: (f64, f64) = (1.0, 1e9);
     /// The weight γ of a joint's discomfort (Eq. 12).
     pub const WEIGHT: (f64, f64) = (0.0, 1e6);
+    /// A segment's mass [kg].
+    pub const SEGMENT_MASS: (f64, f64) = (0.01, 50.0);
+    /// A segment's length, or its centre of mass's distance from the
+    /// proximal joint [m].
+    pub const SEGMENT_LENGTH: (f64, f64) = (0.0, 1.5);
+    /// A segment's moment of inertia about its centre of mass [kg·m²].
+    pub const SEGMENT_INERTIA: (f64, f64) = (0.0, 10.0);
 }
 
 /// Inputs that never move a joint's rates, whatever the parameters: the other
@@ -158,6 +169,15 @@ fn input_variable(input: Input, start: f64) -> Variable {
             Input::Thrust => ("N", "drilling thrust along the forearm axis, pushing the hand toward the elbow"),
             _ => ("N", "extra force on the hand, base frame (x forward, z up)"),
         },
+        InputKind::Torso => match input {
+            Input::BasePitch => ("rad", "the torso's lean forward to gravity: R = Ry(pitch) Rx(roll), base frame of Table 3"),
+            Input::BaseRoll => ("rad", "the torso's lean to the right to gravity: R = Ry(pitch) Rx(roll)"),
+            Input::BaseAx | Input::BaseAy | Input::BaseAz => {
+                ("m/s2", "linear acceleration of the shoulder's centre, base frame (x forward, y left, z up)")
+            }
+            Input::BaseWx | Input::BaseWy | Input::BaseWz => ("rad/s", "the torso's angular velocity, base frame"),
+            _ => ("rad/s2", "the torso's angular acceleration, base frame"),
+        },
         InputKind::ExternalMoment => (
             "N.m",
             "external flexion moment, positive = flexion (as OpenSim's inverse dynamics); \
@@ -217,6 +237,22 @@ pub fn declarations() -> Decl {
     let what = "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)";
     let a = setting!(0, |s, _i| s.shoulder_angle_offset);
     d.parameter("strength.shoulder_angle_offset".into(), "rad", ANGLE, what, a);
+    let segment_names = ["upper_arm", "forearm"];
+    for (k, n) in segment_names.iter().enumerate() {
+        let (from, to) = if k == 0 { ("shoulder", "elbow") } else { ("elbow", "wrist, the hand included") };
+        let what = format!("segment_model = given: the {n}'s mass");
+        d.positive(format!("{n}.mass"), "kg", SEGMENT_MASS, &what, setting!(k, |s, k| s.segments[k].mass));
+        let what = format!("segment_model = given: the {n}'s length, {from} to {to}");
+        d.positive(format!("{n}.length"), "m", SEGMENT_LENGTH, &what, setting!(k, |s, k| s.segments[k].length));
+        let what = format!("segment_model = given: the {n}'s centre of mass, distance from the {from}");
+        d.parameter(format!("{n}.com"), "m", SEGMENT_LENGTH, &what, setting!(k, |s, k| s.segments[k].com));
+        let what = format!("segment_model = given: the {n}'s moment of inertia about its centre of mass, across the segment");
+        let a = setting!(k, |s, k| s.segments[k].inertia_transverse);
+        d.positive(format!("{n}.inertia_transverse"), "kg.m2", SEGMENT_INERTIA, &what, a);
+        let what = format!("segment_model = given: the {n}'s moment of inertia about its own axis");
+        let a = setting!(k, |s, k| s.segments[k].inertia_axial);
+        d.positive(format!("{n}.inertia_axial"), "kg.m2", SEGMENT_INERTIA, &what, a);
+    }
     let what = "endurance reported when the joint never exhausts";
     d.positive("endurance_cap".into(), "s", ENDURANCE_CAP, what, setting!(0, |s, _i| s.params.endurance_cap));
     for j in JOINT_INDICES {
@@ -287,6 +323,10 @@ pub fn declarations() -> Decl {
     };
     let what = "where the joint loads come from";
     d.enumeration("load_source", "LoadSource", what, Accessor::read_write(0, source, set_source));
+    let what = "where the segments come from";
+    let model = |f: &ArmFmu, _| f.settings.segment_model;
+    let set_model = |f: &mut ArmFmu, _, v| f.change_settings(|s| s.segment_model = v);
+    d.enumeration("segment_model", "SegmentModel", what, Accessor::read_write(0, model, set_model));
 
     let v = Variable::boolean("resting", 0).input(false).description("the arm rests: no fatigue, recovery by Eq. 3");
     d.d.declare(
@@ -381,6 +421,7 @@ fn header() -> ModelDescription {
         unit("N", 1, 1, -2, 0, 1.0),
         unit("N.m", 1, 2, -2, 0, 1.0),
         unit("N.m/s", 1, 2, -3, 0, 1.0),
+        unit("kg.m2", 1, 2, 0, 0, 1.0),
         unit("1", 0, 0, 0, 0, 1.0),
     ];
     d.type_definitions = vec![
@@ -393,6 +434,9 @@ fn header() -> ModelDescription {
         EnumType::new("PenaltyForm", "limit penalty of Eq. 14-15")
             .item("vanishing_inside", PENALTY_VANISHING, "(sin/2 + 1/2)^100: 1 at a limit, ~0 inside")
             .item("as_printed", PENALTY_AS_PRINTED, "(sin/2 + 1)^100 as printed in the paper"),
+        EnumType::new("SegmentModel", "where the arm's segments come from")
+            .item("body_fractions", SEGMENTS_BODY_FRACTIONS, "Eq. 7-9: fractions of body_mass and body_height, uniform cylinders")
+            .item("given", SEGMENTS_GIVEN, "the upper_arm.* and forearm.* parameters (a human model's own)"),
         EnumType::new("LoadSource", "what drives the fatigue")
             .item("arm", LOAD_ARM, "the built-in arm: load = max(0, -tau) of its inverse dynamics")
             .item("external", LOAD_EXTERNAL, "the inputs shoulder.torque, elbow.torque: load = max(0, torque)"),
