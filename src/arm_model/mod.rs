@@ -426,19 +426,57 @@ impl ArmModel {
     #[inline(never)]
     fn evaluate_drivers(&self) -> Result<&Drivers> {
         let inputs = &self.inputs;
-        let loads = match self.params.load_source {
+        // `moments` adds up every torque the loads come from: it is finite
+        // iff each of them is.
+        let (loads, moments) = match self.params.load_source {
             // Flexion is negative q in this chain, so the flexion moment is −τ.
             LoadSource::Arm => {
                 let tau = self.tau();
-                [flexion_load(-tau[0]), flexion_load(-tau[3])]
+                ([flexion_load(-tau[0]), flexion_load(-tau[3])], tau.iter().sum::<f64>())
             }
-            LoadSource::External => inputs.external_torque.map(flexion_load),
+            LoadSource::External => {
+                let m = inputs.external_torque;
+                (m.map(flexion_load), m[SHOULDER] + m[ELBOW])
+            }
         };
         let strengths = match self.fixed_strengths {
             Some(s) => s,
             None => self.params.strength.strengths(inputs.q[0], inputs.q[3], self.params.strength_z)?,
         };
-        Ok(keep(&self.parts.drivers, Drivers::new(loads, strengths)))
+        let drivers = Drivers::new(loads, strengths);
+        // A NaN or infinite torque is an error, never a zero load (max(0, NaN)
+        // is 0), and so is a load ratio that overflows: one test for both (the
+        // stress index is finite iff both ratios are).
+        if !(moments + drivers.stress_index).is_finite() {
+            let [shoulder, elbow] = drivers.load_ratios; // copied on this path only
+            return Err(self.not_finite([shoulder, elbow, drivers.stress_index]));
+        }
+        Ok(keep(&self.parts.drivers, drivers))
+    }
+
+    /// The error of [`ArmModel::evaluate_drivers`]: the first torque, load
+    /// ratio or stress index that is not finite (the largest torque if only
+    /// their sum overflowed).
+    #[cold]
+    #[inline(never)]
+    fn not_finite(&self, ratios: [f64; 3]) -> Error {
+        let (names, moments): (&[&'static str], &[f64]) = match self.params.load_source {
+            LoadSource::Arm => (&["torque τ1", "torque τ2", "torque τ3", "torque τ4", "torque τ5"], self.tau()),
+            LoadSource::External => {
+                (&["external shoulder torque", "external elbow torque"], &self.inputs.external_torque)
+            }
+        };
+        let named = names
+            .iter()
+            .zip(moments)
+            .chain(["shoulder load ratio", "elbow load ratio", "stress index"].iter().zip(&ratios));
+        let (name, &value) = (named.clone().find(|(_, v)| !v.is_finite()))
+            .unwrap_or_else(|| named.max_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).unwrap_or((&"torque", &0.0)));
+        Error::InvalidParameter {
+            name,
+            value,
+            expected: "a finite number (the inputs and parameters overflow the model)",
+        }
     }
 
     /// The arm's actuator torques [N·m] (computed whatever the [`LoadSource`],
@@ -776,5 +814,54 @@ mod step_factor_tests {
                 assert!(same(model.state()[j], state[j]), "step {i}, joint {j}");
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod overflow_tests {
+    use super::*;
+
+    fn message(e: Error) -> String {
+        e.to_string()
+    }
+
+    /// A finite input or parameter that overflows the dynamics is refused with
+    /// the quantity named, never read as a zero load (max(0, NaN) = 0), and
+    /// changes nothing.
+    #[test]
+    fn non_finite_torques_and_ratios_are_errors() {
+        let mut model = ArmModel::new(ArmParameters::default()).unwrap();
+        let before = *model.inputs();
+        let mut qd = before.qd;
+        qd[1] = 1e200; // ω² overflows: every torque is NaN
+        let e = model.set_inputs(ArmInputs { qd, ..before }).unwrap_err();
+        assert!(message(e).starts_with("invalid torque τ1 = NaN: expected a finite number"));
+        assert_eq!(*model.inputs(), before);
+        assert_eq!(
+            model.drivers().unwrap().loads,
+            ArmModel::new(ArmParameters::default()).unwrap().drivers().unwrap().loads
+        );
+
+        // The same through the importer's path: one input set in place, then a step.
+        model.set_input(ArmInput::LOAD_MASS, 1e308);
+        let e = model.step(600.0, false).unwrap_err();
+        assert!(message(e).contains("torque τ"));
+        assert_eq!(model.state(), [JointState::FRESH; 2]);
+
+        for params in [
+            ArmParameters { gravity: 1e308, ..ArmParameters::default() },
+            ArmParameters { tool_offset: 1e308, ..ArmParameters::default() },
+        ] {
+            assert!(message(ArmModel::new(params).unwrap_err()).contains("torque τ"));
+        }
+
+        // External moments: a load that overflows its strength (ratio² = inf).
+        let params = ArmParameters { load_source: LoadSource::External, ..ArmParameters::default() };
+        let mut model = ArmModel::new(params).unwrap();
+        let e = model.set_inputs(ArmInputs { external_torque: [1e160, 0.0], ..ArmInputs::default() }).unwrap_err();
+        assert!(message(e).starts_with("invalid stress index = inf"));
+        assert_eq!(model.drivers().unwrap().loads, [0.0, 0.0]);
+        model.set_input(ArmInput::external_torque(ELBOW as u8), f64::NAN);
+        assert!(message(model.step(1.0, false).unwrap_err()).starts_with("invalid external elbow torque = NaN"));
     }
 }
