@@ -65,13 +65,13 @@ fn holes_before_exhaustion_match_a_brute_force_simulation() {
                     break None;
                 }
             };
-            assert_eq!(m.holes_before_exhaustion(SHIFT), expected, "rest {rest} z {z}");
+            assert_eq!(m.holes_before_exhaustion(SHIFT).unwrap(), expected, "rest {rest} z {z}");
         }
     }
     // Continuous work: floor(ET / 30 s) holes.
     let f = ratio(0.0);
     let m = CycleModel::new(Schedule::new(30.0, 0.0).unwrap(), f, r, RecoveryMode::Paper).unwrap();
-    assert_eq!(m.holes_before_exhaustion(SHIFT), Some((endurance_time(f, r.fatigue) / 30.0).floor() as u64));
+    assert_eq!(m.holes_before_exhaustion(SHIFT).unwrap(), Some((endurance_time(f, r.fatigue) / 30.0).floor() as u64));
 }
 
 #[test]
@@ -104,11 +104,88 @@ fn shortest_rest_is_the_boundary_of_sustainability() {
     assert!(shortest_rest(30.0, 0.99, r, RecoveryMode::Paper, None).is_err());
 }
 
+/// The closed-form lowest capacity of cycle n (x* + y*αⁿ through the work
+/// phase) against stepping the cycles one by one with the exact stepper.
+#[test]
+fn the_closed_form_cycle_map_equals_stepping() {
+    let r = Rates::paper();
+    for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
+        for (work, rest, f) in [(30.0, 30.0, ratio(0.0)), (30.0, 5.0, ratio(-1.0)), (0.5, 0.0, 0.2), (10.0, 60.0, 0.9)]
+        {
+            let m = CycleModel::new(Schedule::new(work, rest).unwrap(), f, r, mode).unwrap();
+            let mut s = JointState::FRESH;
+            for n in 0..3000u32 {
+                let end = m.cycle(&s);
+                let (stepped, closed) = (end.after_work.capacity, m.lowest_in_cycle(n as f64));
+                // Stepping rounds twice a cycle: 3000 cycles drift by about 1e-13.
+                assert!(rel(closed, stepped) < 1e-12, "{mode:?} {work} {rest} {f} n {n}: {stepped} vs {closed}");
+                s = end.after_rest;
+            }
+        }
+    }
+}
+
+/// Horizons too long to loop over cycle by cycle (the loop would run 10¹⁰
+/// to 10³⁰⁷ times) are answered in closed form.
+#[test]
+fn long_horizons_cost_no_more_than_short_ones() {
+    let r = Rates::paper();
+    // A work phase of 10⁻³⁰⁰ s: e^{−k f w} rounds to 1, yet the long-run rest
+    // is the closed form's r = −(ln1p(expm1(−c)/(1 − f)) + c)/R ≈ c f/((1 − f) R)
+    // with c = k f w (first order in c), here c/R.
+    let c = r.fatigue * 0.5 * 1e-300;
+    let long_run = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, None).unwrap();
+    assert!(rel(long_run, c / r.recovery) < 1e-12, "{long_run}");
+    // Over 10⁷ s (about 10³⁰⁷ cycles) the bisection's answer, to 1e-9 s.
+    let shift = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap();
+    assert!(shift > 0.0 && shift <= 1e-9, "{shift}");
+    // 10 ms holes over 10⁷ s (10⁹ cycles): settled, so the long-run closed form to 1e-9 s.
+    let long_run = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, None).unwrap();
+    let shift = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap();
+    assert!((shift - long_run).abs() <= 2e-9 && long_run > 1e-3, "{shift} vs {long_run}");
+    // Holes before exhaustion over 10¹² s of 30 s / 5 s at −1 SD: the same
+    // count as over one shift (the shoulder gives out within it).
+    let m = CycleModel::new(Schedule::new(30.0, 5.0).unwrap(), ratio(-1.0), r, RecoveryMode::Paper).unwrap();
+    let within_shift = m.holes_before_exhaustion(SHIFT).unwrap();
+    assert!(within_shift.is_some());
+    assert_eq!(m.holes_before_exhaustion(1e12).unwrap(), within_shift);
+    assert!(m.holes_before_exhaustion(f64::INFINITY).is_err());
+    // Sustainable over 2⁶³ cycles is sustainable in the long run.
+    for rest in [5.0, 30.0] {
+        let m = CycleModel::new(Schedule::new(30.0, rest).unwrap(), ratio(0.0), r, RecoveryMode::Paper).unwrap();
+        assert_eq!(m.sustainable(Some(1 << 63)), m.sustainable(None), "rest {rest}");
+    }
+}
+
+/// A recovery so slow that the shortest rest exceeds the largest double is
+/// an error, not an endless doubling; a finite one far beyond the old
+/// bisection bound (10⁹ s) is found; over a shift, the rest that leaves
+/// too few cycles to exhaust the joint.
+#[test]
+fn shortest_rests_beyond_any_bound() {
+    let f = 0.3;
+    let slow = |recovery| Rates { fatigue: Rates::paper().fatigue, recovery };
+    let m = |rest, recovery| {
+        CycleModel::new(Schedule::new(30.0, rest).unwrap(), f, slow(recovery), RecoveryMode::Simultaneous).unwrap()
+    };
+    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, None).unwrap();
+    assert!(rest > 1e9, "{rest}");
+    assert!(m(rest, 1e-12).sustainable(None) && !m(rest * (1.0 - 1e-6), 1e-12).sustainable(None));
+    // Over a shift without recovery, x after n holes is about e^{−0.15 n}: 8
+    // holes stay above f = 0.3, 9 do not, so the rest leaves 8 cycles:
+    // ⌈28800/(30 + r)⌉ = 8 from r = 28800/8 − 30 = 3570 s.
+    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, Some(SHIFT)).unwrap();
+    assert!((rest - 3570.0).abs() < 1e-5, "{rest}");
+    assert!(shortest_rest(30.0, f, slow(5e-324), RecoveryMode::Simultaneous, None).is_err());
+    assert!(shortest_rest(30.0, f64::NAN, Rates::paper(), RecoveryMode::Paper, None).is_err());
+    assert!(shortest_rest(30.0, f, Rates::paper(), RecoveryMode::Paper, Some(0.0)).is_err());
+}
+
 mod shift {
     use super::rel;
     use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, ELBOW, SHOULDER};
     use armfatigue::muscle::fatigue::{JointState, Rates};
-    use armfatigue::muscle::schedule::{holes_in_shift, run_shift, Schedule, SHIFT};
+    use armfatigue::muscle::schedule::{holes_in_shift, run_shift, Schedule, MAX_SHIFT_HOLES, SHIFT};
 
     fn arm(mass: f64, height: f64, z: [f64; 2], load: f64) -> ArmModel {
         let params = ArmParameters { body_mass: mass, body_height: height, strength_z: z, ..ArmParameters::default() };
@@ -145,7 +222,7 @@ mod shift {
                     for rest in [0.0, 5.0, 10.0, 30.0, 60.0] {
                         let mut m = arm(mass, height, z, load);
                         let schedule = Schedule::new(30.0, rest).unwrap();
-                        let n = holes_in_shift(&schedule, SHIFT);
+                        let n = holes_in_shift(&schedule, SHIFT).unwrap();
                         let i = m.instant().unwrap();
                         let ends = [SHOULDER, ELBOW].map(|j| closed_form(i.load_ratio(j), 30.0, rest, n));
                         let out = run_shift(&mut m, &schedule, SHIFT).unwrap();
@@ -204,12 +281,41 @@ mod shift {
     #[test]
     fn holes_are_those_whose_work_fits() {
         let s = |rest| Schedule::new(30.0, rest).unwrap();
-        assert_eq!(holes_in_shift(&s(30.0), SHIFT), 480);
-        assert_eq!(holes_in_shift(&s(0.0), SHIFT), 960);
-        assert_eq!(holes_in_shift(&s(30.0), 29.0), 0);
-        assert_eq!(holes_in_shift(&s(30.0), 30.0), 1);
-        assert_eq!(holes_in_shift(&s(30.0), 90.0), 2);
-        assert_eq!(holes_in_shift(&s(1e9), SHIFT), 1);
+        assert_eq!(holes_in_shift(&s(30.0), SHIFT).unwrap(), 480);
+        assert_eq!(holes_in_shift(&s(0.0), SHIFT).unwrap(), 960);
+        assert_eq!(holes_in_shift(&s(30.0), 29.0).unwrap(), 0);
+        assert_eq!(holes_in_shift(&s(30.0), 30.0).unwrap(), 1);
+        assert_eq!(holes_in_shift(&s(30.0), 90.0).unwrap(), 2);
+        assert_eq!(holes_in_shift(&s(1e9), SHIFT).unwrap(), 1);
+        // Counts that do not fit (they wrapped to 0 as floor(...) as u64 + 1).
+        for (work, rest, duration) in [(30.0, 30.0, 1e308), (1e-300, 0.0, 600.0), (5e-324, 0.0, 1.0)] {
+            let e = holes_in_shift(&Schedule::new(work, rest).unwrap(), duration).unwrap_err();
+            assert!(e.to_string().starts_with("invalid holes in the shift = "), "{e}");
+        }
+        assert!(holes_in_shift(&s(30.0), f64::INFINITY).is_err());
+    }
+
+    /// At most MAX_SHIFT_HOLES holes per call: 30 s / 30 s over 10¹² s
+    /// (1.7·10¹⁰ holes) is refused and changes nothing; 10⁶ holes of 1 s run.
+    #[test]
+    fn at_most_a_million_holes() {
+        let mut m = arm(70.0, 1.70, [0.0; 2], 2.5);
+        let tired = [JointState { capacity: 0.8, fatigue_index: 3.0 }; 2];
+        m.set_state(tired).unwrap();
+        let e = run_shift(&mut m, &Schedule::new(30.0, 30.0).unwrap(), 1e12).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid holes in the shift = 16666666667: expected at most 1000000 holes (MAX_SHIFT_HOLES)"
+        );
+        assert_eq!(m.state(), tired);
+        let one_second = Schedule::new(1.0, 0.0).unwrap();
+        assert_eq!(holes_in_shift(&one_second, MAX_SHIFT_HOLES as f64).unwrap(), MAX_SHIFT_HOLES);
+        assert!(run_shift(&mut m, &one_second, MAX_SHIFT_HOLES as f64 + 1.0).is_err());
+        // 2.5 kg, from 0.8 of Γmax: the shoulder gives out at ln(0.8/f)/(k f).
+        let out = run_shift(&mut m, &one_second, MAX_SHIFT_HOLES as f64).unwrap();
+        assert_eq!(out.holes_planned, MAX_SHIFT_HOLES);
+        let f = m.instant().unwrap().load_ratio(SHOULDER);
+        assert!(rel(out.exhaustion.unwrap().time, (0.8 / f).ln() / (Rates::paper().fatigue * f)) < 1e-9);
     }
 
     #[test]

@@ -145,7 +145,7 @@ fn holes_are_floor_of_endurance_over_30_s() {
         for (n, z) in Z.iter().enumerate() {
             let es = endurance_time(ls / (TABLE5_SHOULDER.mean + z * TABLE5_SHOULDER.sd), k);
             let ee = endurance_time(le / (TABLE5_ELBOW.mean + z * TABLE5_ELBOW.sd), k);
-            let h = holes(es.min(ee), 30.0);
+            let h = holes(es.min(ee), 30.0).unwrap();
             // The printed counts mix rounding and truncation (NOTES.md): the
             // floor is the printed count or one less.
             assert!(h == t.holes[n] || h + 1 == t.holes[n], "{h} vs {}", t.holes[n]);

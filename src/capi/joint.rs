@@ -171,7 +171,7 @@ pub unsafe extern "C" fn af_holes(endurance: f64, hole_time: f64, out: *mut u64)
             return Err(invalid(format!("invalid endurance = {endurance}: expected a number >= 0")));
         }
         positive("hole time", hole_time)?;
-        out.write(endurance::holes(endurance, hole_time));
+        out.write(endurance::holes(endurance, hole_time)?);
         Ok(())
     })
 }

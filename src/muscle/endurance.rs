@@ -2,6 +2,7 @@
 //!
 //! All times in seconds, rates per second, ratios dimensionless.
 
+use crate::error::{positive, Error, Result};
 use crate::math;
 
 /// Endurance time under a constant load ratio f = Γ/Γmax from a rested joint:
@@ -23,15 +24,33 @@ pub fn endurance_time_from(capacity: f64, load_ratio: f64, fatigue_rate: f64) ->
     }
 }
 
-/// Holes completed in continuous work: `floor(ET / hole_time)`.
-/// (Table 6 prints counts that mix rounding and truncation; NOTES.md.)
-pub fn holes(endurance: f64, hole_time: f64) -> u64 {
-    if endurance.is_finite() {
-        (endurance / hole_time).floor() as u64
-    } else {
-        u64::MAX
+/// Holes completed in continuous work: `floor(ET / hole_time)`, `u64::MAX`
+/// for an infinite endurance. Table 6 prints counts that mix rounding and
+/// truncation. An error unless `endurance` ≥ 0 (or +∞) and `hole_time` > 0,
+/// and when the count does not fit in a `u64` (2⁶⁴ holes or more; the
+/// largest double below 2⁶⁴ is 2⁶⁴ − 2048, so a finite count is never read
+/// as the `u64::MAX` of an infinite endurance).
+pub fn holes(endurance: f64, hole_time: f64) -> Result<u64> {
+    if endurance.is_nan() || endurance < 0.0 {
+        return Err(Error::InvalidParameter { name: "endurance", value: endurance, expected: "a number >= 0" });
     }
+    positive("hole time", hole_time)?;
+    if endurance == f64::INFINITY {
+        return Ok(u64::MAX);
+    }
+    let n = (endurance / hole_time).floor();
+    if n >= TWO_TO_THE_64 {
+        return Err(Error::InvalidParameter {
+            name: "hole count endurance/hole time",
+            value: n,
+            expected: "fewer than 2^64 holes",
+        });
+    }
+    Ok(n as u64)
 }
+
+/// 2⁶⁴ as a double, exactly.
+const TWO_TO_THE_64: f64 = 18_446_744_073_709_551_616.0;
 
 /// Fatigue level ln(Γmax/Γcem) after `t` seconds of constant load from rest:
 /// `k f t` — Table 6's "U of 30 s" (with t = 30 s, k = 1 min⁻¹).
@@ -83,6 +102,19 @@ mod tests {
         assert_eq!(endurance_time(0.0, 1.0), f64::INFINITY);
         assert_eq!(endurance_time(1.0, 1.0), 0.0);
         assert_eq!(recovery_time(1.0, 0.99, 1.0), 0.0);
-        assert_eq!(holes(f64::INFINITY, 30.0), u64::MAX);
+        assert_eq!(holes(f64::INFINITY, 30.0), Ok(u64::MAX));
+    }
+
+    #[test]
+    fn hole_counts_fit_or_are_refused() {
+        assert_eq!(holes(233.984, 30.0), Ok(7));
+        assert_eq!(TWO_TO_THE_64, 2f64.powi(64));
+        // The largest double below 2⁶⁴ is a count; 2⁶⁴ is not.
+        let below = f64::from_bits(TWO_TO_THE_64.to_bits() - 1);
+        assert_eq!(holes(below, 1.0), Ok(u64::MAX - 2047));
+        assert!(holes(TWO_TO_THE_64, 1.0).is_err());
+        for (endurance, hole_time) in [(1e300, 1.0), (1.0, 5e-324), (f64::NAN, 30.0), (-1.0, 30.0), (1.0, 0.0)] {
+            assert!(holes(endurance, hole_time).is_err(), "{endurance} {hole_time}");
+        }
     }
 }

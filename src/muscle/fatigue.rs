@@ -20,7 +20,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{positive, Error, Result};
+use crate::error::{non_negative, positive, Error, Result};
 use crate::math;
 use crate::units::per_minute;
 
@@ -78,7 +78,8 @@ pub struct Exertion {
 }
 
 impl Exertion {
-    /// A load Γ against a strength Γmax (both N·m); Γmax must be > 0.
+    /// A load Γ against a strength Γmax (both N·m); Γmax must be > 0 and
+    /// the ratio Γ/Γmax finite (a load that overflows its strength is refused).
     pub fn new(load: f64, strength_max: f64, resting: bool) -> Result<Self> {
         let strength_max = positive("joint strength Γmax", strength_max)?;
         if !(load.is_finite() && load >= 0.0) {
@@ -88,7 +89,15 @@ impl Exertion {
                 expected: "a finite number >= 0",
             });
         }
-        Ok(Exertion { load_ratio: load / strength_max, resting })
+        let load_ratio = load / strength_max;
+        if !load_ratio.is_finite() {
+            return Err(Error::InvalidParameter {
+                name: "load ratio Γ/Γmax",
+                value: load_ratio,
+                expected: "a finite number (the load overflows its strength)",
+            });
+        }
+        Ok(Exertion { load_ratio, resting })
     }
 
     /// The load ratio that drives fatigue (zero while resting).
@@ -117,6 +126,19 @@ impl JointState {
     /// Fatigue level ln(Γmax/Γcem) — what Table 6 prints as "U of 30 s".
     pub fn fatigue_level(&self) -> f64 {
         0.0 - math::ln(self.capacity)
+    }
+
+    /// Checks that the state is one a joint can be in: capacity in (0, 1],
+    /// U finite and ≥ 0.
+    pub fn check(&self) -> Result<()> {
+        if !(self.capacity > 0.0 && self.capacity <= 1.0) {
+            return Err(Error::InvalidParameter {
+                name: "capacity Γcem/Γmax",
+                value: self.capacity,
+                expected: "0 < capacity <= 1",
+            });
+        }
+        non_negative("fatigue index U", self.fatigue_index).map(|_| ())
     }
 }
 
@@ -195,6 +217,31 @@ impl ExponentialLaw {
 /// Advances a joint over `dt` seconds under constant `exertion`, exactly.
 pub fn step(state: &JointState, rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) -> JointState {
     StepMap::new(rates, mode, exertion, dt).apply(state)
+}
+
+/// [`step`] from a valid `state` (see [`JointState::check`]) over a finite
+/// `dt` ≥ 0, refusing a step whose end the state cannot hold: U beyond the
+/// largest double, or the capacity rounded to 0 (a loaded joint far past
+/// exhaustion: U = (e^{2kft} − 1)/(2k) from rest overflows once 2kft > 709.78).
+pub fn try_step(
+    state: &JointState,
+    rates: &Rates,
+    mode: RecoveryMode,
+    exertion: &Exertion,
+    dt: f64,
+) -> Result<JointState> {
+    state.check()?;
+    non_negative("time step dt", dt)?;
+    let end = step(state, rates, mode, exertion, dt);
+    if end.check().is_err() {
+        return Err(Error::InvalidParameter {
+            name: "time step dt",
+            value: dt,
+            expected: "a step after which U and Γcem/Γmax are representable (U overflows: the joint is \
+                       exhausted long before; take a shorter step)",
+        });
+    }
+    Ok(end)
 }
 
 /// The exact step over a fixed `dt` under a fixed exertion, with what depends
@@ -290,5 +337,51 @@ mod tests {
         assert!(Exertion::new(1.0, 0.0, false).is_err());
         assert!(Rates::new(0.0, 1.0).is_err());
         assert!(Rates::per_minute(1.0, f64::INFINITY).is_err());
+        // A load that overflows its strength: the ratio would be infinite.
+        let e = Exertion::new(1e308, 1e-300, false).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid load ratio Γ/Γmax = inf: expected a finite number (the load overflows its strength)"
+        );
+        assert_eq!(Exertion::new(1e300, 1e-8, false).unwrap().load_ratio, 1e300 / 1e-8);
+    }
+
+    #[test]
+    fn states_are_checked() {
+        assert!(JointState::FRESH.check().is_ok());
+        assert!(JointState { capacity: 5e-324, fatigue_index: f64::MAX }.check().is_ok());
+        for (capacity, fatigue_index) in [(0.0, 0.0), (1.5, 0.0), (f64::NAN, 0.0), (0.5, -1.0), (0.5, f64::INFINITY)] {
+            assert!(JointState { capacity, fatigue_index }.check().is_err(), "{capacity} {fatigue_index}");
+        }
+    }
+
+    /// Eq. 1 integrated from rest, U = (e^{2kft} − 1)/(2k), overflows once
+    /// e^{2kft} − 1 > 2k·f64::MAX, i.e. 2kft > ln(2k·MAX) = 706.4 for k = 1/60 s⁻¹:
+    /// with f = 0.5, t = 42 000 s is representable and 43 000 s is not.
+    #[test]
+    fn a_step_that_overflows_u_is_refused() {
+        let (r, work) = (Rates::paper(), Exertion { load_ratio: 0.5, resting: false });
+        let limit = (2.0 * r.fatigue * f64::MAX).ln() / (2.0 * r.fatigue * 0.5);
+        assert!(limit > 42_000.0 && limit < 43_000.0, "{limit}");
+        let s = try_step(&JointState::FRESH, &r, RecoveryMode::Paper, &work, 42_000.0).unwrap();
+        let u = (2.0 * r.fatigue * 0.5 * 42_000.0f64).exp_m1() / (2.0 * r.fatigue);
+        assert!(((s.fatigue_index - u) / u).abs() < 1e-12 && s.capacity > 0.0);
+        for dt in [43_000.0, 1e308] {
+            let e = try_step(&JointState::FRESH, &r, RecoveryMode::Paper, &work, dt).unwrap_err();
+            assert!(e.to_string().contains("U overflows"), "{e}");
+            // `step` itself returns what it computed: U infinite.
+            assert_eq!(step(&JointState::FRESH, &r, RecoveryMode::Paper, &work, dt).fatigue_index, f64::INFINITY);
+        }
+        // Resting for 1e308 s is exact: Γcem back to Γmax, U as it was.
+        let tired = JointState { capacity: 0.3, fatigue_index: 7.0 };
+        let rest = Exertion { load_ratio: 0.5, resting: true };
+        assert_eq!(
+            try_step(&tired, &r, RecoveryMode::Paper, &rest, 1e308).unwrap(),
+            JointState { capacity: 1.0, fatigue_index: 7.0 }
+        );
+        assert!(try_step(&tired, &r, RecoveryMode::Paper, &rest, f64::INFINITY).is_err());
+        assert!(
+            try_step(&JointState { capacity: 0.0, fatigue_index: 0.0 }, &r, RecoveryMode::Paper, &rest, 1.0).is_err()
+        );
     }
 }

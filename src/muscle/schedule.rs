@@ -12,8 +12,8 @@
 
 use crate::arm_model::{ArmModel, StepOutcome, ELBOW, SHOULDER};
 use crate::error::{non_negative, positive, Error, Result};
-use crate::muscle::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
 use crate::math;
+use crate::muscle::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
 
 /// Seconds in the paper's 8-hour shift.
 pub const SHIFT: f64 = 8.0 * 3600.0;
@@ -46,23 +46,74 @@ pub struct CycleModel {
     pub mode: RecoveryMode,
 }
 
-/// The capacity at the end of a phase, x' = α x + β.
+/// One phase's law x → a + (x − a) e^{−c} (c = rate × duration) as
+/// x → β + e x, with β = a (1 − e) and the deficit it adds from rest,
+/// λ = (1 − a)(1 − e), both from expm1: exact to rounding however short the
+/// phase (a phase of 10⁻³⁰⁰ s still counts).
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Affine {
-    alpha: f64,
+struct Phase {
     beta: f64,
+    loss: f64,
+    decay: f64,
+    exponent: f64,
 }
 
-impl Affine {
-    fn of(law: ExponentialLaw, dt: f64) -> Affine {
-        let alpha = math::exp(-law.rate * dt);
-        Affine { alpha, beta: law.target * (1.0 - alpha) }
-    }
-    fn then(self, next: Affine) -> Affine {
-        Affine { alpha: next.alpha * self.alpha, beta: next.alpha * self.beta + next.beta }
+impl Phase {
+    fn of(law: ExponentialLaw, dt: f64) -> Phase {
+        let exponent = law.rate * dt;
+        let fraction = -math::exp_m1(-exponent); // 1 − e
+        Phase {
+            beta: law.target * fraction,
+            loss: (1.0 - law.target) * fraction,
+            decay: math::exp(-exponent),
+            exponent,
+        }
     }
     fn apply(self, x: f64) -> f64 {
-        self.alpha * x + self.beta
+        self.beta + self.decay * x
+    }
+}
+
+/// The cycle map x' = α x + β (work, then rest) in closed form: its fixed
+/// point x* = β/(1 − α) and y* = 1 − x* (from the phases' λ, so that neither
+/// is a difference of nearly equal numbers), α = e^{−c}. From rest, the
+/// capacity at the start of cycle n is x* + y* αⁿ — for any n, even one far
+/// too large to loop over — falling monotonically to x*.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CycleMap {
+    work: Phase,
+    /// c = c_work + c_rest; 0 only when neither phase changes anything.
+    exponent: f64,
+    fixed_point: f64,
+    deficit: f64,
+}
+
+impl CycleMap {
+    fn new(work: Phase, rest: Phase) -> CycleMap {
+        let exponent = work.exponent + rest.exponent;
+        let one_minus_alpha = -math::exp_m1(-exponent);
+        let (fixed_point, deficit) = if exponent > 0.0 {
+            (
+                (rest.beta + rest.decay * work.beta) / one_minus_alpha,
+                (rest.loss + rest.decay * work.loss) / one_minus_alpha,
+            )
+        } else {
+            (1.0, 0.0)
+        };
+        CycleMap { work, exponent, fixed_point, deficit }
+    }
+
+    /// Capacity at the start of cycle `n` (0, 1, …; +∞ for the limit) from rest.
+    fn start(&self, n: f64) -> f64 {
+        if n == 0.0 || self.exponent == 0.0 {
+            return 1.0;
+        }
+        (self.fixed_point + self.deficit * math::exp(-n * self.exponent)).min(1.0)
+    }
+
+    /// The lowest capacity of cycle `n`: at the end of its work phase.
+    fn lowest(&self, n: f64) -> f64 {
+        self.work.apply(self.start(n))
     }
 }
 
@@ -74,6 +125,9 @@ pub struct CycleEnd {
     /// After the rest phase.
     pub after_rest: JointState,
 }
+
+/// 2⁵³: counts up to it are exact in a double.
+const EXACT_COUNT: f64 = 9_007_199_254_740_992.0;
 
 impl CycleModel {
     /// Checks the load ratio (finite, ≥ 0).
@@ -88,12 +142,9 @@ impl CycleModel {
     fn rest(&self) -> Exertion {
         Exertion { load_ratio: self.load_ratio, resting: true }
     }
-    fn work_map(&self) -> Affine {
-        Affine::of(ExponentialLaw::new(&self.rates, self.mode, &self.work()), self.schedule.work)
-    }
-    fn cycle_map(&self) -> Affine {
-        let rest = Affine::of(ExponentialLaw::new(&self.rates, self.mode, &self.rest()), self.schedule.rest);
-        self.work_map().then(rest)
+    fn cycle_map(&self) -> CycleMap {
+        let phase = |e: &Exertion, dt| Phase::of(ExponentialLaw::new(&self.rates, self.mode, e), dt);
+        CycleMap::new(phase(&self.work(), self.schedule.work), phase(&self.rest(), self.schedule.rest))
     }
 
     /// One cycle from `state`, exactly.
@@ -107,43 +158,68 @@ impl CycleModel {
     /// (fixed point of the cycle map), and the lowest capacity in that cycle.
     pub fn steady_state(&self) -> SteadyState {
         let m = self.cycle_map();
-        let start = if m.alpha < 1.0 { m.beta / (1.0 - m.alpha) } else { 1.0 };
-        let start = start.min(1.0);
-        SteadyState { cycle_start: start, lowest: self.work_map().apply(start) }
+        SteadyState { cycle_start: m.start(f64::INFINITY), lowest: m.lowest(f64::INFINITY) }
+    }
+
+    /// The lowest capacity in cycle `n` (0, 1, …) from a rested joint, at the
+    /// end of its work phase, in closed form: the same for n = 10¹⁰⁰ as for n = 1.
+    pub fn lowest_in_cycle(&self, n: f64) -> f64 {
+        self.cycle_map().lowest(n)
     }
 
     /// Holes (work phases) completed, from a rested joint, before Γcem falls
-    /// to the load; `None` when that does not happen within `horizon` seconds.
-    pub fn holes_before_exhaustion(&self, horizon: f64) -> Option<u64> {
-        let work = self.work_map();
-        let cycle = self.cycle_map();
-        let cycles = (horizon / self.schedule.period()).floor() as u64;
-        let mut x = 1.0;
-        for n in 0..cycles {
-            if work.apply(x) <= self.load_ratio {
-                return Some(n);
-            }
-            x = cycle.apply(x);
+    /// to the load; `None` when that does not happen within `horizon` seconds
+    /// (finite, ≥ 0). The lowest capacity falls monotonically from cycle to
+    /// cycle, so the first cycle that reaches the load is found by bisection
+    /// on the closed form (at most about 60 evaluations, whatever the
+    /// horizon). An error when that count exceeds 2⁵³ (no longer exact).
+    pub fn holes_before_exhaustion(&self, horizon: f64) -> Result<Option<u64>> {
+        non_negative("horizon", horizon)?;
+        let (m, f) = (self.cycle_map(), self.load_ratio);
+        let cycles = (horizon / self.schedule.period()).floor();
+        if cycles < 1.0 || m.lowest(cycles - 1.0) > f {
+            return Ok(None);
         }
-        None
+        // lowest(lo) > f >= lowest(hi).
+        let (mut lo, mut hi) = (0.0, cycles - 1.0);
+        if m.lowest(lo) <= f {
+            return Ok(Some(0));
+        }
+        while hi - lo > 1.0 {
+            let mid = (0.5 * (lo + hi)).floor();
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if m.lowest(mid) <= f {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        if hi > EXACT_COUNT {
+            return Err(Error::InvalidParameter {
+                name: "holes before exhaustion",
+                value: hi,
+                expected: "at most 2^53 holes (a shorter horizon)",
+            });
+        }
+        Ok(Some(hi as u64))
     }
 
     /// Whether Γcem stays above the load over `cycles` cycles from rest
-    /// (`None` = forever).
+    /// (`None` = forever), in closed form: the lowest capacity of the last
+    /// of them (of the settled cycle) is above the load.
     pub fn sustainable(&self, cycles: Option<u64>) -> bool {
+        self.sustained(cycles.map(|n| n as f64))
+    }
+
+    /// [`CycleModel::sustainable`] with the cycles counted in a double.
+    fn sustained(&self, cycles: Option<f64>) -> bool {
+        let m = self.cycle_map();
         match cycles {
-            None => self.steady_state().lowest > self.load_ratio && self.work_map().apply(1.0) > self.load_ratio,
-            Some(n) => {
-                let (work, cycle) = (self.work_map(), self.cycle_map());
-                let mut x = 1.0;
-                for _ in 0..n {
-                    if work.apply(x) <= self.load_ratio {
-                        return false;
-                    }
-                    x = cycle.apply(x);
-                }
-                true
-            }
+            Some(n) if n < 1.0 => true,
+            Some(n) => m.lowest(n - 1.0) > self.load_ratio,
+            None => m.lowest(f64::INFINITY) > self.load_ratio && m.lowest(0.0) > self.load_ratio,
         }
     }
 }
@@ -158,14 +234,20 @@ pub struct SteadyState {
 }
 
 /// The shortest rest per work phase for which Γcem never falls to the load:
-/// over a shift of `horizon` seconds (cycles that start within it), or in the
-/// long run (`horizon = None`). An error when one work phase alone exhausts
-/// the joint (no rest helps).
+/// over a shift of `horizon` seconds (> 0; the cycles that start within it),
+/// or in the long run (`horizon = None`). An error when one work phase alone
+/// exhausts the joint (no rest helps: with an unbounded rest every hole
+/// starts rested), or when the answer exceeds the largest double.
 ///
 /// In the paper's mode the long-run answer has a closed form: with
 /// E = e^{−k f w}, the steady lowest capacity E(1 − e^{−R r})/(1 − E e^{−R r})
-/// exceeds f when r > −ln((E − f)/(E (1 − f)))/R. Otherwise bisection on r
-/// (the lowest capacity grows with r), to 1e-9 s.
+/// exceeds f when r > −ln((E − f)/(E (1 − f)))/R, evaluated as
+/// −(ln1p(expm1(−k f w)/(1 − f)) + k f w)/R so that a tiny work phase gives
+/// its tiny rest, not 0. Otherwise bisection on r (the lowest capacity grows
+/// with r), to 1e-9 relative, on the closed-form cycle map: the cost does not
+/// depend on the horizon (each evaluation is a few exponentials; from
+/// max(w, 1 s), the rest doubles until enough, then halves its interval
+/// about 30 times).
 pub fn shortest_rest(
     work: f64,
     load_ratio: f64,
@@ -174,17 +256,21 @@ pub fn shortest_rest(
     horizon: Option<f64>,
 ) -> Result<f64> {
     let schedule = Schedule::new(work, 0.0)?;
-    let model = |rest: f64| CycleModel { schedule: Schedule { rest, ..schedule }, load_ratio, rates, mode };
+    let f = non_negative("load ratio", load_ratio)?;
+    if let Some(h) = horizon {
+        positive("horizon", h)?;
+    }
+    let model = |rest: f64| CycleModel { schedule: Schedule { rest, ..schedule }, load_ratio: f, rates, mode };
     let ok = |rest: f64| {
         let m = model(rest);
-        let cycles = horizon.map(|h| (h / m.schedule.period()).ceil() as u64);
-        m.sustainable(cycles)
+        m.sustained(horizon.map(|h| (h / m.schedule.period()).ceil()))
     };
-    if load_ratio <= 0.0 || ok(0.0) {
+    if f == 0.0 || ok(0.0) {
         return Ok(0.0);
     }
-    let first = math::exp(-rates.fatigue * load_ratio * work);
-    if mode == RecoveryMode::Paper && first <= load_ratio || !ok(1e9) {
+    // A rest long enough restores Γmax before every hole: then the first
+    // hole, from rest, is the lowest.
+    if model(0.0).lowest_in_cycle(0.0) <= f {
         return Err(Error::InvalidParameter {
             name: "work time",
             value: work,
@@ -192,11 +278,18 @@ pub fn shortest_rest(
         });
     }
     if mode == RecoveryMode::Paper && horizon.is_none() {
-        let e = first;
-        return Ok(-math::ln((e - load_ratio) / (e * (1.0 - load_ratio))) / rates.recovery);
+        let c = rates.fatigue * f * work;
+        return Ok(-(math::ln_1p(math::exp_m1(-c) / (1.0 - f)) + c) / rates.recovery);
     }
     let (mut lo, mut hi) = (0.0, work.max(1.0));
     while !ok(hi) {
+        if hi > f64::MAX / 2.0 {
+            return Err(Error::InvalidParameter {
+                name: "recovery rate R",
+                value: rates.recovery,
+                expected: "a rate whose shortest rest is finite (it exceeds the largest double)",
+            });
+        }
         lo = hi;
         hi *= 2.0;
     }
@@ -212,16 +305,30 @@ pub fn shortest_rest(
 }
 
 /// Work phases (holes) of `schedule` whose work fits in a shift of
-/// `duration` seconds: hole i spans [i·period, i·period + work], so
-/// n = ⌊(duration − work)/period⌋ + 1, and 0 when `duration` < work. (The
+/// `duration` seconds (finite, ≥ 0): hole i spans [i·period, i·period + work],
+/// so n = ⌊(duration − work)/period⌋ + 1, and 0 when `duration` < work. (The
 /// floor has 10⁻¹² added, so that a hole ending exactly at the end of the
-/// shift counts despite rounding.)
-pub fn holes_in_shift(schedule: &Schedule, duration: f64) -> u64 {
-    if duration.is_nan() || duration < schedule.work {
-        return 0;
+/// shift counts despite rounding.) An error when n exceeds 2⁵³ (a count no
+/// longer exact in a double, let alone one to run).
+pub fn holes_in_shift(schedule: &Schedule, duration: f64) -> Result<u64> {
+    non_negative("shift duration", duration)?;
+    if duration < schedule.work {
+        return Ok(0);
     }
-    ((duration - schedule.work) / schedule.period() + 1e-12).floor() as u64 + 1
+    let n = ((duration - schedule.work) / schedule.period() + 1e-12).floor() + 1.0;
+    if !(n <= EXACT_COUNT) {
+        return Err(Error::InvalidParameter {
+            name: "holes in the shift",
+            value: n,
+            expected: "at most 2^53 holes (a longer work or rest, or a shorter shift)",
+        });
+    }
+    Ok(n as u64)
 }
+
+/// Most holes [`run_shift`] runs in one call: 10⁶, that is at most 2·10⁶ − 1
+/// exact steps (each work phase and each rest phase but the last is one).
+pub const MAX_SHIFT_HOLES: u64 = 1_000_000;
 
 /// How a shift ended (see [`run_shift`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -253,22 +360,42 @@ impl ShiftOutcome {
 
 /// Runs `schedule` on `model` over a shift of `duration` seconds (≥ 0) from
 /// the model's current fatigue state, under its current inputs: for each of
-/// the [`holes_in_shift`] holes, `resting` off and one exact step of `work`
-/// seconds that stops at exhaustion; then, except after the last hole and
-/// when the rest is 0, `resting` on and one step of `rest` seconds. Stops at
-/// the first exhaustion (a load at or above the strength stops at time 0).
+/// the [`holes_in_shift`] holes (at most [`MAX_SHIFT_HOLES`]), `resting` off
+/// and one exact step of `work` seconds that stops at exhaustion; then, except
+/// after the last hole and when the rest is 0, `resting` on and one step of
+/// `rest` seconds. Stops at the first exhaustion (a load at or above the
+/// strength stops at time 0).
 ///
 /// Phase times are summed in order from 0 (t += work, t += rest), so the
 /// exhaustion time is the one an FMU importer stepping the same phases
 /// reports as its last successful time. On return the model holds the state
 /// at the end of the shift or at exhaustion and its `resting` input as it
-/// was on entry. On error (a bad schedule or duration) nothing changes.
+/// was on entry. On error (a bad schedule or duration, more holes than
+/// [`MAX_SHIFT_HOLES`], or a state that overflows on the way) nothing changes.
 pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Result<ShiftOutcome> {
     let schedule = Schedule::new(schedule.work, schedule.rest)?;
-    non_negative("shift duration", duration)?;
+    let holes_planned = holes_in_shift(&schedule, duration)?;
+    if holes_planned > MAX_SHIFT_HOLES {
+        return Err(Error::InvalidParameter {
+            name: "holes in the shift",
+            value: holes_planned as f64,
+            expected: "at most 1000000 holes (MAX_SHIFT_HOLES)",
+        });
+    }
     model.drivers()?;
-    let resting = model.inputs().resting;
-    let holes_planned = holes_in_shift(&schedule, duration);
+    let (state, resting) = (model.state(), model.inputs().resting);
+    let outcome = run_holes(model, &schedule, holes_planned)
+        .and_then(|o| model.state().iter().try_for_each(JointState::check).map(|()| o));
+    model.set_resting(resting);
+    if outcome.is_err() {
+        // The state it had: valid, so restoring it cannot fail.
+        let _ = model.set_state(state);
+    }
+    outcome
+}
+
+/// The loop of [`run_shift`].
+fn run_holes(model: &mut ArmModel, schedule: &Schedule, holes_planned: u64) -> Result<ShiftOutcome> {
     let mut outcome = ShiftOutcome { holes_planned, holes_completed: 0, exhaustion: None };
     let mut t = 0.0;
     for hole in 0..holes_planned {
@@ -287,6 +414,5 @@ pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Re
             t += schedule.rest;
         }
     }
-    model.set_resting(resting);
     Ok(outcome)
 }
