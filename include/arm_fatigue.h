@@ -9,10 +9,15 @@
  * - Units are SI: s, m, kg, N, N·m, rad. Rates are per second unless the name
  *   says per_min. Equation numbers refer to the paper.
  * - Every function but af_last_error_message() and af_arm_free() returns an
- *   AfStatus. On anything but AF_OK no output has been written and
- *   af_last_error_message() describes the failure. NULL pointers give
- *   AF_ERROR_NULL_POINTER; NaN, infinite or out-of-domain values give
- *   AF_ERROR_INVALID_ARGUMENT; an internal panic gives AF_ERROR_PANIC.
+ *   AfStatus. On anything but AF_OK no output has been written, an AfArm is
+ *   as it was, and af_last_error_message() describes the failure. NULL
+ *   pointers give AF_ERROR_NULL_POINTER; NaN, infinite or out-of-range values
+ *   (each argument's range is in its documentation) and finite values whose
+ *   result would overflow (a NaN or an infinity the model would compute) give
+ *   AF_ERROR_INVALID_ARGUMENT; an internal panic gives AF_ERROR_PANIC. No call
+ *   returns AF_OK with a NaN or an infinity its documentation does not name.
+ * - Every call's cost is bounded: constant, unless its documentation states
+ *   a bound (af_stress_index, af_shortest_rest, af_arm_run_shift).
  * - The last error message is kept per thread (the only global state of the
  *   library, its errno); it is valid until the next failing call on the same
  *   thread.
@@ -45,9 +50,27 @@
 #define AF_JOINT_ELBOW_BIT 2
 
 /**
- * Longest finite `horizon_s` accepted by `af_shortest_rest` [s] (about 116 days).
+ * Longest time span [s] any function accepts: a step, a work or rest phase,
+ * a shift, a horizon, the endurance cap (10⁷ s, about 116 days).
  */
 #define AF_MAX_HORIZON 1.0e7
+
+/**
+ * Most holes (work phases) `af_arm_run_shift` runs in one call: 10⁶, that
+ * is at most 2·10⁶ − 1 exact steps.
+ */
+#define AF_MAX_SHIFT_HOLES 1000000
+
+/**
+ * Slowest fatigue or recovery rate accepted [1/s] (6·10⁻⁵ per minute; the
+ * paper's are 1/60 and 0.04 per second).
+ */
+#define AF_MIN_RATE 1.0e-6
+
+/**
+ * Fastest fatigue or recovery rate accepted [1/s] (60 per minute).
+ */
+#define AF_MAX_RATE 1.0
 
 /**
  * Status returned by every `af_` function (except `af_last_error_message`
@@ -64,7 +87,10 @@ typedef enum AfStatus {
    */
   AF_ERROR_NULL_POINTER = 1,
   /**
-   * An argument was NaN, infinite or outside its documented domain.
+   * An argument was NaN, infinite or outside its documented range, or the
+   * arguments together would take a result or the arm's state beyond what
+   * a double holds (an overflow: a NaN or an infinity the model would have
+   * produced), or the call would cost more than its documented bound.
    */
   AF_ERROR_INVALID_ARGUMENT = 2,
   /**
@@ -76,7 +102,9 @@ typedef enum AfStatus {
 /**
  * An arm: its parameters, current inputs and the fatigue state of shoulder
  * and elbow. Opaque; created by `af_arm_new`, owned by the caller, released
- * by `af_arm_free`. Not for use from two threads at once.
+ * by `af_arm_free`. Not for use from two threads at once. Every call leaves
+ * it with finite outputs (`af_arm_outputs`): a call that would make one of
+ * them NaN or infinite fails and leaves the arm as it was.
  */
 typedef struct AfArm AfArm;
 
@@ -100,7 +128,8 @@ typedef int AfRecoveryMode;
 
 /**
  * Everything fixed for an arm. `af_arm_parameters_default` fills in the
- * paper's values; change fields from there.
+ * paper's values; change fields from there. Each field has its range;
+ * `af_arm_new` refuses a value outside it, naming the field.
  */
 typedef struct AfArmParameters {
   /**
@@ -112,11 +141,12 @@ typedef struct AfArmParameters {
    */
   double body_height;
   /**
-   * Gravity g [m/s²], > 0 (paper: 9.81).
+   * Gravity g [m/s²], in (0, 100] (paper: 9.81).
    */
   double gravity;
   /**
-   * Tool's centre of mass beyond the wrist on the forearm axis [m], ≥ 0 (0.02).
+   * Tool's centre of mass beyond the wrist on the forearm axis [m], in
+   * [0, 3] (0.02).
    */
   double tool_offset;
   /**
@@ -124,19 +154,20 @@ typedef struct AfArmParameters {
    */
   AfLoadSource load_source;
   /**
-   * Shoulder fatigue rate k [1/min], > 0 (Table 1: 1).
+   * Shoulder fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and
+   * `AF_MAX_RATE` per second; Table 1: 1).
    */
   double shoulder_fatigue_rate_per_min;
   /**
-   * Shoulder recovery rate R [1/min], > 0 (Table 1: 2.4).
+   * Shoulder recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
    */
   double shoulder_recovery_rate_per_min;
   /**
-   * Elbow fatigue rate k [1/min], > 0 (Table 1: 1).
+   * Elbow fatigue rate k [1/min], in [6e-5, 60] (Table 1: 1).
    */
   double elbow_fatigue_rate_per_min;
   /**
-   * Elbow recovery rate R [1/min], > 0 (Table 1: 2.4).
+   * Elbow recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
    */
   double elbow_recovery_rate_per_min;
   /**
@@ -152,19 +183,20 @@ typedef struct AfArmParameters {
    */
   AfStrengthMode strength_mode;
   /**
-   * Shoulder flexion strength mean [N·m] (Table 5: 75.620), fixed mode.
+   * Shoulder flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.620),
+   * fixed mode; mean + z·SD must be > 0.
    */
   double shoulder_mean;
   /**
-   * Shoulder flexion strength SD [N·m] (Table 5: 17.476), fixed mode.
+   * Shoulder flexion strength SD [N·m], in [0, 10⁴] (Table 5: 17.476), fixed mode.
    */
   double shoulder_sd;
   /**
-   * Elbow flexion strength mean [N·m] (Table 5: 75.141), fixed mode.
+   * Elbow flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.141), fixed mode.
    */
   double elbow_mean;
   /**
-   * Elbow flexion strength SD [N·m] (Table 5: 18.470), fixed mode.
+   * Elbow flexion strength SD [N·m], in [0, 10⁴] (Table 5: 18.470), fixed mode.
    */
   double elbow_sd;
   /**
@@ -172,43 +204,47 @@ typedef struct AfArmParameters {
    */
   AfRecoveryMode recovery_mode;
   /**
-   * Endurance reported when the load is never reached [s], > 0 (86400).
+   * Endurance reported when the load is never reached [s], in
+   * (0, `AF_MAX_HORIZON`] (86400).
    */
   double endurance_cap;
 } AfArmParameters;
 
 /**
- * What the arm does now; held constant over each `af_arm_step`.
+ * What the arm does now; held constant over each `af_arm_step`. Each field
+ * has its range; `af_arm_set_inputs` refuses a value outside it, naming the
+ * field.
  */
 typedef struct AfArmInputs {
   /**
    * Joint variables [rad] (modified DH; 0 = arm hanging, flexion is
-   * negative q1 (shoulder) and q4 (elbow)).
+   * negative q1 (shoulder) and q4 (elbow)), each |q| ≤ 2π.
    */
   double q[5];
   /**
-   * Joint velocities [rad/s].
+   * Joint velocities [rad/s], each |qd| ≤ 10³.
    */
   double qd[5];
   /**
-   * Joint accelerations [rad/s²].
+   * Joint accelerations [rad/s²], each |qdd| ≤ 10⁵.
    */
   double qdd[5];
   /**
-   * Tool mass held in the hand [kg], ≥ 0.
+   * Tool mass held in the hand [kg], in [0, 500].
    */
   double load_mass;
   /**
-   * Thrust along the forearm axis, pushing the hand toward the elbow [N].
+   * Thrust along the forearm axis, pushing the hand toward the elbow [N],
+   * |thrust| ≤ 10⁴.
    */
   double thrust;
   /**
-   * Extra force on the hand, base frame [N].
+   * Extra force on the hand, base frame [N], each component |·| ≤ 10⁴.
    */
   double hand_force[3];
   /**
-   * External shoulder flexion moment [N·m], positive = flexion (as OpenSim's
-   * inverse dynamics reports it); the shoulder's load with
+   * External shoulder flexion moment [N·m], |·| ≤ 10⁴, positive = flexion
+   * (as OpenSim's inverse dynamics reports it); the shoulder's load with
    * `AF_LOAD_EXTERNAL`, ignored with `AF_LOAD_ARM` (default 0).
    */
   double shoulder_torque;
@@ -227,15 +263,17 @@ typedef struct AfArmInputs {
  */
 typedef struct AfLoads {
   /**
-   * Tool mass [kg], ≥ 0: a point mass `tool_offset` beyond the wrist.
+   * Tool mass [kg], in [0, 500]: a point mass `tool_offset` beyond the wrist.
    */
   double tool_mass;
   /**
-   * Thrust along the forearm axis, pushing the hand toward the elbow [N].
+   * Thrust along the forearm axis, pushing the hand toward the elbow [N],
+   * |thrust| ≤ 10⁴.
    */
   double thrust;
   /**
-   * Any further force on the hand, base frame (x forward, z up) [N].
+   * Any further force on the hand, base frame (x forward, z up) [N], each
+   * component |·| ≤ 10⁴.
    */
   double hand_force[3];
 } AfLoads;
@@ -274,7 +312,7 @@ typedef struct AfShiftResult {
   int exhausted_joints;
   /**
    * Holes (work phases) in the shift: ⌊(duration − work)/(work + rest)⌋ + 1,
-   * 0 when the shift is shorter than one hole.
+   * 0 when the shift is shorter than one hole; at most `AF_MAX_SHIFT_HOLES`.
    */
   uint64_t holes_planned;
   /**
@@ -292,7 +330,7 @@ typedef struct AfJointState {
    */
   double capacity;
   /**
-   * Fatigue index U of Eq. 1 [s], ≥ 0.
+   * Fatigue index U of Eq. 1 [s], finite and ≥ 0.
    */
   double fatigue_index;
 } AfJointState;
@@ -465,9 +503,10 @@ enum AfStatus af_arm_parameters_default(struct AfArmParameters *out);
 enum AfStatus af_arm_inputs_default(struct AfArmInputs *out);
 
 /**
- * Creates an arm from `params` (validated), rested, with the inputs of
- * `af_arm_inputs_default`. On success `*out` receives a new handle that the
- * caller owns and must release with `af_arm_free`; on error `*out` is untouched.
+ * Creates an arm from `params` (each field checked against its range, see
+ * `AfArmParameters`), rested, with the inputs of `af_arm_inputs_default`.
+ * On success `*out` receives a new handle that the caller owns and must
+ * release with `af_arm_free`; on error `*out` is untouched.
  *
  * # Safety
  * `params` and `out` are NULL or valid, aligned pointers.
@@ -486,9 +525,10 @@ void af_arm_free(struct AfArm *arm);
 /**
  * Inverse dynamics (Newton–Euler, Sec. 4.4, segments of Eq. 7–9): actuator
  * torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
- * velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] with `loads`,
- * the tool at the arm's `tool_offset`. Robotics convention: flexion loads
- * are −τ1 (shoulder) and −τ4 (elbow). The arm's state is not changed.
+ * velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
+ * in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
+ * arm's `tool_offset`. Robotics convention: flexion loads are −τ1
+ * (shoulder) and −τ4 (elbow). The arm's state is not changed.
  *
  * # Safety
  * `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
@@ -504,7 +544,7 @@ enum AfStatus af_arm_joint_torques(const struct AfArm *arm,
 /**
  * Forward kinematics (Eq. 6, corrected; Table 3): the wrist position
  * `out[3]` [m] in the base frame (x forward, z up, origin at the shoulder)
- * at joint angles `q[5]` [rad].
+ * at joint angles `q[5]` [rad], each |q| ≤ 2π.
  *
  * # Safety
  * `arm` is NULL or a live handle; `q` and `out` are NULL or hold 5 and 3 `double`.
@@ -514,7 +554,7 @@ enum AfStatus af_arm_hand_position(const struct AfArm *arm, const double *q, dou
 /**
  * Shoulder and elbow flexion strength Γmax = mean + z·SD [N·m] (Sec. 4.5,
  * Table 5) with the arm's strength model, at shoulder angle `q1` and elbow
- * angle `q4` [rad, chain convention; used in posture mode only] and
+ * angle `q4` [rad, chain convention, each |q| ≤ 2π; used in posture mode only] and
  * population positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the arm's own
  * `shoulder_strength_z` and `elbow_strength_z` are not used).
  *
@@ -529,9 +569,9 @@ enum AfStatus af_strength(const struct AfArm *arm,
                           struct AfStrengths *out);
 
 /**
- * Replaces the arm's inputs (validated: every value finite, the external
- * torques included; load mass ≥ 0); on error nothing changes. The fatigue
- * state is kept.
+ * Replaces the arm's inputs (each field checked against its range, see
+ * `AfArmInputs`; and the torques, loads and outputs they give must be
+ * finite); on error nothing changes. The fatigue state is kept.
  *
  * # Safety
  * `arm` is NULL or a live handle; `inputs` is NULL or a valid, aligned pointer.
@@ -539,11 +579,14 @@ enum AfStatus af_strength(const struct AfArm *arm,
 enum AfStatus af_arm_set_inputs(struct AfArm *arm, const struct AfArmInputs *inputs);
 
 /**
- * Advances shoulder and elbow by `dt` seconds (> 0) under the current
- * inputs, exactly (Eq. 1–3). With `stop_at_exhaustion` nonzero the step ends
- * early at the instant a joint's Γcem reaches its load. `*elapsed_out`
- * receives the time actually advanced [s] (`dt`, or less when stopped);
- * `elapsed_out` may be NULL.
+ * Advances shoulder and elbow by `dt` seconds (in (0, `AF_MAX_HORIZON`])
+ * under the current inputs, exactly (Eq. 1–3). With `stop_at_exhaustion`
+ * nonzero the step ends early at the instant a joint's Γcem reaches its
+ * load. `*elapsed_out` receives the time actually advanced [s] (`dt`, or
+ * less when stopped); `elapsed_out` may be NULL. A step after which a
+ * joint's U (or an output) would exceed the largest double — a loaded joint
+ * far past exhaustion without `stop_at_exhaustion` — is refused and the arm
+ * left as it was.
  *
  * # Safety
  * `arm` is NULL or a live handle; `elapsed_out` is NULL or a valid pointer.
@@ -555,8 +598,9 @@ enum AfStatus af_arm_step(struct AfArm *arm,
 
 /**
  * Runs a work–rest shift on the arm (Sec. 5.1.2): holes of `work_s`
- * seconds (> 0) separated by rests of `rest_s` seconds (≥ 0), every hole
- * whose work fits in `duration_s` seconds (≥ 0), from the arm's current
+ * seconds (in (0, `AF_MAX_HORIZON`]) separated by rests of `rest_s` seconds
+ * (in [0, `AF_MAX_HORIZON`]), every hole whose work fits in `duration_s`
+ * seconds (in [0, `AF_MAX_HORIZON`]), from the arm's current
  * fatigue state and under its current inputs (`resting` is switched by the
  * schedule and restored on return). Each work and each rest phase is one
  * exact `af_arm_step` with `stop_at_exhaustion` (no rest step after the last
@@ -565,6 +609,10 @@ enum AfStatus af_arm_step(struct AfArm *arm,
  * the first exhaustion; the arm then holds the state at that instant (else
  * at the end of the shift). For a shift from rest, first restore a rested
  * state with `af_arm_set_state` ({1, 0} per joint). On error nothing changes.
+ *
+ * Cost: at most `AF_MAX_SHIFT_HOLES` holes, so at most 2·10⁶ − 1 exact
+ * steps; a schedule with more holes, ⌊(duration − work)/(work + rest)⌋ + 1,
+ * is refused before any step.
  *
  * # Safety
  * `arm` is NULL or a live handle; `result_out` is NULL or a valid, aligned pointer.
@@ -588,7 +636,8 @@ enum AfStatus af_arm_get_state(const struct AfArm *arm, struct AfJointState *sta
 
 /**
  * Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
- * each capacity in (0, 1], U ≥ 0); on error nothing changes.
+ * each capacity in (0, 1], U finite and ≥ 0, and the outputs it gives under
+ * the current inputs finite); on error nothing changes.
  *
  * # Safety
  * `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
@@ -609,9 +658,12 @@ enum AfStatus af_arm_outputs(const struct AfArm *arm, struct AfArmOutputs *out);
 /**
  * Advances one joint by `dt` seconds under a constant load, exactly (the
  * closed-form solution of Eq. 2 and Eq. 3 in x = Γcem/Γmax, and Eq. 1 for U).
- * `load` Γ ≥ 0 and `strength_max` Γmax > 0 in N·m; `resting` nonzero means
- * no fatigue (recovery by Eq. 3); rates k and R > 0 per second; `dt` ≥ 0 [s].
- * `in` and `out` may point to the same object.
+ * `load` Γ in [0, 10⁴] N·m and `strength_max` Γmax in (0, 10⁴] N·m (their
+ * ratio finite); `resting` nonzero means no fatigue (recovery by Eq. 3);
+ * rates k and R per second in [`AF_MIN_RATE`, `AF_MAX_RATE`]; `dt` in
+ * [0, `AF_MAX_HORIZON`] s. A step after which U would exceed the largest
+ * double (a loaded joint far past exhaustion: from rest, once 2 k f dt >
+ * about 709) is refused. `in` and `out` may point to the same object.
  *
  * # Safety
  * `in` and `out` are NULL or valid, aligned pointers.
@@ -630,7 +682,8 @@ enum AfStatus af_joint_step(const struct AfJointState *in,
  * Time [s] from `state` until Γcem falls to the load Γ under constant
  * working conditions (Eq. 2, or Eq. 2 with Eq. 3 in simultaneous mode):
  * 0 when already exhausted, `INFINITY` when it never happens (zero load, or
- * recovery balancing the load). Units as in `af_joint_step`.
+ * recovery balancing the load); refused when it happens after more seconds
+ * than a double holds. Ranges as in `af_joint_step`.
  *
  * # Safety
  * `state` and `out` are NULL or valid, aligned pointers.
@@ -645,8 +698,10 @@ enum AfStatus af_time_to_exhaustion(const struct AfJointState *state,
 
 /**
  * Endurance time [s] of a rested joint under a constant load ratio
- * f = Γ/Γmax ≥ 0 (Eq. 2 integrated, Table 6): t = −ln f / (k f); 0 for f ≥ 1,
- * `INFINITY` for f = 0. `fatigue_rate_per_s` k > 0 [1/s].
+ * f = Γ/Γmax (finite, ≥ 0) (Eq. 2 integrated, Table 6): t = −ln f / (k f);
+ * 0 for f ≥ 1, `INFINITY` for f = 0; refused when f > 0 is so small that t
+ * exceeds the largest double. `fatigue_rate_per_s` k in [`AF_MIN_RATE`,
+ * `AF_MAX_RATE`].
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -657,7 +712,7 @@ enum AfStatus af_endurance_time(double load_ratio, double fatigue_rate_per_s, do
  * Rest time [s] for a joint to recover from capacity fraction `capacity`
  * (Γcem/Γmax in [0, 1]) to `p`·Γmax, 0 < p < 1: Eq. 5 with its missing `ln`,
  * t = −(1/R) ln((1 − p)/(1 − x)); 0 when already there.
- * `recovery_rate_per_s` R > 0 [1/s].
+ * `recovery_rate_per_s` R in [`AF_MIN_RATE`, `AF_MAX_RATE`].
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -667,7 +722,8 @@ enum AfStatus af_recovery_time(double capacity, double p, double recovery_rate_p
 /**
  * Holes drilled in continuous work (Table 6): floor(endurance / hole_time),
  * `UINT64_MAX` for an infinite endurance. `endurance` ≥ 0 [s] (may be
- * `INFINITY`), `hole_time` > 0 [s] (the paper: 30 s).
+ * `INFINITY`), `hole_time` in (0, `AF_MAX_HORIZON`] s (the paper: 30 s). A
+ * finite count of 2⁶⁴ or more does not fit and is refused.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -675,15 +731,23 @@ enum AfStatus af_recovery_time(double capacity, double p, double recovery_rate_p
 enum AfStatus af_holes(double endurance, double hole_time, uint64_t *out);
 
 /**
- * The shortest rest [s] after each work phase of `work_s` seconds (> 0) for
- * which a rested joint under load ratio f = `load_ratio` (Γ/Γmax, ≥ 0) never
- * falls to its load (Sec. 5.1.2): over the ⌈horizon/(work + rest)⌉ cycles
- * that start within `horizon_s` seconds (0 < horizon ≤ `AF_MAX_HORIZON`), or
- * in the long run when `horizon_s` is `INFINITY`. In the paper's mode the long
- * run has the closed form −ln((E − f)/(E (1 − f)))/R with E = e^{−k f w};
- * otherwise bisection on the exact cycle map, to 1e-9 s. 0 when no rest is
- * needed, `INFINITY` when one work phase alone exhausts the joint (no rest
- * helps). Rates k and R > 0 per second.
+ * The shortest rest [s] after each work phase of `work_s` seconds (in
+ * (0, `AF_MAX_HORIZON`]) for which a rested joint under load ratio
+ * f = `load_ratio` (Γ/Γmax, finite, ≥ 0) never falls to its load
+ * (Sec. 5.1.2): over the ⌈horizon/(work + rest)⌉ cycles that start within
+ * `horizon_s` seconds (0 < horizon ≤ `AF_MAX_HORIZON`), or in the long run
+ * when `horizon_s` is `INFINITY`. In the paper's mode the long run has the
+ * closed form −ln((E − f)/(E (1 − f)))/R with E = e^{−k f w}; otherwise
+ * bisection on the rest, to 1e-9 s (1e-9 relative above 1 s), on the cycle
+ * map in closed form (x' = αx + β, so that n cycles cost one evaluation).
+ * 0 when no rest is needed, `INFINITY` when one work phase alone exhausts
+ * the joint (no rest helps). Rates k and R per second in [`AF_MIN_RATE`,
+ * `AF_MAX_RATE`].
+ *
+ * Cost: at most 64 evaluations of the closed-form cycle map (a few
+ * exponentials each), whatever the horizon: the rest doubles from
+ * max(work, 1 s) at most 31 times (R ≥ `AF_MIN_RATE`), then bisection halves
+ * its interval at most 30 times.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -698,7 +762,9 @@ enum AfStatus af_shortest_rest(double work_s,
 
 /**
  * Stress index of Eq. 11: Σ fᵢ² over `n` load ratios fᵢ = Γᵢ/Γmax,ᵢ (each
- * finite, ≥ 0). `load_ratios` may be NULL when `n` is 0 (the index is then 0).
+ * finite, ≥ 0; refused when the sum exceeds the largest double).
+ * `load_ratios` may be NULL when `n` is 0 (the index is then 0). Cost: one
+ * pass over the `n` values.
  *
  * # Safety
  * `load_ratios` is NULL or points to `n` valid `double`; `out` is NULL or a
@@ -708,10 +774,10 @@ enum AfStatus af_stress_index(const double *load_ratios, size_t n, double *out);
 
 /**
  * Discomfort of Eq. 12 (with Eq. 13–15) at shoulder flexion and elbow flexion
- * angles [rad, flexion positive: −q1 and −q4 of the chain], with the default
- * parameters (assumptions, docs/model.md): shoulder −60°…180°, neutral 0°;
- * elbow 0°…150°, neutral 70°; γ = 1; G = 10⁶; the penalty that vanishes
- * inside the range.
+ * angles [rad, flexion positive: −q1 and −q4 of the chain; each within one
+ * turn, |angle| ≤ 2π], with the default parameters (assumptions,
+ * docs/model.md): shoulder −60°…180°, neutral 0°; elbow 0°…150°, neutral
+ * 70°; γ = 1; G = 10⁶; the penalty that vanishes inside the range.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.

@@ -81,7 +81,7 @@ fn shortest_rest_is_the_boundary_of_sustainability() {
         let f = ratio(z);
         for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
             for horizon in [None, Some(SHIFT)] {
-                let rest = shortest_rest(30.0, f, r, mode, horizon).unwrap();
+                let rest = shortest_rest(30.0, f, r, mode, horizon).unwrap().unwrap();
                 let sustain = |rest: f64| {
                     let m = CycleModel::new(Schedule::new(30.0, rest).unwrap(), f, r, mode).unwrap();
                     m.sustainable(horizon.map(|h| (h / m.schedule.period()).ceil() as u64))
@@ -94,14 +94,14 @@ fn shortest_rest_is_the_boundary_of_sustainability() {
         }
         // Paper mode, long run: the closed form equals the bisection's boundary
         // computed from the steady state (lowest capacity = f).
-        let rest = shortest_rest(30.0, f, r, RecoveryMode::Paper, None).unwrap();
+        let rest = shortest_rest(30.0, f, r, RecoveryMode::Paper, None).unwrap().unwrap();
         let m = CycleModel::new(Schedule::new(30.0, rest).unwrap(), f, r, RecoveryMode::Paper).unwrap();
         assert!(rel(m.steady_state().lowest, f) < 1e-12);
     }
     // −2σ at 3.5 kg: ET = 37.6 s > 30 s, so one hole alone does not exhaust the
     // shoulder and some rest suffices; at f = 0.99 (ET = 0.6 s) no rest can help.
-    assert!(shortest_rest(30.0, ratio(-2.0), r, RecoveryMode::Paper, None).is_ok());
-    assert!(shortest_rest(30.0, 0.99, r, RecoveryMode::Paper, None).is_err());
+    assert!(shortest_rest(30.0, ratio(-2.0), r, RecoveryMode::Paper, None).unwrap().is_some());
+    assert_eq!(shortest_rest(30.0, 0.99, r, RecoveryMode::Paper, None), Ok(None));
 }
 
 /// The closed-form lowest capacity of cycle n (x* + y*αⁿ through the work
@@ -134,14 +134,14 @@ fn long_horizons_cost_no_more_than_short_ones() {
     // is the closed form's r = −(ln1p(expm1(−c)/(1 − f)) + c)/R ≈ c f/((1 − f) R)
     // with c = k f w (first order in c), here c/R.
     let c = r.fatigue * 0.5 * 1e-300;
-    let long_run = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, None).unwrap();
+    let long_run = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, None).unwrap().unwrap();
     assert!(rel(long_run, c / r.recovery) < 1e-12, "{long_run}");
     // Over 10⁷ s (about 10³⁰⁷ cycles) the bisection's answer, to 1e-9 s.
-    let shift = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap();
+    let shift = shortest_rest(1e-300, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap().unwrap();
     assert!(shift > 0.0 && shift <= 1e-9, "{shift}");
     // 10 ms holes over 10⁷ s (10⁹ cycles): settled, so the long-run closed form to 1e-9 s.
-    let long_run = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, None).unwrap();
-    let shift = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap();
+    let long_run = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, None).unwrap().unwrap();
+    let shift = shortest_rest(0.01, 0.5, r, RecoveryMode::Paper, Some(1e7)).unwrap().unwrap();
     assert!((shift - long_run).abs() <= 2e-9 && long_run > 1e-3, "{shift} vs {long_run}");
     // Holes before exhaustion over 10¹² s of 30 s / 5 s at −1 SD: the same
     // count as over one shift (the shoulder gives out within it).
@@ -168,13 +168,13 @@ fn shortest_rests_beyond_any_bound() {
     let m = |rest, recovery| {
         CycleModel::new(Schedule::new(30.0, rest).unwrap(), f, slow(recovery), RecoveryMode::Simultaneous).unwrap()
     };
-    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, None).unwrap();
+    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, None).unwrap().unwrap();
     assert!(rest > 1e9, "{rest}");
     assert!(m(rest, 1e-12).sustainable(None) && !m(rest * (1.0 - 1e-6), 1e-12).sustainable(None));
     // Over a shift without recovery, x after n holes is about e^{−0.15 n}: 8
     // holes stay above f = 0.3, 9 do not, so the rest leaves 8 cycles:
     // ⌈28800/(30 + r)⌉ = 8 from r = 28800/8 − 30 = 3570 s.
-    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, Some(SHIFT)).unwrap();
+    let rest = shortest_rest(30.0, f, slow(1e-12), RecoveryMode::Simultaneous, Some(SHIFT)).unwrap().unwrap();
     assert!((rest - 3570.0).abs() < 1e-5, "{rest}");
     assert!(shortest_rest(30.0, f, slow(5e-324), RecoveryMode::Simultaneous, None).is_err());
     assert!(shortest_rest(30.0, f64::NAN, Rates::paper(), RecoveryMode::Paper, None).is_err());

@@ -4,19 +4,77 @@
 
 use std::ffi::c_int;
 
-use super::arm_types::{AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
+use super::arm_types::{check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
 use super::joint::AfJointState;
-use super::{all_finite, guard, input, input_array, null, output, AfStatus};
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
-use crate::arm::torques;
+use super::ranges::{AF_MAX_SHIFT_HOLES, ANGLE, DURATION, POSITIVE_DURATION};
+use super::{computed_finite, guard, input, input_array, invalid, null, output, show, AfStatus, Failure, Outcome};
 use crate::arm::dynamics::ExternalLoads;
 use crate::arm::kinematics::JointTrig;
-use crate::muscle::schedule::{run_shift, Schedule};
+use crate::arm::torques;
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
+use crate::muscle::schedule::{holes_in_shift, run_shift, Schedule};
 
 /// An arm: its parameters, current inputs and the fatigue state of shoulder
 /// and elbow. Opaque; created by `af_arm_new`, owned by the caller, released
-/// by `af_arm_free`. Not for use from two threads at once.
+/// by `af_arm_free`. Not for use from two threads at once. Every call leaves
+/// it with finite outputs (`af_arm_outputs`): a call that would make one of
+/// them NaN or infinite fails and leaves the arm as it was.
 pub struct AfArm(ArmModel);
+
+/// The outputs of `arm`, each checked finite.
+fn outputs_of(arm: &ArmModel) -> Result<AfArmOutputs, Failure> {
+    const JOINT: [&str; 9] = [
+        "load",
+        "strength_max",
+        "strength",
+        "fatigue_index",
+        "fatigue_level",
+        "load_ratio",
+        "endurance",
+        "strength_rate",
+        "fatigue_index_rate",
+    ];
+    let i = arm.instant()?;
+    let (shoulder, elbow) = (arm.joint_outputs(SHOULDER)?, arm.joint_outputs(ELBOW)?);
+    computed_finite(|k| format!("tau[{k}]"), &i.tau)?;
+    computed_finite(|k| format!("hand[{k}]"), &i.hand)?;
+    computed_finite(|k| ["stress_index", "discomfort"][k].into(), &[i.stress_index, i.discomfort])?;
+    for (name, o) in [("shoulder", &shoulder), ("elbow", &elbow)] {
+        let values = [
+            o.load,
+            o.strength_max,
+            o.strength,
+            o.fatigue_index,
+            o.fatigue_level,
+            o.load_ratio,
+            o.endurance,
+            o.strength_rate,
+            o.fatigue_index_rate,
+        ];
+        computed_finite(|k| format!("{name}.{}", JOINT[k]), &values)?;
+    }
+    Ok(AfArmOutputs {
+        tau: i.tau,
+        hand: i.hand,
+        stress_index: i.stress_index,
+        discomfort: i.discomfort,
+        shoulder: shoulder.into(),
+        elbow: elbow.into(),
+    })
+}
+
+/// Runs `change` on `arm`, then checks its outputs: on any failure the
+/// arm's inputs and fatigue state are put back as they were.
+fn atomically<T>(arm: &mut ArmModel, change: impl FnOnce(&mut ArmModel) -> Result<T, Failure>) -> Result<T, Failure> {
+    let (inputs, state) = (*arm.inputs(), arm.state());
+    let result = change(arm).and_then(|t| outputs_of(arm).map(|_| t));
+    if result.is_err() {
+        // What it had: valid, so putting it back cannot fail.
+        let _ = arm.set_inputs(inputs);
+        let _ = arm.set_state(state);
+    }
+    result
+}
 
 /// Fills `out` with the paper's worker: 70 kg, 1.70 m, g = 9.81 m/s², tool
 /// 0.02 m beyond the wrist, loads from the built-in arm (`AF_LOAD_ARM`),
@@ -46,9 +104,10 @@ pub unsafe extern "C" fn af_arm_inputs_default(out: *mut AfArmInputs) -> AfStatu
     })
 }
 
-/// Creates an arm from `params` (validated), rested, with the inputs of
-/// `af_arm_inputs_default`. On success `*out` receives a new handle that the
-/// caller owns and must release with `af_arm_free`; on error `*out` is untouched.
+/// Creates an arm from `params` (each field checked against its range, see
+/// `AfArmParameters`), rested, with the inputs of `af_arm_inputs_default`.
+/// On success `*out` receives a new handle that the caller owns and must
+/// release with `af_arm_free`; on error `*out` is untouched.
 ///
 /// # Safety
 /// `params` and `out` are NULL or valid, aligned pointers.
@@ -58,6 +117,7 @@ pub unsafe extern "C" fn af_arm_new(params: *const AfArmParameters, out: *mut *m
         let params = input(params, "params")?.to_model()?;
         let out = output(out, "out")?;
         let arm = ArmModel::new(params)?;
+        outputs_of(&arm)?;
         out.write(Box::into_raw(Box::new(AfArm(arm))));
         Ok(())
     })
@@ -78,9 +138,10 @@ pub unsafe extern "C" fn af_arm_free(arm: *mut AfArm) {
 
 /// Inverse dynamics (Newton–Euler, Sec. 4.4, segments of Eq. 7–9): actuator
 /// torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
-/// velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] with `loads`,
-/// the tool at the arm's `tool_offset`. Robotics convention: flexion loads
-/// are −τ1 (shoulder) and −τ4 (elbow). The arm's state is not changed.
+/// velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
+/// in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
+/// arm's `tool_offset`. Robotics convention: flexion loads are −τ1
+/// (shoulder) and −τ4 (elbow). The arm's state is not changed.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
@@ -99,9 +160,8 @@ pub unsafe extern "C" fn af_arm_joint_torques(
         let (q, qd, qdd) = (input_array::<5>(q, "q")?, input_array::<5>(qd, "qd")?, input_array::<5>(qdd, "qdd")?);
         let loads = input(loads, "loads")?;
         let tau_out = output(tau_out.cast::<[f64; 5]>(), "tau_out")?;
-        for (name, v) in [("q", &q), ("qd", &qd), ("qdd", &qdd)] {
-            all_finite(name, v)?;
-        }
+        check_motion(&q, &qd, &qdd)?;
+        loads.checked()?;
         let loads = ExternalLoads {
             tool_mass: loads.tool_mass,
             tool_offset: arm.parameters().tool_offset,
@@ -109,14 +169,16 @@ pub unsafe extern "C" fn af_arm_joint_torques(
             hand_force: loads.hand_force.into(),
         };
         loads.validate()?;
-        tau_out.write(torques::joint_torques(arm.dynamics(), &JointTrig::new(&q), &qd, &qdd, &loads));
+        let tau = torques::joint_torques(arm.dynamics(), &JointTrig::new(&q), &qd, &qdd, &loads);
+        computed_finite(|k| format!("tau[{k}]"), &tau)?;
+        tau_out.write(tau);
         Ok(())
     })
 }
 
 /// Forward kinematics (Eq. 6, corrected; Table 3): the wrist position
 /// `out[3]` [m] in the base frame (x forward, z up, origin at the shoulder)
-/// at joint angles `q[5]` [rad].
+/// at joint angles `q[5]` [rad], each |q| ≤ 2π.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `q` and `out` are NULL or hold 5 and 3 `double`.
@@ -126,7 +188,7 @@ pub unsafe extern "C" fn af_arm_hand_position(arm: *const AfArm, q: *const f64, 
         let arm = &input(arm, "arm")?.0;
         let q = input_array::<5>(q, "q")?;
         let out = output(out.cast::<[f64; 3]>(), "out")?;
-        all_finite("q", &q)?;
+        ANGLE.check_all("q", &q)?;
         let p = arm.dynamics().chain().hand_of(&JointTrig::new(&q));
         out.write([p.x, p.y, p.z]);
         Ok(())
@@ -135,7 +197,7 @@ pub unsafe extern "C" fn af_arm_hand_position(arm: *const AfArm, q: *const f64, 
 
 /// Shoulder and elbow flexion strength Γmax = mean + z·SD [N·m] (Sec. 4.5,
 /// Table 5) with the arm's strength model, at shoulder angle `q1` and elbow
-/// angle `q4` [rad, chain convention; used in posture mode only] and
+/// angle `q4` [rad, chain convention, each |q| ≤ 2π; used in posture mode only] and
 /// population positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the arm's own
 /// `shoulder_strength_z` and `elbow_strength_z` are not used).
 ///
@@ -153,16 +215,17 @@ pub unsafe extern "C" fn af_strength(
     guard("af_strength", || {
         let arm = &input(arm, "arm")?.0;
         let out = output(out, "out")?;
-        all_finite("q1, q4", &[q1, q4])?;
+        ANGLE.check("q1", q1)?;
+        ANGLE.check("q4", q4)?;
         let s = arm.parameters().strength.strengths(q1, q4, [z_shoulder, z_elbow])?;
         out.write(AfStrengths { shoulder: s.shoulder, elbow: s.elbow });
         Ok(())
     })
 }
 
-/// Replaces the arm's inputs (validated: every value finite, the external
-/// torques included; load mass ≥ 0); on error nothing changes. The fatigue
-/// state is kept.
+/// Replaces the arm's inputs (each field checked against its range, see
+/// `AfArmInputs`; and the torques, loads and outputs they give must be
+/// finite); on error nothing changes. The fatigue state is kept.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `inputs` is NULL or a valid, aligned pointer.
@@ -170,16 +233,19 @@ pub unsafe extern "C" fn af_strength(
 pub unsafe extern "C" fn af_arm_set_inputs(arm: *mut AfArm, inputs: *const AfArmInputs) -> AfStatus {
     guard("af_arm_set_inputs", || {
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
-        arm.set_inputs(input(inputs, "inputs")?.to_model())?;
-        Ok(())
+        let inputs = input(inputs, "inputs")?.checked()?;
+        atomically(arm, |arm| Ok(arm.set_inputs(inputs)?))
     })
 }
 
-/// Advances shoulder and elbow by `dt` seconds (> 0) under the current
-/// inputs, exactly (Eq. 1–3). With `stop_at_exhaustion` nonzero the step ends
-/// early at the instant a joint's Γcem reaches its load. `*elapsed_out`
-/// receives the time actually advanced [s] (`dt`, or less when stopped);
-/// `elapsed_out` may be NULL.
+/// Advances shoulder and elbow by `dt` seconds (in (0, `AF_MAX_HORIZON`])
+/// under the current inputs, exactly (Eq. 1–3). With `stop_at_exhaustion`
+/// nonzero the step ends early at the instant a joint's Γcem reaches its
+/// load. `*elapsed_out` receives the time actually advanced [s] (`dt`, or
+/// less when stopped); `elapsed_out` may be NULL. A step after which a
+/// joint's U (or an output) would exceed the largest double — a loaded joint
+/// far past exhaustion without `stop_at_exhaustion` — is refused and the arm
+/// left as it was.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `elapsed_out` is NULL or a valid pointer.
@@ -192,10 +258,15 @@ pub unsafe extern "C" fn af_arm_step(
 ) -> AfStatus {
     guard("af_arm_step", || {
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
-        let elapsed = match arm.step(dt, stop_at_exhaustion != 0)? {
-            StepOutcome::Completed => dt,
-            StepOutcome::Exhausted { elapsed, .. } => elapsed,
-        };
+        POSITIVE_DURATION.check("dt", dt)?;
+        let elapsed = atomically(arm, |arm| {
+            let elapsed = match arm.step(dt, stop_at_exhaustion != 0)? {
+                StepOutcome::Completed => dt,
+                StepOutcome::Exhausted { elapsed, .. } => elapsed,
+            };
+            representable(arm.state(), &format!("dt = {} s", show(dt)))?;
+            Ok(elapsed)
+        })?;
         if !elapsed_out.is_null() {
             elapsed_out.write(elapsed);
         }
@@ -204,8 +275,9 @@ pub unsafe extern "C" fn af_arm_step(
 }
 
 /// Runs a work–rest shift on the arm (Sec. 5.1.2): holes of `work_s`
-/// seconds (> 0) separated by rests of `rest_s` seconds (≥ 0), every hole
-/// whose work fits in `duration_s` seconds (≥ 0), from the arm's current
+/// seconds (in (0, `AF_MAX_HORIZON`]) separated by rests of `rest_s` seconds
+/// (in [0, `AF_MAX_HORIZON`]), every hole whose work fits in `duration_s`
+/// seconds (in [0, `AF_MAX_HORIZON`]), from the arm's current
 /// fatigue state and under its current inputs (`resting` is switched by the
 /// schedule and restored on return). Each work and each rest phase is one
 /// exact `af_arm_step` with `stop_at_exhaustion` (no rest step after the last
@@ -214,6 +286,10 @@ pub unsafe extern "C" fn af_arm_step(
 /// the first exhaustion; the arm then holds the state at that instant (else
 /// at the end of the shift). For a shift from rest, first restore a rested
 /// state with `af_arm_set_state` ({1, 0} per joint). On error nothing changes.
+///
+/// Cost: at most `AF_MAX_SHIFT_HOLES` holes, so at most 2·10⁶ − 1 exact
+/// steps; a schedule with more holes, ⌊(duration − work)/(work + rest)⌋ + 1,
+/// is refused before any step.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `result_out` is NULL or a valid, aligned pointer.
@@ -228,8 +304,21 @@ pub unsafe extern "C" fn af_arm_run_shift(
     guard("af_arm_run_shift", || {
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
         let out = output(result_out, "result_out")?;
+        POSITIVE_DURATION.check("work_s", work_s)?;
+        DURATION.check("rest_s", rest_s)?;
+        DURATION.check("duration_s", duration_s)?;
         let schedule = Schedule::new(work_s, rest_s)?;
-        out.write(run_shift(arm, &schedule, duration_s)?.into());
+        if !holes_in_shift(&schedule, duration_s).is_ok_and(|n| n <= AF_MAX_SHIFT_HOLES) {
+            return Err(invalid(format!(
+                "invalid schedule: work_s = {} s, rest_s = {} s and duration_s = {} s make more than \
+                 AF_MAX_SHIFT_HOLES = {AF_MAX_SHIFT_HOLES} holes",
+                show(work_s),
+                show(rest_s),
+                show(duration_s)
+            )));
+        }
+        let outcome = atomically(arm, |arm| Ok(run_shift(arm, &schedule, duration_s)?))?;
+        out.write(outcome.into());
         Ok(())
     })
 }
@@ -254,7 +343,8 @@ pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJ
 }
 
 /// Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
-/// each capacity in (0, 1], U ≥ 0); on error nothing changes.
+/// each capacity in (0, 1], U finite and ≥ 0, and the outputs it gives under
+/// the current inputs finite); on error nothing changes.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
@@ -265,8 +355,8 @@ pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJoint
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
         let first = input(state, "state")?;
         let second = &*state.add(1);
-        arm.set_state([first.checked()?, second.checked()?])?;
-        Ok(())
+        let state = [first.checked()?, second.checked()?];
+        atomically(arm, |arm| Ok(arm.set_state(state)?))
     })
 }
 
@@ -281,16 +371,26 @@ pub unsafe extern "C" fn af_arm_outputs(arm: *const AfArm, out: *mut AfArmOutput
     guard("af_arm_outputs", || {
         let arm = &input(arm, "arm")?.0;
         let out = output(out, "out")?;
-        let i = arm.instant()?;
-        let (shoulder, elbow) = (arm.joint_outputs(SHOULDER)?, arm.joint_outputs(ELBOW)?);
-        out.write(AfArmOutputs {
-            tau: i.tau,
-            hand: i.hand,
-            stress_index: i.stress_index,
-            discomfort: i.discomfort,
-            shoulder: shoulder.into(),
-            elbow: elbow.into(),
-        });
+        out.write(outputs_of(arm)?);
         Ok(())
     })
+}
+
+/// Checks both joints' states after `what` (the failure names the joint).
+fn representable(state: [crate::muscle::fatigue::JointState; 2], what: &str) -> Outcome {
+    for (name, s) in [("shoulder", state[SHOULDER]), ("elbow", state[ELBOW])] {
+        if s.check().is_err() {
+            let (quantity, value) = if s.fatigue_index.is_finite() {
+                ("capacity Γcem/Γmax", s.capacity)
+            } else {
+                ("fatigue index U", s.fatigue_index)
+            };
+            return Err(invalid(format!(
+                "invalid {what}: the {name}'s {quantity} would be {} (the joint is exhausted long before: take a \
+                 shorter step or stop at exhaustion)",
+                show(value)
+            )));
+        }
+    }
+    Ok(())
 }

@@ -4,9 +4,12 @@
 use std::ffi::c_int;
 
 use super::joint::{recovery_mode, AfRecoveryMode, AF_RECOVERY_PAPER, AF_RECOVERY_SIMULTANEOUS};
+use super::ranges::{
+    ANGLE, ANGULAR_ACCELERATION, ANGULAR_VELOCITY, BODY_HEIGHT, BODY_MASS, FORCE, GRAVITY, MOMENT, POSITIVE_DURATION,
+    RATE_PER_MIN, STRENGTH, STRENGTH_SD, TOOL_MASS, TOOL_OFFSET,
+};
 use super::{invalid, Failure};
 use crate::arm_model::{ArmInputs, ArmParameters, JointOutputs, LoadSource, ELBOW, SHOULDER};
-use crate::error::{non_negative, positive};
 use crate::muscle::fatigue::{Rates, RecoveryMode};
 use crate::muscle::schedule::ShiftOutcome;
 use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
@@ -38,7 +41,8 @@ pub const AF_LOAD_ARM: AfLoadSource = 0;
 pub const AF_LOAD_EXTERNAL: AfLoadSource = 1;
 
 /// Everything fixed for an arm. `af_arm_parameters_default` fills in the
-/// paper's values; change fields from there.
+/// paper's values; change fields from there. Each field has its range;
+/// `af_arm_new` refuses a value outside it, naming the field.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfArmParameters {
@@ -46,19 +50,21 @@ pub struct AfArmParameters {
     pub body_mass: f64,
     /// Body height H [m], in (0, 3] (paper: 1.70).
     pub body_height: f64,
-    /// Gravity g [m/s²], > 0 (paper: 9.81).
+    /// Gravity g [m/s²], in (0, 100] (paper: 9.81).
     pub gravity: f64,
-    /// Tool's centre of mass beyond the wrist on the forearm axis [m], ≥ 0 (0.02).
+    /// Tool's centre of mass beyond the wrist on the forearm axis [m], in
+    /// [0, 3] (0.02).
     pub tool_offset: f64,
     /// `AF_LOAD_ARM` (default) or `AF_LOAD_EXTERNAL`.
     pub load_source: AfLoadSource,
-    /// Shoulder fatigue rate k [1/min], > 0 (Table 1: 1).
+    /// Shoulder fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and
+    /// `AF_MAX_RATE` per second; Table 1: 1).
     pub shoulder_fatigue_rate_per_min: f64,
-    /// Shoulder recovery rate R [1/min], > 0 (Table 1: 2.4).
+    /// Shoulder recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
     pub shoulder_recovery_rate_per_min: f64,
-    /// Elbow fatigue rate k [1/min], > 0 (Table 1: 1).
+    /// Elbow fatigue rate k [1/min], in [6e-5, 60] (Table 1: 1).
     pub elbow_fatigue_rate_per_min: f64,
-    /// Elbow recovery rate R [1/min], > 0 (Table 1: 2.4).
+    /// Elbow recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
     pub elbow_recovery_rate_per_min: f64,
     /// Shoulder population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
     pub shoulder_strength_z: f64,
@@ -66,17 +72,19 @@ pub struct AfArmParameters {
     pub elbow_strength_z: f64,
     /// `AF_STRENGTH_FIXED` (default) or `AF_STRENGTH_POSTURE`.
     pub strength_mode: AfStrengthMode,
-    /// Shoulder flexion strength mean [N·m] (Table 5: 75.620), fixed mode.
+    /// Shoulder flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.620),
+    /// fixed mode; mean + z·SD must be > 0.
     pub shoulder_mean: f64,
-    /// Shoulder flexion strength SD [N·m] (Table 5: 17.476), fixed mode.
+    /// Shoulder flexion strength SD [N·m], in [0, 10⁴] (Table 5: 17.476), fixed mode.
     pub shoulder_sd: f64,
-    /// Elbow flexion strength mean [N·m] (Table 5: 75.141), fixed mode.
+    /// Elbow flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.141), fixed mode.
     pub elbow_mean: f64,
-    /// Elbow flexion strength SD [N·m] (Table 5: 18.470), fixed mode.
+    /// Elbow flexion strength SD [N·m], in [0, 10⁴] (Table 5: 18.470), fixed mode.
     pub elbow_sd: f64,
     /// `AF_RECOVERY_PAPER` (default) or `AF_RECOVERY_SIMULTANEOUS`.
     pub recovery_mode: AfRecoveryMode,
-    /// Endurance reported when the load is never reached [s], > 0 (86400).
+    /// Endurance reported when the load is never reached [s], in
+    /// (0, `AF_MAX_HORIZON`] (86400).
     pub endurance_cap: f64,
 }
 
@@ -115,11 +123,16 @@ impl AfArmParameters {
     }
 
     pub(super) fn to_model(self) -> Result<ArmParameters, Failure> {
+        BODY_MASS.check("body_mass", self.body_mass)?;
+        BODY_HEIGHT.check("body_height", self.body_height)?;
+        GRAVITY.check("gravity", self.gravity)?;
+        TOOL_OFFSET.check("tool_offset", self.tool_offset)?;
         // Checked in both modes, so that no NaN passes unnoticed.
-        positive("shoulder strength mean", self.shoulder_mean)?;
-        non_negative("shoulder strength SD", self.shoulder_sd)?;
-        positive("elbow strength mean", self.elbow_mean)?;
-        non_negative("elbow strength SD", self.elbow_sd)?;
+        STRENGTH.check("shoulder_mean", self.shoulder_mean)?;
+        STRENGTH_SD.check("shoulder_sd", self.shoulder_sd)?;
+        STRENGTH.check("elbow_mean", self.elbow_mean)?;
+        STRENGTH_SD.check("elbow_sd", self.elbow_sd)?;
+        POSITIVE_DURATION.check("endurance_cap", self.endurance_cap)?;
         let strength = match self.strength_mode {
             AF_STRENGTH_FIXED => StrengthModel::Fixed {
                 shoulder: Population { mean: self.shoulder_mean, sd: self.shoulder_sd },
@@ -147,12 +160,12 @@ impl AfArmParameters {
             load_source,
             rates: [
                 Rates::per_minute(
-                    positive("shoulder fatigue rate k [1/min]", self.shoulder_fatigue_rate_per_min)?,
-                    positive("shoulder recovery rate R [1/min]", self.shoulder_recovery_rate_per_min)?,
+                    RATE_PER_MIN.check("shoulder_fatigue_rate_per_min", self.shoulder_fatigue_rate_per_min)?,
+                    RATE_PER_MIN.check("shoulder_recovery_rate_per_min", self.shoulder_recovery_rate_per_min)?,
                 )?,
                 Rates::per_minute(
-                    positive("elbow fatigue rate k [1/min]", self.elbow_fatigue_rate_per_min)?,
-                    positive("elbow recovery rate R [1/min]", self.elbow_recovery_rate_per_min)?,
+                    RATE_PER_MIN.check("elbow_fatigue_rate_per_min", self.elbow_fatigue_rate_per_min)?,
+                    RATE_PER_MIN.check("elbow_recovery_rate_per_min", self.elbow_recovery_rate_per_min)?,
                 )?,
             ],
             strength,
@@ -168,33 +181,53 @@ impl AfArmParameters {
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfLoads {
-    /// Tool mass [kg], ≥ 0: a point mass `tool_offset` beyond the wrist.
+    /// Tool mass [kg], in [0, 500]: a point mass `tool_offset` beyond the wrist.
     pub tool_mass: f64,
-    /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
+    /// Thrust along the forearm axis, pushing the hand toward the elbow [N],
+    /// |thrust| ≤ 10⁴.
     pub thrust: f64,
-    /// Any further force on the hand, base frame (x forward, z up) [N].
+    /// Any further force on the hand, base frame (x forward, z up) [N], each
+    /// component |·| ≤ 10⁴.
     pub hand_force: [f64; 3],
 }
 
-/// What the arm does now; held constant over each `af_arm_step`.
+impl AfLoads {
+    pub(super) fn checked(&self) -> Result<(), Failure> {
+        TOOL_MASS.check("tool_mass", self.tool_mass)?;
+        FORCE.check("thrust", self.thrust)?;
+        FORCE.check_all("hand_force", &self.hand_force)
+    }
+}
+
+/// Checks a posture, its velocities and accelerations against their ranges.
+pub(super) fn check_motion(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5]) -> Result<(), Failure> {
+    ANGLE.check_all("q", q)?;
+    ANGULAR_VELOCITY.check_all("qd", qd)?;
+    ANGULAR_ACCELERATION.check_all("qdd", qdd)
+}
+
+/// What the arm does now; held constant over each `af_arm_step`. Each field
+/// has its range; `af_arm_set_inputs` refuses a value outside it, naming the
+/// field.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfArmInputs {
     /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion is
-    /// negative q1 (shoulder) and q4 (elbow)).
+    /// negative q1 (shoulder) and q4 (elbow)), each |q| ≤ 2π.
     pub q: [f64; 5],
-    /// Joint velocities [rad/s].
+    /// Joint velocities [rad/s], each |qd| ≤ 10³.
     pub qd: [f64; 5],
-    /// Joint accelerations [rad/s²].
+    /// Joint accelerations [rad/s²], each |qdd| ≤ 10⁵.
     pub qdd: [f64; 5],
-    /// Tool mass held in the hand [kg], ≥ 0.
+    /// Tool mass held in the hand [kg], in [0, 500].
     pub load_mass: f64,
-    /// Thrust along the forearm axis, pushing the hand toward the elbow [N].
+    /// Thrust along the forearm axis, pushing the hand toward the elbow [N],
+    /// |thrust| ≤ 10⁴.
     pub thrust: f64,
-    /// Extra force on the hand, base frame [N].
+    /// Extra force on the hand, base frame [N], each component |·| ≤ 10⁴.
     pub hand_force: [f64; 3],
-    /// External shoulder flexion moment [N·m], positive = flexion (as OpenSim's
-    /// inverse dynamics reports it); the shoulder's load with
+    /// External shoulder flexion moment [N·m], |·| ≤ 10⁴, positive = flexion
+    /// (as OpenSim's inverse dynamics reports it); the shoulder's load with
     /// `AF_LOAD_EXTERNAL`, ignored with `AF_LOAD_ARM` (default 0).
     pub shoulder_torque: f64,
     /// External elbow flexion moment [N·m], as `shoulder_torque`.
@@ -218,7 +251,18 @@ impl AfArmInputs {
         }
     }
 
-    pub(super) fn to_model(self) -> ArmInputs {
+    /// The inputs, each checked against its range.
+    pub(super) fn checked(&self) -> Result<ArmInputs, Failure> {
+        check_motion(&self.q, &self.qd, &self.qdd)?;
+        TOOL_MASS.check("load_mass", self.load_mass)?;
+        FORCE.check("thrust", self.thrust)?;
+        FORCE.check_all("hand_force", &self.hand_force)?;
+        MOMENT.check("shoulder_torque", self.shoulder_torque)?;
+        MOMENT.check("elbow_torque", self.elbow_torque)?;
+        Ok(self.to_model())
+    }
+
+    fn to_model(self) -> ArmInputs {
         ArmInputs {
             q: self.q,
             qd: self.qd,
@@ -323,7 +367,7 @@ pub struct AfShiftResult {
     /// instant); 0 when completed.
     pub exhausted_joints: c_int,
     /// Holes (work phases) in the shift: ⌊(duration − work)/(work + rest)⌋ + 1,
-    /// 0 when the shift is shorter than one hole.
+    /// 0 when the shift is shorter than one hole; at most `AF_MAX_SHIFT_HOLES`.
     pub holes_planned: u64,
     /// Holes drilled to the end before exhaustion.
     pub holes_completed: u64,

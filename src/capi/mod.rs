@@ -5,7 +5,9 @@
 //! conventions: status codes, the per-thread error message, ownership, units.
 //!
 //! Every function returns an [`AfStatus`], checks its pointers and arguments
-//! before it writes anything (outputs are untouched on error), and runs inside
+//! (each against its range, [`ranges`]) before it writes anything, checks
+//! that what it computed is finite before it writes that (outputs and the
+//! arm are untouched on error), and runs inside
 //! [`std::panic::catch_unwind`]. The only global state is the thread-local
 //! last error message, the C API's `errno`; the model itself has none.
 
@@ -21,10 +23,12 @@ use crate::error::Error;
 mod arm;
 mod arm_types;
 mod joint;
+mod ranges;
 
 pub use arm::*;
 pub use arm_types::*;
 pub use joint::*;
+pub use ranges::{AF_MAX_HORIZON, AF_MAX_RATE, AF_MAX_SHIFT_HOLES, AF_MIN_RATE};
 
 /// Status returned by every `af_` function (except `af_last_error_message`
 /// and `af_arm_free`). On anything but `AF_OK`, `af_last_error_message()`
@@ -37,7 +41,10 @@ pub enum AfStatus {
     AF_OK = 0,
     /// A required pointer argument was NULL.
     AF_ERROR_NULL_POINTER = 1,
-    /// An argument was NaN, infinite or outside its documented domain.
+    /// An argument was NaN, infinite or outside its documented range, or the
+    /// arguments together would take a result or the arm's state beyond what
+    /// a double holds (an overflow: a NaN or an infinity the model would have
+    /// produced), or the call would cost more than its documented bound.
     AF_ERROR_INVALID_ARGUMENT = 2,
     /// The library panicked (a bug); the call had no effect on its outputs.
     AF_ERROR_PANIC = 3,
@@ -49,7 +56,24 @@ pub(crate) struct Failure(AfStatus, String);
 
 impl From<Error> for Failure {
     fn from(e: Error) -> Self {
-        Failure(AfStatus::AF_ERROR_INVALID_ARGUMENT, e.to_string())
+        let msg = match e {
+            // The value as `show` writes it (1e308, not 309 digits).
+            Error::InvalidParameter { name, value, expected } => {
+                format!("invalid {name} = {}: expected {expected}", show(value))
+            }
+            other => other.to_string(),
+        };
+        Failure(AfStatus::AF_ERROR_INVALID_ARGUMENT, msg)
+    }
+}
+
+/// A number for a message: the shortest digits that read back the same
+/// double, in exponent form outside [10⁻⁴, 10⁷) (so 1e308, not 309 digits).
+pub(crate) fn show(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e7).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
     }
 }
 
@@ -120,10 +144,13 @@ pub(crate) fn output<T>(p: *mut T, name: &str) -> Result<*mut T, Failure> {
     }
 }
 
-/// Checks that every value is finite.
-pub(crate) fn all_finite(name: &str, values: &[f64]) -> Outcome {
-    match values.iter().find(|v| !v.is_finite()) {
-        Some(v) => Err(invalid(format!("invalid {name} = {v}: expected finite numbers"))),
+/// Checks that what a call computed is finite: the failure names the first
+/// of `values` that is not (`name(i)` for `values[i]`), an overflow.
+pub(crate) fn computed_finite(name: impl Fn(usize) -> String, values: &[f64]) -> Outcome {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(i) => {
+            Err(invalid(format!("{} would be {}: the model overflows (no finite result)", name(i), show(values[i]))))
+        }
         None => Ok(()),
     }
 }
@@ -157,5 +184,17 @@ mod tests {
         assert_eq!(last(), "af_test: internal error (panic): boom");
         assert_eq!(guard("af_test", || Ok(())), AfStatus::AF_OK);
         assert_eq!(last(), "af_test: internal error (panic): boom", "success keeps the message");
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        let cases = [(0.0, "0"), (0.5, "0.5"), (9.81, "9.81"), (1e7, "1e7"), (1e308, "1e308"), (-2.5e-5, "-2.5e-5")];
+        for (v, text) in cases {
+            assert_eq!(show(v), text);
+            assert_eq!(show(v).parse::<f64>().unwrap(), v);
+        }
+        assert_eq!((show(f64::NAN), show(f64::NEG_INFINITY)), ("NaN".into(), "-inf".into()));
+        let e = Error::InvalidParameter { name: "x", value: 1e300, expected: "less" };
+        assert_eq!(Failure::from(e).1, "invalid x = 1e300: expected less");
     }
 }

@@ -204,13 +204,16 @@ impl ExponentialLaw {
             // x = x0 e^{−bt}: ∫ e^{2bt}/x0² dt = expm1(2bt)/(2b x0²).
             return f * math::exp_m1(2.0 * b * dt) / (2.0 * b * x0 * x0);
         }
-        let e = math::exp_m1(b * dt);
         // x = a + d e^{−bt}, d = x0 − a. With u = e^{bt}:
         // ∫ dt/x² = [ln(a u + d) + d/(a u + d)] / (b a²) between u = 1 and e^{b dt}.
+        // Past b t = 709 (e^{bt} would overflow) x has settled at a to
+        // rounding (e^{−709} ≈ 1e-308): the rest adds f/a² per second.
+        let settled = dt.min(709.0 / b);
+        let e = math::exp_m1(b * settled);
         let d = x0 - a;
-        let end = x0 + a * e; // a e^{b dt} + d
+        let end = x0 + a * e; // a e^{b t} + d
         let ratio = a * e / x0;
-        f * (math::ln_1p(ratio) - d * ratio / end) / (b * a * a)
+        f * (math::ln_1p(ratio) - d * ratio / end) / (b * a * a) + f * (dt - settled) / (a * a)
     }
 }
 
@@ -383,5 +386,36 @@ mod tests {
         assert!(
             try_step(&JointState { capacity: 0.0, fatigue_index: 0.0 }, &r, RecoveryMode::Paper, &rest, 1.0).is_err()
         );
+    }
+
+    /// Simultaneous recovery settles at x = a = R/(k f + R), where U grows by
+    /// f/a² per second (Eq. 1). A step so long that e^{b·dt} overflows
+    /// (b = k f + R, b·dt > 709.78; it gave NaN) adds exactly that beyond a
+    /// step that has settled already.
+    #[test]
+    fn long_simultaneous_steps_keep_u_finite() {
+        let (r, f) = (Rates::paper(), 0.5);
+        let work = Exertion { load_ratio: f, resting: false };
+        let law = ExponentialLaw::new(&r, RecoveryMode::Simultaneous, &work);
+        let (a, b) = (law.target, law.rate);
+        let settled = |dt| try_step(&JointState::FRESH, &r, RecoveryMode::Simultaneous, &work, dt).unwrap();
+        let (before, after) = (settled(1e4), settled(1e5));
+        assert!(b * 1e4 < 709.0 && b * 1e5 > 710.0);
+        assert!(rel(after.capacity, a) < 1e-15 && rel(before.capacity, a) < 1e-15);
+        assert!(rel(after.fatigue_index - before.fatigue_index, 9e4 * f / (a * a)) < 1e-12);
+        // Both sides of the switch between the two forms agree: one second
+        // apart, U differs by f/a² (the law has settled: e^{−709} ≈ 1e-308).
+        let (short, long) = (settled(709.0 / b), settled(709.0 / b + 1.0));
+        assert!(rel(long.fatigue_index - short.fatigue_index, f / (a * a)) < 1e-9);
+        // Stepping in 10 pieces gives the same U.
+        let mut s = JointState::FRESH;
+        for _ in 0..10 {
+            s = step(&s, &r, RecoveryMode::Simultaneous, &work, 1e4);
+        }
+        assert!(rel(s.fatigue_index, after.fatigue_index) < 1e-12);
+    }
+
+    fn rel(a: f64, b: f64) -> f64 {
+        ((a - b) / b).abs()
     }
 }

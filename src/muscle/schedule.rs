@@ -235,9 +235,10 @@ pub struct SteadyState {
 
 /// The shortest rest per work phase for which Γcem never falls to the load:
 /// over a shift of `horizon` seconds (> 0; the cycles that start within it),
-/// or in the long run (`horizon = None`). An error when one work phase alone
+/// or in the long run (`horizon = None`). `None` when one work phase alone
 /// exhausts the joint (no rest helps: with an unbounded rest every hole
-/// starts rested), or when the answer exceeds the largest double.
+/// starts rested); an error for a bad argument or when the answer exceeds
+/// the largest double.
 ///
 /// In the paper's mode the long-run answer has a closed form: with
 /// E = e^{−k f w}, the steady lowest capacity E(1 − e^{−R r})/(1 − E e^{−R r})
@@ -254,7 +255,7 @@ pub fn shortest_rest(
     rates: Rates,
     mode: RecoveryMode,
     horizon: Option<f64>,
-) -> Result<f64> {
+) -> Result<Option<f64>> {
     let schedule = Schedule::new(work, 0.0)?;
     let f = non_negative("load ratio", load_ratio)?;
     if let Some(h) = horizon {
@@ -262,24 +263,22 @@ pub fn shortest_rest(
     }
     let model = |rest: f64| CycleModel { schedule: Schedule { rest, ..schedule }, load_ratio: f, rates, mode };
     let ok = |rest: f64| {
+        evaluated();
         let m = model(rest);
         m.sustained(horizon.map(|h| (h / m.schedule.period()).ceil()))
     };
     if f == 0.0 || ok(0.0) {
-        return Ok(0.0);
+        return Ok(Some(0.0));
     }
     // A rest long enough restores Γmax before every hole: then the first
     // hole, from rest, is the lowest.
+    evaluated();
     if model(0.0).lowest_in_cycle(0.0) <= f {
-        return Err(Error::InvalidParameter {
-            name: "work time",
-            value: work,
-            expected: "a work phase that alone does not exhaust the joint",
-        });
+        return Ok(None);
     }
     if mode == RecoveryMode::Paper && horizon.is_none() {
         let c = rates.fatigue * f * work;
-        return Ok(-(math::ln_1p(math::exp_m1(-c) / (1.0 - f)) + c) / rates.recovery);
+        return Ok(Some(-(math::ln_1p(math::exp_m1(-c) / (1.0 - f)) + c) / rates.recovery));
     }
     let (mut lo, mut hi) = (0.0, work.max(1.0));
     while !ok(hi) {
@@ -301,7 +300,7 @@ pub fn shortest_rest(
             lo = mid;
         }
     }
-    Ok(hi)
+    Ok(Some(hi))
 }
 
 /// Work phases (holes) of `schedule` whose work fits in a shift of
@@ -316,7 +315,7 @@ pub fn holes_in_shift(schedule: &Schedule, duration: f64) -> Result<u64> {
         return Ok(0);
     }
     let n = ((duration - schedule.work) / schedule.period() + 1e-12).floor() + 1.0;
-    if !(n <= EXACT_COUNT) {
+    if n > EXACT_COUNT {
         return Err(Error::InvalidParameter {
             name: "holes in the shift",
             value: n,
@@ -415,4 +414,65 @@ fn run_holes(model: &mut ArmModel, schedule: &Schedule, holes_planned: u64) -> R
         }
     }
     Ok(outcome)
+}
+
+/// Counts the closed-form evaluations of [`shortest_rest`] (unit tests only).
+#[inline(always)]
+fn evaluated() {
+    #[cfg(test)]
+    tests::EVALUATIONS.with(|n| n.set(n.get() + 1));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    thread_local! {
+        pub(super) static EVALUATIONS: Cell<usize> = const { Cell::new(0) };
+    }
+
+    /// The cost the C API states for `af_shortest_rest`: at most 64
+    /// evaluations of the cycle map, for work phases and horizons up to 10⁷ s
+    /// and rates in [10⁻⁶, 1] per second (a grid of extremes and 10⁵ random
+    /// cases, log-uniform; load ratios up to 1 − 10⁻¹⁵).
+    #[test]
+    fn shortest_rest_costs_at_most_64_evaluations() {
+        let mut cases = Vec::new();
+        let grid = |lo: f64, hi: f64| (0..=6).map(move |i| lo * (hi / lo).powf(i as f64 / 6.0));
+        for w in [1e-300, 1e-6, 0.01, 1.0, 30.0, 1e5, 1e7] {
+            for f in [1e-300, 1e-6, 0.1, 0.5, 0.9, 0.999999, 1.0 - 1e-15] {
+                for k in grid(1e-6, 1.0) {
+                    for r in grid(1e-6, 1.0) {
+                        for h in [None, Some(1e-300), Some(1.0), Some(SHIFT), Some(1e7)] {
+                            cases.push((w, f, k, r, h));
+                        }
+                    }
+                }
+            }
+        }
+        let mut seed: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..100_000 {
+            let w = 10f64.powf(-12.0 + 19.0 * uniform());
+            let f = if uniform() < 0.5 { uniform() } else { 1.0 - 10f64.powf(-15.0 * uniform()) };
+            let (k, r) = (10f64.powf(-6.0 * uniform()), 10f64.powf(-6.0 * uniform()));
+            let h = if uniform() < 0.3 { None } else { Some(10f64.powf(-3.0 + 10.0 * uniform())) };
+            cases.push((w, f, k, r, h));
+        }
+        let mut most = 0;
+        for (w, f, k, r, h) in cases {
+            for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
+                EVALUATIONS.with(|n| n.set(0));
+                shortest_rest(w, f, Rates { fatigue: k, recovery: r }, mode, h).unwrap();
+                most = most.max(EVALUATIONS.with(Cell::get));
+            }
+        }
+        assert!(most <= 64 && most > 40, "{most}");
+    }
 }

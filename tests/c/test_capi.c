@@ -42,6 +42,15 @@ static int names(const char *function)
             CHECK(names(function));      \
     } while (0)
 
+/* A call must fail with `status` and leave exactly the message "<function>: <text>". */
+#define FAILS_WITH(call, status, function, text)                                          \
+    do {                                                                                  \
+        AfStatus got_ = (call);                                                           \
+        CHECK(got_ == (status));                                                          \
+        CHECK(names(function) && strcmp(af_last_error_message() + strlen(function) + 2, (text)) == 0); \
+    } while (0)
+#define REFUSED(call, function, text) FAILS_WITH(call, AF_ERROR_INVALID_ARGUMENT, function, text)
+
 #define OK(call, function) EXPECT(call, AF_OK, function)
 #define NUL(call, function) EXPECT(call, AF_ERROR_NULL_POINTER, function)
 #define BAD(call, function) EXPECT(call, AF_ERROR_INVALID_ARGUMENT, function)
@@ -49,6 +58,22 @@ static int names(const char *function)
 static int close_to(double a, double b, double rel)
 {
     return fabs(a - b) <= rel * fabs(b);
+}
+
+/* The same outputs, field by field (the structs have padding). */
+static int same_joint(const AfJointOutputs *a, const AfJointOutputs *b)
+{
+    return a->load == b->load && a->strength_max == b->strength_max && a->strength == b->strength &&
+           a->fatigue_index == b->fatigue_index && a->fatigue_level == b->fatigue_level &&
+           a->load_ratio == b->load_ratio && a->endurance == b->endurance && a->exhausted == b->exhausted &&
+           a->strength_rate == b->strength_rate && a->fatigue_index_rate == b->fatigue_index_rate;
+}
+
+static int same_outputs(const AfArmOutputs *a, const AfArmOutputs *b)
+{
+    return memcmp(a->tau, b->tau, sizeof a->tau) == 0 && memcmp(a->hand, b->hand, sizeof a->hand) == 0 &&
+           a->stress_index == b->stress_index && a->discomfort == b->discomfort &&
+           same_joint(&a->shoulder, &b->shoulder) && same_joint(&a->elbow, &b->elbow);
 }
 
 static void test_defaults(void)
@@ -265,9 +290,14 @@ static void test_joint(void)
     t2 = s.capacity;
     OK(af_joint_step(&s, 10.0, 20.0, 1, k, r, AF_RECOVERY_PAPER, 20.0, &s), f);
     CHECK(close_to(s.capacity, 1.0 + (t2 - 1.0) * exp(-r * 20.0), 1e-12));
-    /* Simultaneous: the capacity settles at R / (k f + R). */
+    /* Simultaneous: the capacity settles at R / (k f + R) = a, where U grows by
+     * f / a^2 per second (Eq. 1): from 1e4 s to 1e5 s (b = k f + R, b t > 709:
+     * e^{b t} overflows; U was NaN) by 9e4 f / a^2. */
+    OK(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_SIMULTANEOUS, 1e4, &bad), f);
     OK(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_SIMULTANEOUS, 1e5, &s), f);
     CHECK(close_to(s.capacity, r / (k * 0.5 + r), 1e-9));
+    t2 = r / (k * 0.5 + r);
+    CHECK(close_to(s.fatigue_index - bad.fatigue_index, 9e4 * 0.5 / (t2 * t2), 1e-12));
 
     f = "af_time_to_exhaustion";
     NUL(af_time_to_exhaustion(NULL, 10.0, 20.0, k, r, AF_RECOVERY_PAPER, &t), f);
@@ -694,6 +724,296 @@ static void test_shift(void)
     af_arm_free(arm);
 }
 
+/* A finite value that overflows inside the model is an error of the call,
+ * with the range or the quantity in the message, never AF_OK with a NaN, an
+ * infinity or a NaN read as "no load"; the arm stays as it was. */
+static void test_hostile_values(void)
+{
+    const double k = 1.0 / 60.0, r = 2.4 / 60.0;
+    const AfJointState fresh = {1.0, 0.0};
+    AfArmParameters p, bad;
+    AfArmInputs in, hostile;
+    AfArmOutputs before, out;
+    AfShiftResult res;
+    AfJointState s = {SENTINEL, SENTINEL}, now[2], tiny[2] = {{1e-160, 0.0}, {1.0, 0.0}};
+    AfArm *arm = NULL, *const sentinel = (AfArm *)&p;
+    AfDiscomfort d = {SENTINEL, SENTINEL, SENTINEL};
+    double x = SENTINEL, tau[5], q[5] = {0}, zero[5] = {0}, u, t;
+    const double big[1] = {1e200};
+    AfLoads loads = {0};
+
+    /* A parameter or an input out of its range: refused, the range in the message. */
+#define REFUSED_PARAMETER(field, value, text)                  \
+    do {                                                       \
+        bad = p;                                               \
+        bad.field = (value);                                   \
+        REFUSED(af_arm_new(&bad, &arm), "af_arm_new", (text)); \
+        CHECK(arm == sentinel);                                \
+    } while (0)
+#define REFUSED_INPUT(field, value, text)                                       \
+    do {                                                                        \
+        hostile = in;                                                           \
+        hostile.field = (value);                                                \
+        REFUSED(af_arm_set_inputs(arm, &hostile), "af_arm_set_inputs", (text)); \
+    } while (0)
+
+    /* Parameters that overflowed the dynamics. */
+    af_arm_parameters_default(&p);
+    arm = sentinel;
+    REFUSED_PARAMETER(gravity, 1e308, "invalid gravity = 1e308: expected 0 < gravity <= 100 m/s²");
+    REFUSED_PARAMETER(tool_offset, 1e308, "invalid tool_offset = 1e308: expected 0 <= tool_offset <= 3 m");
+    REFUSED_PARAMETER(shoulder_fatigue_rate_per_min, 1e308,
+                      "invalid shoulder_fatigue_rate_per_min = 1e308: expected 6e-5 <= shoulder_fatigue_rate_per_min <= 60 1/min");
+    REFUSED_PARAMETER(elbow_recovery_rate_per_min, 1e-300,
+                      "invalid elbow_recovery_rate_per_min = 1e-300: expected 6e-5 <= elbow_recovery_rate_per_min <= 60 1/min");
+    REFUSED_PARAMETER(endurance_cap, 1e9, "invalid endurance_cap = 1e9: expected 0 < endurance_cap <= 1e7 s");
+    REFUSED_PARAMETER(body_mass, 1e308, "invalid body_mass = 1e308: expected 0 < body_mass <= 500 kg");
+    /* A strength in range whose load ratio overflows: Gamma / 1e-300 squared. */
+    REFUSED_PARAMETER(shoulder_mean, 1e-300,
+                      "invalid stress index = inf: expected a finite number (the inputs and parameters overflow the model)");
+
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    af_arm_inputs_default(&in);
+    in.load_mass = 3.5;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_outputs(arm, &before), "af_arm_outputs");
+
+    /* qd2 = 1e200 made every torque NaN, read as no load: a shift "completed". */
+    REFUSED_INPUT(qd[1], 1e200, "invalid qd[1] = 1e200: expected |qd[1]| <= 1000 rad/s");
+    REFUSED_INPUT(load_mass, 1e308, "invalid load_mass = 1e308: expected 0 <= load_mass <= 500 kg");
+    REFUSED_INPUT(q[0], 1e308, "invalid q[0] = 1e308: expected |q[0]| <= 6.283185307179586 rad");
+    REFUSED_INPUT(qdd[4], -1e6, "invalid qdd[4] = -1000000: expected |qdd[4]| <= 100000 rad/s²");
+    REFUSED_INPUT(hand_force[2], 2e4, "invalid hand_force[2] = 20000: expected |hand_force[2]| <= 10000 N");
+    REFUSED_INPUT(elbow_torque, -1e300, "invalid elbow_torque = -1e300: expected |elbow_torque| <= 10000 N·m");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(same_outputs(&out, &before));
+    /* The shift runs at the inputs that were kept: Table 6, 3.5 kg, z = 0. */
+    OK(af_arm_run_shift(arm, 30.0, 0.0, 8 * 3600.0, &res), "af_arm_run_shift");
+    CHECK(res.completed == 0 && close_to(res.exhausted_at, 174.683, 5e-4) && res.holes_completed == 5);
+
+    /* A state whose outputs overflow under load (dU/dt = f / x^2 = inf at
+     * x = 1e-160) is refused; resting (f = 0) it is not, and then working is.
+     * At x = 1e-300, x^2 underflows to 0: 0 / 0 even at rest. */
+    tiny[1] = fresh;
+    OK(af_arm_get_state(arm, now), "af_arm_get_state");
+    REFUSED(af_arm_set_state(arm, tiny), "af_arm_set_state",
+            "shoulder.fatigue_index_rate would be inf: the model overflows (no finite result)");
+    OK(af_arm_get_state(arm, tiny + 0), "af_arm_get_state"); /* reads back what was there */
+    CHECK(memcmp(tiny, now, sizeof now) == 0);
+    tiny[0].capacity = 1e-300;
+    tiny[0].fatigue_index = 0.0;
+    tiny[1] = fresh;
+    in.resting = 1;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    REFUSED(af_arm_set_state(arm, tiny), "af_arm_set_state",
+            "shoulder.fatigue_index_rate would be NaN: the model overflows (no finite result)");
+    tiny[0].capacity = 1e-160;
+    OK(af_arm_set_state(arm, tiny), "af_arm_set_state");
+    in.resting = 0;
+    REFUSED(af_arm_set_inputs(arm, &in), "af_arm_set_inputs",
+            "shoulder.fatigue_index_rate would be inf: the model overflows (no finite result)");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(out.shoulder.fatigue_index_rate == 0.0); /* still resting */
+    OK(af_arm_set_state(arm, now), "af_arm_set_state");
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    af_arm_free(arm);
+
+    /* af_arm_step: 1e308 s is out of range; within it, a loaded step that takes
+     * U past the largest double is refused and changes nothing. At 2.5 kg,
+     * z = 0, U = (e^{2 k f t} - 1) / (2 k) from rest (Eq. 1 integrated) is
+     * finite up to 2 k f t = ln(2 k DBL_MAX) = 706.4, t = 69 550 s. */
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    OK(af_arm_outputs(arm, &before), "af_arm_outputs");
+    x = SENTINEL;
+    REFUSED(af_arm_step(arm, 1e308, 0, &x), "af_arm_step", "invalid dt = 1e308: expected 0 < dt <= 1e7 s");
+    REFUSED(af_arm_step(arm, 8e4, 0, &x), "af_arm_step",
+            "invalid dt = 80000 s: the shoulder's fatigue index U would be inf (the joint is exhausted long "
+            "before: take a shorter step or stop at exhaustion)");
+    CHECK(x == SENTINEL);
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(same_outputs(&out, &before));
+    t = log(2 * k * 1.7976931348623157e308) / (2 * k * before.shoulder.load_ratio);
+    CHECK(t > 69000.0 && t < 70000.0);
+    OK(af_arm_step(arm, 6e4, 0, &x), "af_arm_step");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    u = expm1(2 * k * before.shoulder.load_ratio * 6e4) / (2 * k);
+    CHECK(x == 6e4 && close_to(out.shoulder.fatigue_index, u, 1e-12) && isfinite(out.shoulder.fatigue_index_rate));
+    af_arm_free(arm);
+
+    /* The joint-level step: dt and the load out of range, a load that
+     * overflows its strength, a step that overflows U (2 k f t = 1667). */
+    REFUSED(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1e308, &s), "af_joint_step",
+            "invalid dt = 1e308: expected 0 <= dt <= 1e7 s");
+    REFUSED(af_joint_step(&fresh, 1e308, 1e-300, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), "af_joint_step",
+            "invalid load = 1e308: expected 0 <= load <= 10000 N·m");
+    REFUSED(af_joint_step(&fresh, 1e4, 1e-320, 0, k, r, AF_RECOVERY_PAPER, 1.0, &s), "af_joint_step",
+            "invalid load ratio Γ/Γmax = inf: expected a finite number (the load overflows its strength)");
+    REFUSED(af_joint_step(&fresh, 10.0, 20.0, 0, 2.0, r, AF_RECOVERY_PAPER, 1.0, &s), "af_joint_step",
+            "invalid fatigue_rate_per_s = 2: expected 1e-6 <= fatigue_rate_per_s <= 1 1/s");
+    REFUSED(af_joint_step(&fresh, 10.0, 20.0, 0, k, r, AF_RECOVERY_PAPER, 1e5, &s), "af_joint_step",
+            "invalid time step dt = 100000: expected a step after which U and Γcem/Γmax are representable (U "
+            "overflows: the joint is exhausted long before; take a shorter step)");
+    CHECK(s.capacity == SENTINEL && s.fatigue_index == SENTINEL);
+
+    /* Closed forms whose answer passes the largest double: f = 1e-300 lasts
+     * -ln f / (k f) = 6.9e308 s at k = 1e-6 / s. */
+    x = SENTINEL;
+    REFUSED(af_endurance_time(1e-300, 1e-6, &x), "af_endurance_time",
+            "the endurance time would be inf: the model overflows (no finite result)");
+    REFUSED(af_time_to_exhaustion(&fresh, 1e-296, 1e4, 1e-6, r, AF_RECOVERY_PAPER, &x), "af_time_to_exhaustion",
+            "the time to exhaustion would be inf: the model overflows (no finite result)");
+    REFUSED(af_endurance_time(0.5, 1e-7, &x), "af_endurance_time",
+            "invalid fatigue_rate_per_s = 1e-7: expected 1e-6 <= fatigue_rate_per_s <= 1 1/s");
+    REFUSED(af_stress_index(big, 1, &x), "af_stress_index",
+            "the stress index would be inf: the model overflows (no finite result)");
+    CHECK(x == SENTINEL);
+    OK(af_endurance_time(1e-300, k, &x), "af_endurance_time"); /* 4.1e304 s: finite */
+    CHECK(close_to(x, -log(1e-300) / (k * 1e-300), 1e-12));
+
+    /* Discomfort: angles within one turn. */
+    REFUSED(af_discomfort(1e308, 1e308, &d), "af_discomfort",
+            "invalid shoulder_flexion = 1e308: expected |shoulder_flexion| <= 6.283185307179586 rad");
+    REFUSED(af_discomfort(0.0, -7.0, &d), "af_discomfort",
+            "invalid elbow_flexion = -7: expected |elbow_flexion| <= 6.283185307179586 rad");
+    CHECK(d.shoulder == SENTINEL && d.elbow == SENTINEL && d.total == SENTINEL);
+    OK(af_discomfort(2 * PI, -2 * PI, &d), "af_discomfort");
+    CHECK(isfinite(d.total) && d.total > 0.0);
+
+    /* The arm's own torques, hand and strength: the same ranges. */
+    af_arm_parameters_default(&p);
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    for (int i = 0; i < 5; i++)
+        tau[i] = SENTINEL;
+    q[1] = 1e200;
+    REFUSED(af_arm_joint_torques(arm, zero, q, zero, &loads, tau), "af_arm_joint_torques",
+            "invalid qd[1] = 1e200: expected |qd[1]| <= 1000 rad/s");
+    loads.tool_mass = 1e308;
+    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, tau), "af_arm_joint_torques",
+            "invalid tool_mass = 1e308: expected 0 <= tool_mass <= 500 kg");
+    CHECK(tau[0] == SENTINEL && tau[4] == SENTINEL);
+    REFUSED(af_arm_hand_position(arm, q, tau), "af_arm_hand_position",
+            "invalid q[1] = 1e200: expected |q[1]| <= 6.283185307179586 rad");
+    {
+        AfStrengths st = {SENTINEL, SENTINEL};
+        REFUSED(af_strength(arm, 1e308, 0.0, 0.0, 0.0, &st), "af_strength",
+                "invalid q1 = 1e308: expected |q1| <= 6.283185307179586 rad");
+        CHECK(st.shoulder == SENTINEL);
+    }
+    af_arm_free(arm);
+#undef REFUSED_PARAMETER
+#undef REFUSED_INPUT
+}
+
+/* Every call is bounded: hole counts that wrapped to 0 or saturated are
+ * refused with a message, and what looped over cycles is closed form. */
+static void test_bounded_calls(void)
+{
+    const double k = 1.0 / 60.0, r = 2.4 / 60.0;
+    const AfJointState fresh[2] = {{1.0, 0.0}, {1.0, 0.0}};
+    AfArmParameters p;
+    AfArmInputs in;
+    AfArmOutputs out;
+    AfShiftResult res, sentinel;
+    AfArm *arm = NULL;
+    AfJointState now[2];
+    uint64_t holes = 77;
+    double rest = SENTINEL, long_run, f, c;
+
+    /* 60 N.m on the mean shoulder: exhausted after -ln f / (k f) = 17.5 s. */
+    af_arm_parameters_default(&p);
+    p.load_source = AF_LOAD_EXTERNAL;
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    af_arm_inputs_default(&in);
+    in.shoulder_torque = 60.0;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    f = out.shoulder.load_ratio;
+    CHECK(close_to(f, 60.0 / 75.620, 1e-15));
+    memset(&sentinel, 0x5a, sizeof sentinel);
+    res = sentinel;
+    /* floor(...) as u64 + 1 wrapped to 0 holes: "completed" under that load. */
+    REFUSED(af_arm_run_shift(arm, 30.0, 30.0, 1e308, &res), "af_arm_run_shift",
+            "invalid duration_s = 1e308: expected 0 <= duration_s <= 1e7 s");
+    REFUSED(af_arm_run_shift(arm, 1e-300, 0.0, 600.0, &res), "af_arm_run_shift",
+            "invalid schedule: work_s = 1e-300 s, rest_s = 0 s and duration_s = 600 s make more than "
+            "AF_MAX_SHIFT_HOLES = 1000000 holes");
+    REFUSED(af_arm_run_shift(arm, 5e-324, 0.0, 1.0, &res), "af_arm_run_shift",
+            "invalid schedule: work_s = 5e-324 s, rest_s = 0 s and duration_s = 1 s make more than "
+            "AF_MAX_SHIFT_HOLES = 1000000 holes");
+    /* About 700 s of stepping before: 1.7e10 holes. */
+    REFUSED(af_arm_run_shift(arm, 30.0, 30.0, 1e12, &res), "af_arm_run_shift",
+            "invalid duration_s = 1e12: expected 0 <= duration_s <= 1e7 s");
+    REFUSED(af_arm_run_shift(arm, 5.0, 4.99, 1e7, &res), "af_arm_run_shift",
+            "invalid schedule: work_s = 5 s, rest_s = 4.99 s and duration_s = 1e7 s make more than "
+            "AF_MAX_SHIFT_HOLES = 1000000 holes");
+    REFUSED(af_arm_run_shift(arm, 2e7, 0.0, 1e7, &res), "af_arm_run_shift",
+            "invalid work_s = 2e7: expected 0 < work_s <= 1e7 s");
+    CHECK(memcmp(&res, &sentinel, sizeof res) == 0);
+    OK(af_arm_get_state(arm, now), "af_arm_get_state");
+    CHECK(memcmp(now, fresh, sizeof now) == 0);
+    /* The largest schedule accepted: 10^6 holes (5 s / 5 s over 1e7 s, and
+     * 1 s holes over 10^6 s); both end at the closed-form exhaustion. */
+    OK(af_arm_run_shift(arm, 5.0, 5.0, 1e7, &res), "af_arm_run_shift");
+    CHECK(res.holes_planned == AF_MAX_SHIFT_HOLES && res.completed == 0);
+    OK(af_arm_set_state(arm, fresh), "af_arm_set_state");
+    OK(af_arm_run_shift(arm, 1.0, 0.0, 1e6, &res), "af_arm_run_shift");
+    CHECK(res.holes_planned == AF_MAX_SHIFT_HOLES && close_to(res.exhausted_at, -log(f) / (k * f), 1e-9));
+    CHECK(res.holes_completed == (uint64_t)floor(-log(f) / (k * f)));
+    af_arm_free(arm);
+
+    /* af_holes saturated to UINT64_MAX at 1e300 holes; the largest double
+     * below 2^64 is a count, 2^64 - 2048. */
+    REFUSED(af_holes(1e300, 1.0, &holes), "af_holes",
+            "invalid hole count endurance/hole time = 1e300: expected fewer than 2^64 holes");
+    REFUSED(af_holes(1.0, 5e-324, &holes), "af_holes",
+            "invalid hole count endurance/hole time = inf: expected fewer than 2^64 holes");
+    REFUSED(af_holes(100.0, 1e8, &holes), "af_holes", "invalid hole_time = 1e8: expected 0 < hole_time <= 1e7 s");
+    CHECK(holes == 77);
+    OK(af_holes(18446744073709549568.0, 1.0, &holes), "af_holes");
+    CHECK(holes == UINT64_MAX - 2047);
+    OK(af_holes(INFINITY, 30.0, &holes), "af_holes");
+    CHECK(holes == UINT64_MAX);
+
+    /* af_shortest_rest looped over up to 2^64 cycles (1e-300 s holes: e^{-k f w}
+     * rounds to 1) and for minutes over 10^9 cycles (10 ms holes). Now the
+     * cycle map in closed form: the long run is -ln((E - f)/(E (1 - f)))/R,
+     * for a tiny hole c f / ((1 - f) R) = c / R at f = 0.5, c = k f w. */
+    c = k * 0.5 * 1e-300;
+    OK(af_shortest_rest(1e-300, 0.5, k, r, AF_RECOVERY_PAPER, INFINITY, &long_run), "af_shortest_rest");
+    CHECK(close_to(long_run, c / r, 1e-12));
+    OK(af_shortest_rest(1e-300, 0.5, k, r, AF_RECOVERY_PAPER, 1e7, &rest), "af_shortest_rest");
+    CHECK(rest > 0.0 && rest <= 1e-9); /* bisection to 1e-9 s */
+    OK(af_shortest_rest(0.01, 0.5, k, r, AF_RECOVERY_PAPER, INFINITY, &long_run), "af_shortest_rest");
+    {
+        const double e = exp(-k * 0.5 * 0.01);
+        CHECK(close_to(long_run, -log((e - 0.5) / (e * 0.5)) / r, 1e-9));
+    }
+    OK(af_shortest_rest(0.01, 0.5, k, r, AF_RECOVERY_PAPER, AF_MAX_HORIZON, &rest), "af_shortest_rest");
+    CHECK(fabs(rest - long_run) <= 2e-9); /* 10^9 cycles: settled */
+    /* Recovering while working, the capacity settles at R / (k f + R) = 0.83 > f. */
+    OK(af_shortest_rest(0.01, 0.5, k, r, AF_RECOVERY_SIMULTANEOUS, AF_MAX_HORIZON, &rest), "af_shortest_rest");
+    CHECK(rest == 0.0);
+    rest = SENTINEL;
+    REFUSED(af_shortest_rest(0.01, 0.5, k, 1e-7, AF_RECOVERY_PAPER, AF_MAX_HORIZON, &rest), "af_shortest_rest",
+            "invalid recovery_rate_per_s = 1e-7: expected 1e-6 <= recovery_rate_per_s <= 1 1/s");
+    REFUSED(af_shortest_rest(1e8, 0.5, k, r, AF_RECOVERY_PAPER, INFINITY, &rest), "af_shortest_rest",
+            "invalid work_s = 1e8: expected 0 < work_s <= 1e7 s");
+    REFUSED(af_shortest_rest(30.0, INFINITY, k, r, AF_RECOVERY_PAPER, INFINITY, &rest), "af_shortest_rest",
+            "invalid load_ratio = inf: expected a finite load_ratio >= 0");
+    REFUSED(af_shortest_rest(30.0, 0.5, k, r, AF_RECOVERY_PAPER, 1e300, &rest), "af_shortest_rest",
+            "invalid horizon_s = 1e300: expected 0 < horizon_s <= 1e7 s or INFINITY");
+    CHECK(rest == SENTINEL);
+    /* The slowest recovery: a rest of days (the closed form in the paper's
+     * mode; bisection, a little shorter, with recovery while working). */
+    OK(af_shortest_rest(30.0, 0.5, k, AF_MIN_RATE, AF_RECOVERY_PAPER, INFINITY, &long_run), "af_shortest_rest");
+    {
+        const double e = exp(-k * 0.5 * 30.0);
+        CHECK(close_to(long_run, -log((e - 0.5) / (e * 0.5)) / AF_MIN_RATE, 1e-12) && long_run > 3e5);
+    }
+    OK(af_shortest_rest(30.0, 0.5, k, AF_MIN_RATE, AF_RECOVERY_SIMULTANEOUS, INFINITY, &rest), "af_shortest_rest");
+    CHECK(rest < long_run && close_to(rest, long_run, 1e-3));
+}
+
 int main(void)
 {
     test_defaults();
@@ -704,6 +1024,8 @@ int main(void)
     test_per_joint();
     test_external();
     test_shift();
+    test_hostile_values();
+    test_bounded_calls();
     printf("%d checks, %d failed\n", checks, failures);
     return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
