@@ -25,11 +25,11 @@ pub fn endurance_time_from(capacity: f64, load_ratio: f64, fatigue_rate: f64) ->
 }
 
 /// Holes completed in continuous work: `floor(ET / hole_time)`, `u64::MAX`
-/// for an infinite endurance. Table 6 prints counts that mix rounding and
-/// truncation. An error unless `endurance` ≥ 0 (or +∞) and `hole_time` > 0,
-/// and when the count does not fit in a `u64` (2⁶⁴ holes or more; the
-/// largest double below 2⁶⁴ is 2⁶⁴ − 2048, so a finite count is never read
-/// as the `u64::MAX` of an infinite endurance).
+/// for an infinite endurance. (Table 6 prints counts that mix rounding and
+/// truncation: 233.98 s → 8, 349.22 s → 11.) An error unless `endurance` ≥ 0
+/// (or +∞) and `hole_time` > 0, and when the count does not fit in a `u64`
+/// (2⁶⁴ holes or more; the largest double below 2⁶⁴ is 2⁶⁴ − 2048, so a
+/// finite count is never read as the `u64::MAX` of an infinite endurance).
 pub fn holes(endurance: f64, hole_time: f64) -> Result<u64> {
     if endurance.is_nan() || endurance < 0.0 {
         return Err(Error::InvalidParameter { name: "endurance", value: endurance, expected: "a number >= 0" });
