@@ -745,9 +745,10 @@ enum AfStatus af_holes(double endurance, double hole_time, uint64_t *out);
  * `AF_MAX_RATE`].
  *
  * Cost: at most 64 evaluations of the closed-form cycle map (a few
- * exponentials each), whatever the horizon: the rest doubles from
- * max(work, 1 s) at most 31 times (R ≥ `AF_MIN_RATE`), then bisection halves
- * its interval at most 30 times.
+ * exponentials each), whatever the horizon: either the rest doubles from
+ * max(work, 1 s) at most 31 times (R ≥ `AF_MIN_RATE`) and bisection then
+ * halves its interval at most 30 times, or no doubling is needed and
+ * bisection takes at most 54 halvings from max(work, 1 s) ≤ 10⁷ s to 1e-9 s.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.

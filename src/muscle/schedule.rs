@@ -434,8 +434,9 @@ mod tests {
 
     /// The cost the C API states for `af_shortest_rest`: at most 64
     /// evaluations of the cycle map, for work phases and horizons up to 10⁷ s
-    /// and rates in [10⁻⁶, 1] per second (a grid of extremes and 10⁵ random
-    /// cases, log-uniform; load ratios up to 1 − 10⁻¹⁵).
+    /// and rates in [10⁻⁶, 1] per second (a grid of extremes, the longest
+    /// bisection, and 10⁵ random cases, log-uniform; load ratios up to
+    /// 1 − 10⁻¹⁵).
     #[test]
     fn shortest_rest_costs_at_most_64_evaluations() {
         let mut cases = Vec::new();
@@ -465,6 +466,26 @@ mod tests {
             let h = if uniform() < 0.3 { None } else { Some(10f64.powf(-3.0 + 10.0 * uniform())) };
             cases.push((w, f, k, r, h));
         }
+        // The longest bisection: no doubling (a rest of max(w, 1 s) = 10⁶ s
+        // suffices) and a tiny answer, 10⁶ s down to 1e-9 s. Ten holes of 10⁶ s
+        // over 10⁷ s at k = 10⁻⁶/s lower x to e^{−10 f}; with f just above
+        // e^{−10 f} (f = 0.1745…), a tiny rest is enough.
+        let (mut lo, mut hi) = (0.1f64, 0.2f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if (-10.0 * mid).exp() > mid * (1.0 - 1e-9) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let tiny = (1e6, hi, 1e-6, 1e-6, Some(1e7));
+        EVALUATIONS.with(|n| n.set(0));
+        let rest =
+            shortest_rest(tiny.0, tiny.1, Rates { fatigue: tiny.2, recovery: tiny.3 }, RecoveryMode::Paper, tiny.4);
+        let evaluations = EVALUATIONS.with(Cell::get);
+        assert!(rest.clone().unwrap().unwrap() < 1.0 && evaluations > 50, "{rest:?} {evaluations}");
+        cases.push(tiny);
         let mut most = 0;
         for (w, f, k, r, h) in cases {
             for mode in [RecoveryMode::Paper, RecoveryMode::Simultaneous] {
