@@ -804,3 +804,33 @@ mod tests {
         assert_eq!(model.state(), state);
     }
 }
+
+#[cfg(test)]
+mod overflow_tests {
+    use super::*;
+
+    /// A finite input or parameter that would overflow the dynamics is
+    /// refused, never read as a zero load (max(0, NaN) = 0), and changes
+    /// nothing.
+    #[test]
+    fn overflowing_inputs_and_parameters_are_errors() {
+        let mut model = ArmModel::new(ArmParameters::default()).unwrap();
+        let (inputs, state) = (*model.inputs(), model.state());
+        for (input, value) in [(Input::Qd2, 1e200), (Input::LoadMass, 1e308), (Input::Thrust, 1e308)] {
+            assert!(model.set_input(input, value).is_err(), "{input:?} = {value}");
+        }
+        assert_eq!(*model.inputs(), inputs);
+        assert_eq!(model.state(), state);
+        for params in [
+            ArmParameters { gravity: 1e308, ..ArmParameters::default() },
+            ArmParameters { tool_offset: 1e308, ..ArmParameters::default() },
+        ] {
+            assert!(ArmModel::new(params).is_err());
+        }
+        let params = ArmParameters { load_source: LoadSource::External, ..ArmParameters::default() };
+        let mut model = ArmModel::new(params).unwrap();
+        assert!(model.set_input(Input::ShoulderMoment, 1e160).is_err());
+        assert!(model.set_input(Input::ElbowMoment, f64::NAN).is_err());
+        assert_eq!(model.loading().unwrap().loads, [0.0, 0.0]);
+    }
+}
