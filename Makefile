@@ -2,6 +2,8 @@
 #
 #   make venv               Python 3.11 virtual environment in .venv: python/requirements.txt and the
 #                           armfatigue package (python/, installed in place: the `armfatigue` command)
+#   make venv-opensim       the same and OpenSim's Python package (python/requirements-opensim.txt), which
+#                           `armfatigue opensim --model` and its tests need (make test installs it)
 #   make build              cargo build --release  -> target/release/libarmfatigue.so
 #   make build-win64        the same cross-compiled for Windows (MinGW-w64)
 #                           -> target/x86_64-pc-windows-gnu/release/armfatigue.dll
@@ -30,6 +32,8 @@ VENV        := .venv
 VENV_PY     := $(VENV)/bin/python
 VENV_STAMP  := $(VENV)/.installed
 REQUIREMENTS := python/requirements.txt
+OPENSIM_REQUIREMENTS := python/requirements-opensim.txt
+OPENSIM_STAMP := $(VENV)/.installed-opensim
 PYPROJECT   := python/pyproject.toml
 ARMFATIGUE  := $(VENV)/bin/armfatigue
 INSTALL_LOG := target/install.log
@@ -39,7 +43,7 @@ WIN64_TARGET := x86_64-pc-windows-gnu
 FMU         := target/fmu/ArmFatigue.fmu
 MODEL_DESCRIPTION := modelDescription.xml
 
-.PHONY: all venv build build-win64 toolchain-win64 wine model-description fmu test test-rust test-c test-python \
+.PHONY: all venv venv-opensim build build-win64 toolchain-win64 wine model-description fmu test test-rust test-c test-python \
         met-example demo population bench clean distclean
 
 all: fmu
@@ -71,6 +75,15 @@ $(VENV_STAMP): $(REQUIREMENTS) $(PYPROJECT)
 	    { test -x $(VENV_PY) || $(PYTHON) -m venv $(VENV); } && \
 	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input -r $(REQUIREMENTS) && \
 	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input --no-deps -e python)
+	@touch $@
+
+# OpenSim's Python package (about 280 MB installed) on top: only the OpenSim tests and
+# `armfatigue opensim --model` need it, so `make venv` and `make demo` do without it.
+venv-opensim: $(OPENSIM_STAMP)
+
+$(OPENSIM_STAMP): $(VENV_STAMP) $(OPENSIM_REQUIREMENTS)
+	@$(call logged,OpenSim's Python package into $(VENV) ($(OPENSIM_REQUIREMENTS)),\
+	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input -r $(OPENSIM_REQUIREMENTS))
 	@touch $@
 
 # --- Tools from Debian ----------------------------------------------------------
@@ -126,7 +139,7 @@ test-rust:
 test-c: build
 	CARGO='$(CARGO)' tests/c/run.sh
 
-test-python: venv fmu wine met-example
+test-python: venv venv-opensim fmu wine met-example
 	$(VENV_PY) -m pytest tests/python -q
 
 # The MET comparison binary `armfatigue met` runs (and the tests).

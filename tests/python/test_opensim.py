@@ -34,8 +34,10 @@ from armfatigue.errors import CommandError  # noqa: E402
 from armfatigue.opensim.motion import find_naming, fmu_joints, smooth, to_fmu  # noqa: E402
 from armfatigue.opensim.storage import read_storage  # noqa: E402
 
-COLUMNS = ["time_s", "shoulder.torque_opensim", "elbow.torque_opensim", "shoulder.torque_fmu", "elbow.torque_fmu",
-           "shoulder.strength_external", "elbow.strength_external", "shoulder.strength_arm", "elbow.strength_arm"]
+DOF = {"shoulder": "shoulder_flexion", "elbow": "elbow_flexion"}  # the flexion degrees of freedom and groups
+COLUMNS = ["time_s", "repeat", "frame"] + [f"{d}.{x}" for d in DOF.values()
+                                           for x in ("moment_opensim", "moment_before", "strength_external",
+                                                     "strength_before", "strength_max")]
 
 
 @pytest.fixture(scope="module")
@@ -323,17 +325,19 @@ def held_schedule(time: np.ndarray, repeat: int) -> tuple[np.ndarray, np.ndarray
 
 def test_hamner_files_and_columns(hamner_run):
     out, proc = hamner_run
-    for name in ("opensim_fatigue.csv", "opensim_joints.csv", "opensim_report.md", "opensim_fatigue.png"):
+    for name in ("opensim_fatigue_r.csv", "opensim_joints_r.csv", "opensim_report.md", "opensim_fatigue.png",
+                 "opensim_moments.png"):
         assert (out / name).is_file(), name
-    assert (out / "opensim_fatigue.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    head, _ = read_csv(out / "opensim_fatigue.csv")
+    for name in ("opensim_fatigue.png", "opensim_moments.png"):
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    head, _ = read_csv(out / "opensim_fatigue_r.csv")
     assert set(COLUMNS) <= set(head)
     assert proc.stdout.startswith("# OpenSim trial on the ArmFatigue FMU")
 
 
 def test_hamner_external_strength_follows_the_sto(hamner_run):
     out, _ = hamner_run
-    _, col = read_csv(out / "opensim_fatigue.csv")
+    _, col = read_csv(out / "opensim_fatigue_r.csv")
     _, mot_labels, mot = plain(HAMNER["motion"])
     _, sto_labels, sto = plain(HAMNER["moments"])
     points, frames = held_schedule(mot[:, 0], REPEAT)
@@ -341,36 +345,39 @@ def test_hamner_external_strength_follows_the_sto(hamner_run):
     assert col["time_s"] == pytest.approx(points, rel=1e-15, abs=1e-15)
     for joint, name in (("shoulder", "arm_flex_r_moment"), ("elbow", "elbow_flex_r_moment")):
         moments = sto[:, sto_labels.index(name)][frames]
+        g = DOF[joint]
         # the OpenSim moments, written at full precision, are the .sto's exactly
-        assert np.array_equal(col[f"{joint}.torque_opensim"][:-1], moments)
+        assert np.array_equal(col[f"{g}.moment_opensim"][:-1], moments)
         expected = exact_strength(ref.strength_max(joint, 0), moments, np.diff(points))
-        assert col[f"{joint}.strength_external"] == pytest.approx(expected, rel=1e-12)
+        assert col[f"{g}.strength_external"] == pytest.approx(expected, rel=1e-12)
         # the arm run follows the FMU's own torques the same way
-        own = exact_strength(ref.strength_max(joint, 0), col[f"{joint}.torque_fmu"][:-1], np.diff(points))
-        assert col[f"{joint}.strength_arm"] == pytest.approx(own, rel=1e-12)
-        assert np.all(col[f"{joint}.strength_max"] == ref.strength_max(joint, 0))
+        own = exact_strength(ref.strength_max(joint, 0), col[f"{g}.moment_before"][:-1], np.diff(points))
+        assert col[f"{g}.strength_before"] == pytest.approx(own, rel=1e-12)
+        assert np.all(col[f"{g}.strength_max"] == ref.strength_max(joint, 0))
         # both runs fatigue: the running arm is loaded in flexion part of the time
-        assert col[f"{joint}.strength_external"][-1] < 0.99 * ref.strength_max(joint, 0)
+        assert col[f"{g}.strength_external"][-1] < 0.99 * ref.strength_max(joint, 0)
 
 
 def test_hamner_report_numbers_are_the_csvs(hamner_run):
     """RMS and correlation in the report recomputed here from the CSV's first repetition."""
     out, proc = hamner_run
-    _, col = read_csv(out / "opensim_fatigue.csv")
+    _, col = read_csv(out / "opensim_fatigue_r.csv")
     n = len(col["time_s"]) // REPEAT
     md = (out / "opensim_report.md").read_text()
     assert md.strip() == proc.stdout.strip()
     for joint in ("shoulder", "elbow"):
-        a, b = col[f"{joint}.torque_opensim"][:n], col[f"{joint}.torque_fmu"][:n]
+        g = DOF[joint]
+        a, b = col[f"{g}.moment_opensim"][:n], col[f"{g}.moment_before"][:n]
         rms = math.sqrt(np.mean((b - a) ** 2))
         r = np.corrcoef(a, b)[0, 1]
-        row = re.search(rf"^\| {joint} \| whole trial \| {n} \| ([-\d.]+) \| [-\d.]+ \| ([-\d.]+) \|", md, re.M)
+        row = re.search(rf"^\| {joint} flexion \| before \| ([-\d.]+) \| ([-\d.]+) \| ([-\d.]+) %", md, re.M)
         assert row, md
-        assert float(row.group(1)) == pytest.approx(rms, abs=5e-4)
-        assert float(row.group(2)) == pytest.approx(r, abs=5e-5)
-    # the segments, side by side: the FMU's Eq. 7-8 for 65.9 kg, 1.83 m and the README's model
-    for text in ("| upper arm mass [kg] | 1.8451 | 1.7820 |", "| shoulder → elbow [m] | 0.3404 | 0.2724 |",
-                 "| forearm + hand mass [kg] | 1.5158 | 1.4660 |", "effective gravity"):
+        assert float(row.group(1)) == pytest.approx(r, abs=5e-5)
+        assert float(row.group(2)) == pytest.approx(rms, abs=5e-4)
+        assert float(row.group(3)) == pytest.approx(100 * rms / math.sqrt(np.mean(a * a)), abs=0.05)
+    # the paper's segments (Eq. 7-8 for 65.9 kg, 1.83 m); no model given, none guessed
+    for text in ("| upper arm: mass [kg] | 1.8451 | — |", "| upper arm: length, joint to joint [m] | 0.3404 | — |",
+                 "| forearm + hand: mass [kg] | 1.5158 | — |", "no model;"):
         assert text in md, text
 
 
@@ -379,7 +386,7 @@ def test_hamner_joint_inputs_are_the_mapped_motion(hamner_run):
     filter takes out the motion capture's noise (RMS up to 1° here) but adds no
     offset, and the velocities integrate back to the angles."""
     out, _ = hamner_run
-    _, q = read_csv(out / "opensim_joints.csv")
+    _, q = read_csv(out / "opensim_joints_r.csv")
     _, labels, mot = plain(HAMNER["motion"])
     for i, (name, sign) in enumerate((("arm_flex_r", -1), ("arm_add_r", 1), ("arm_rot_r", 1), ("elbow_flex_r", -1),
                                       ("pro_sup_r", 1)), start=1):
@@ -420,21 +427,21 @@ def test_arm26_elbow_is_gravity_and_scales_with_the_segments(arm26_run):
     over the FMU's 0.451·0.051 M × 0.146 H / 2 (Eq. 7-8), and at the end (90°,
     at rest) the FMU's moment is m·g·c."""
     body_mass, body_height = ARM26_BODY
-    _, col = read_csv(arm26_run / "opensim_fatigue.csv")
+    _, col = read_csv(arm26_run / "opensim_fatigue_r.csv")
     mc_fmu = 0.451 * 0.051 * body_mass * 0.146 * body_height / 2
-    elbow = col["elbow.torque_fmu"]
+    elbow = col["elbow_flexion.moment_before"]
     final = read_storage(ARM26["motion"]).angle("r_elbow_flex")[-1]
     assert elbow[-1] == pytest.approx(mc_fmu * ref.GRAVITY * math.sin(final), rel=2e-3)
-    a = col["elbow.torque_opensim"][:-1]
+    a = col["elbow_flexion.moment_opensim"][:-1]
     s = np.dot(a, elbow[:-1]) / np.dot(elbow[:-1], elbow[:-1])
     assert s == pytest.approx(1.5343 * 0.1815 / mc_fmu, rel=0.05)
     assert np.corrcoef(a, elbow[:-1])[0, 1] > 0.99
     # the simultaneous rule: Eq. 2 and 3 at once over the held moments
     points = col["time_s"]
     for joint in ("shoulder", "elbow"):
-        expected = exact_strength(ref.strength_max(joint, 0), col[f"{joint}.torque_opensim"][:-1], np.diff(points),
-                                  rule="simultaneous")
-        assert col[f"{joint}.strength_external"] == pytest.approx(expected, rel=1e-12)
+        expected = exact_strength(ref.strength_max(joint, 0), col[f"{DOF[joint]}.moment_opensim"][:-1],
+                                  np.diff(points), rule="simultaneous")
+        assert col[f"{DOF[joint]}.strength_external"] == pytest.approx(expected, rel=1e-12)
 
 
 # --------------------------------------------------------------------------
@@ -585,10 +592,10 @@ def test_angle_unit_states_what_the_header_gets_wrong(arm26_run, fmu_path, tmp_p
     wrong_header = _edited(ARM26["motion"], tmp_path / "deg.mot", ("inDegrees=yes", "inDegrees=no"))
     proc = arm26_command(wrong_header, fmu_path, tmp_path / "out", "--angle-unit", "degrees")
     assert proc.returncode == 0, proc.stderr
-    for name in ("opensim_joints.csv", "opensim_fatigue.csv"):
+    for name in ("opensim_joints_r.csv", "opensim_fatigue_r.csv"):
         assert (tmp_path / "out" / name).read_bytes() == (arm26_run / name).read_bytes(), name
     radians = _radians(ARM26["motion"], tmp_path / "rad.mot", ("r_shoulder_elev", "r_elbow_flex"))
-    as_is = coupling.load_trial(ARM26["motion"], ARM26["moments"], "r", 6.0)
-    read = coupling.load_trial(radians, ARM26["moments"], "r", 6.0, in_degrees=False)
-    for k in ("q", "qd", "qdd"):
-        assert getattr(read, k) == pytest.approx(getattr(as_is, k), rel=1e-9, abs=1e-12), k
+    as_is = coupling.scipy_joints(coupling.read_motion(ARM26["motion"], "r", 6.0))
+    read = coupling.scipy_joints(coupling.read_motion(radians, "r", 6.0, in_degrees=False))
+    for k in range(3):
+        assert read[k] == pytest.approx(as_is[k], rel=1e-9, abs=1e-12), k

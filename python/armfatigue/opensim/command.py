@@ -15,28 +15,37 @@ from . import coupling
 from . import report as opensim_report
 
 NAME = "opensim"
-SUMMARY = "an OpenSim trial (inverse kinematics .mot, inverse dynamics .sto) on the FMU, against its own arm"
+SUMMARY = "an OpenSim trial (motion .mot; model .osim or inverse dynamics .sto) on the FMU, against its own arm"
 
 DESCRIPTION = """\
-Drive the ArmFatigue FMU with an OpenSim trial: the arm coordinates of one side from an inverse-kinematics
-motion (.mot) become the FMU's joints q1..q5 (velocities and accelerations from the filtered motion), and the
-trial, repeated back to back with each frame held until the next, runs twice: with load_source = external,
-loaded by the inverse dynamics' shoulder and elbow flexion moments (.sto), and with load_source = arm, the FMU's
-own dynamics of the same motion and body. Writes opensim_fatigue.csv, opensim_joints.csv, opensim_report.md and
-opensim_fatigue.png into --out (replaced whole, in one step) and prints the report: how far the FMU's own torques
-are from OpenSim's, and why. The angles are checked against the ranges of a human arm, so that degrees read as
-radians (or radians as degrees) are refused, not run."""
+Drive the ArmFatigue FMU with an OpenSim trial: the arm coordinates of one side (or both) from an
+inverse-kinematics motion (.mot) become the FMU's joints q1..q5, and the trial, repeated back to back with each
+frame held until the next, runs with load_source = external, loaded by OpenSim's joint moments, and with
+load_source = arm, the FMU's own dynamics of the same motion: with the paper's segments (Eq. 7-9) and a fixed
+torso ("before") and, given the model (--model .osim), with the model's own segments and the torso's motion
+computed by OpenSim ("after"). With --model and without --moments OpenSim's InverseDynamicsTool computes the
+moments itself (so a .osim and a .mot are enough). Writes CSV files, opensim_report.md and figures into --out
+(replaced whole, in one step) and prints the report: how far the FMU's own moments are from OpenSim's, what
+remains and why, and the fatigue each gives. The angles are checked against the ranges of a human arm, so
+that degrees read as radians (or radians as degrees) are refused, not run."""
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--out", type=Path, required=True, metavar="DIR",
                    help="result directory (new, empty, or an earlier result of this command, which is replaced)")
     p.add_argument("--motion", type=Path, required=True, metavar="IK.mot", help="OpenSim coordinates (.mot)")
-    p.add_argument("--moments", type=Path, required=True, metavar="ID.sto",
-                   help="OpenSim inverse dynamics of that motion (.sto, columns <coordinate>_moment)")
-    p.add_argument("--side", choices=("r", "l"), required=True, help="which arm")
-    p.add_argument("--body-mass", type=float, required=True, metavar="KG", help="body mass M [kg] (Eq. 7)")
-    p.add_argument("--body-height", type=float, required=True, metavar="M", help="body height H [m] (Eq. 8)")
+    p.add_argument("--model", type=Path, metavar="MODEL.osim",
+                   help="the OpenSim model of the motion: its arm's segments and the torso's motion go into the FMU's "
+                        "own arm, and without --moments its inverse dynamics is computed in place (needs the opensim "
+                        "package: make venv-opensim)")
+    p.add_argument("--moments", type=Path, metavar="ID.sto",
+                   help="OpenSim inverse dynamics of that motion (.sto, columns <coordinate>_moment); needed without "
+                        "--model")
+    p.add_argument("--side", choices=("r", "l", "both"), required=True, help="which arm")
+    p.add_argument("--body-mass", type=float, required=True, metavar="KG",
+                   help="body mass M [kg] (Eq. 7: the paper's segments)")
+    p.add_argument("--body-height", type=float, required=True, metavar="M",
+                   help="body height H [m] (Eq. 8: the paper's segments)")
     p.add_argument("--repeat", type=int, default=1, metavar="N", help="the trial N times back to back (default %(default)s)")
     p.add_argument("--angle-unit", choices=("header", "degrees", "radians"), default="header",
                    help="the unit of the motion's angles: as its header's inDegrees says (default), or this one when "
@@ -47,10 +56,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="the FMU's recovery_mode: paper (recovery, Eq. 3, only while resting: never during the trial) "
                         "or simultaneous (Eq. 2 and 3 at once); default %(default)s")
     p.add_argument("--cutoff", type=float, default=6.0, metavar="HZ",
-                   help="low-pass cutoff of the coordinates before differentiating (default %(default)s Hz, as OpenSim's inverse dynamics of the data)")
-    p.add_argument("--osim-model", choices=("auto", *opensim_report.OPENSIM_MODELS, "none"), default="auto",
-                   help="whose segments to set beside the FMU's in the report (read from the model files; auto: by the "
-                        "coordinate names, hamner for arm_flex_*, arm26 for *_shoulder_elev; default %(default)s)")
+                   help="low-pass cutoff of the coordinates before differentiating, as OpenSim's inverse dynamics "
+                        "filters them (default %(default)s Hz, the data's)")
     p.add_argument("--fmu", type=Path, default=artefacts.FMU, help="the ArmFatigue FMU (built by `make fmu`; default %(default)s)")
 
 
@@ -68,48 +75,104 @@ def validate(a: argparse.Namespace) -> None:
         raise UsageError(f"--load-mass must be in [0, 100] kg, got {number(a.load_mass)}")
     if a.repeat < 1:
         raise UsageError(f"--repeat must be at least 1, got {number(a.repeat)}")
+    if a.model is None and a.moments is None:
+        raise UsageError("--moments ID.sto is needed without --model (with the model, OpenSim computes them)")
 
 
 def run(a: argparse.Namespace) -> int:
-    """Reads and checks the trial, checks --out, runs the FMU, then writes the result in one step."""
+    """Reads and checks the trial (and the model), checks --out, computes what OpenSim computes, runs the FMU,
+    then writes the result in one step."""
     from ..fmu import Fmu
 
     validate(a)
     t0 = time.monotonic()
     unit = None if a.angle_unit == "header" else a.angle_unit == "degrees"
-    trial = coupling.load_trial(a.motion, a.moments, a.side, a.cutoff, in_degrees=unit)
-    coupling.check_repeat(a.repeat, trial)
-    n = len(trial.time)
+    sides = ("r", "l") if a.side == "both" else (a.side,)
+    motions = {s: coupling.read_motion(a.motion, s, a.cutoff, in_degrees=unit) for s in sides}
+    coupling.check_repeat(a.repeat, len(motions[sides[0]].storage))
+    given = {s: coupling.read_moments(motions[s], a.moments) for s in sides} if a.moments else None
+    osim = None
+    if a.model is not None:
+        osim = _read_model(a, motions, sides, unit)
     with ResultDirectory(a.out, NAME) as staging:
-        with Fmu(a.fmu) as fmu:
-            missing = [v for v in coupling.INPUTS + coupling.OUTPUTS + ["load_source"] if v not in fmu.variables]
-            if missing:
-                raise CommandError(f"{a.fmu}: variables missing from the FMU: {', '.join(missing)} "
-                                   "(rebuild it with `make fmu`)")
-            inst = fmu.instance("opensim")
-            values = {src: coupling.start_values(trial, a.body_mass, a.body_height, a.load_mass, src, a.recovery)
-                      for src in (coupling.LOAD_EXTERNAL, coupling.LOAD_ARM)}
-            runs = {src: coupling.run(inst, trial, a.repeat, v) for src, v in values.items()}
-            own = runs[coupling.LOAD_ARM].torque[:n]
-            cmp = opensim_report.comparison(trial, own)
-            check = opensim_report.torso_check(inst, trial, values[coupling.LOAD_ARM])
-        coupling.check_finite(runs, check)
-        check_stats = None if check is None else [(label, opensim_report.comparison(trial, tq)) for label, tq in check]
+        computed = None
+        if osim is not None:
+            from . import inverse_dynamics
 
-        key = opensim_report.MODEL_OF_SCHEME[trial.naming.scheme] if a.osim_model == "auto" else a.osim_model
-        osim = opensim_report.OPENSIM_MODELS.get(key)
-        segments = opensim_report.segments_md(opensim_report.fmu_segments(a.body_mass, a.body_height), osim,
-                                              a.body_mass, a.body_height)
-        torso = opensim_report.torso_md(trial, check_stats, cmp)
+            path = inverse_dynamics.tool(a.model, osim["raw"], a.cutoff, staging)
+            computed = {s: coupling.read_moments(motions[s], path) for s in sides}
+        trials = {s: _trial(a, motions[s], given, computed, osim, s) for s in sides}
+        with Fmu(a.fmu) as fmu:
+            arm_vars = coupling.FmuArm.of(fmu.variables)
+            names = ("external", "before", "after") if osim else ("external", "before")
+            _check_fmu(a.fmu, fmu.variables, arm_vars, osim is not None)
+            inst = fmu.instance("opensim")
+            runs = {}
+            for s in sides:
+                runs[s] = {}
+                for name in names:
+                    values = coupling.run_values(name, trials[s], arm_vars, fmu.variables, a.body_mass,
+                                                 a.body_height, a.load_mass, a.recovery)
+                    runs[s][name] = coupling.run(inst, trials[s], a.repeat, name, values, arm_vars)
+        for s in sides:
+            coupling.check_finite(runs[s])
+        remains = {s: opensim_report.remains(a.model, trials[s], osim, runs[s]["after"]) for s in sides} \
+            if osim else None
 
         from . import figure as opensim_figure
 
-        opensim_report.fatigue_csv(staging / "opensim_fatigue.csv", trial, runs, a.repeat)
-        opensim_report.joints_csv(staging / "opensim_joints.csv", trial)
-        fig = opensim_figure.figure(staging, trial, runs, cmp, a.repeat, a.recovery)
-        text = opensim_report.markdown(trial, a, runs, cmp, segments, torso, fig)
+        for s in sides:
+            opensim_report.fatigue_csv(staging / opensim_report.fatigue_name(s), trials[s], runs[s], a.repeat)
+            opensim_report.joints_csv(staging / opensim_report.joints_name(s), trials[s])
+        figures = opensim_figure.figures(staging, trials, runs, a.repeat, a.recovery)
+        text = opensim_report.markdown(a, trials, runs, computed, given, remains, figures)
         (staging / opensim_report.REPORT).write_text(text, encoding="utf-8")
         written = sorted(p.name for p in staging.iterdir())
     print(text, end="")
     print(f"wrote {len(written)} files to {a.out} in {time.monotonic() - t0:.1f} s", file=sys.stderr)
     return 0
+
+
+def _read_model(a, motions, sides, unit) -> dict:
+    """The model read, its arms, the motion as OpenSim prepares it and the torso's motion (all before --out is
+    touched: every problem is bad input, exit code 2)."""
+    from . import kinematics
+    from . import model as osim_model
+
+    loaded = osim_model.Loaded(a.model)
+    arms = {s: osim_model.read_arm(loaded, s) for s in sides}
+    missing = osim_model.check_motion(arms[sides[0]], motions[sides[0]].storage.labels, a.motion)
+    raw = kinematics.storage(loaded, a.motion, unit)
+    prepared = kinematics.prepare(loaded, raw, a.cutoff)
+    bases = {s: kinematics.base_motion(loaded, arms[s], prepared) for s in sides}
+    return {"loaded": loaded, "arms": arms, "missing": missing, "raw": raw, "prepared": prepared, "bases": bases}
+
+
+def _trial(a, motion, given, computed, osim, side) -> coupling.Trial:
+    from . import kinematics
+
+    moments, names = (given or computed)[side]
+    if osim is not None:
+        arm = osim["arms"][side]
+        q, qd, qdd = kinematics.arm_joints(arm, osim["prepared"])
+        extra = dict(filtering="opensim", arm=arm, base=osim["bases"][side], missing=osim["missing"],
+                     computed=given is None)
+    else:
+        q, qd, qdd = coupling.scipy_joints(motion)
+        extra = dict(filtering="scipy")
+    return coupling.Trial(
+        motion_path=Path(a.motion), moments_path=Path(a.moments) if given else Path(a.out) / "opensim_inverse_dynamics.sto",
+        side=side, naming=motion.naming, cutoff=a.cutoff, time=motion.storage.time, q=q, qd=qd, qdd=qdd,
+        moments=moments, moment_names=names, **extra)
+
+
+def _check_fmu(path, variables, arm_vars: coupling.FmuArm, model: bool) -> None:
+    missing = [v for v in [f"{p}{i}" for p in ("q", "qd", "qdd") for i in range(1, 6)] + ["load_source"]
+               if v not in variables]
+    if not arm_vars.groups or not arm_vars.moment_inputs:
+        missing.append("the muscle groups' variables (shoulder.*, elbow.* or <group>.*)")
+    if model and not (arm_vars.base and arm_vars.segments):
+        missing.append("the base motion inputs (base.*) and the segments' parameters (segment_model, upper_arm.*, "
+                       "forearm.*) that --model needs")
+    if missing:
+        raise CommandError(f"{path}: variables missing from the FMU: {', '.join(missing)} (rebuild it with `make fmu`)")

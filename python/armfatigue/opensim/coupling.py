@@ -1,37 +1,43 @@
-"""The FMU driven by an OpenSim trial: a motion (.mot) and its inverse dynamics (.sto).
+"""The FMU driven by an OpenSim trial: a motion (.mot), its inverse dynamics (.sto, or computed in place), and
+optionally the model (.osim) whose segments and torso motion the FMU's own arm then takes.
 
 The trial is repeated back to back and each sample is held until the next
 (zero-order hold): sample i of repetition r is the FMU's input from
 T = r·P + (t_i − t_0) for t_{i+1} − t_i, the last sample for the mean
 interval, so one repetition lasts P = n × the mean interval. Velocities and
-accelerations are computed on one trial (armfatigue.opensim.motion), not across the
-seam between repetitions, where the posture jumps back to the first frame.
+accelerations are computed on one trial, not across the seam between
+repetitions, where the posture jumps back to the first frame.
 
-Two runs: ``external`` (the fatigue loads are OpenSim's flexion moments) and
-``arm`` (the FMU's own inverse dynamics of the same motion and body). Both
-read the FMU's own torques −τ1, −τ4 (flexion moments), which depend on the
-motion only and so are the same in both.
+Runs (``RUNS``): ``external`` (the fatigue loads are OpenSim's moments),
+``before`` (the FMU's own inverse dynamics of the motion with the paper's
+segments, Eq. 7–9 from body mass and height, and a fixed, upright torso) and,
+with a model, ``after`` (the model's segments, ``segment_model = given``, and
+the torso's motion as the base inputs). Moments are per degree of freedom
+(motion.DOF), in OpenSim's sign; fatigue is per muscle group (``GROUPS``):
+the FMU's groups as its variables name them, today's two flexion groups
+(``shoulder.*``, ``elbow.*``) or the ten of the arm.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..drilling import case
 from ..errors import CommandError, UsageError, number
-from .motion import Naming, check_angles, check_uniform, find_naming, fmu_joints, sample_interval, smooth
+from .kinematics import BaseMotion
+from .motion import DOF, JOINT, ROLES, SIGN, Naming, check_angles, check_uniform, find_naming, fmu_joints, \
+    sample_interval, smooth
 from .storage import Storage, read_storage
 
 LOAD_ARM = 1
 LOAD_EXTERNAL = 2
 RECOVERY = {"paper": case.RECOVERY_PAPER, "simultaneous": 2}  # the FMU's recovery_mode items
-ROLES = ("flexion", "elbow")  # the coordinates whose moments load shoulder and elbow
 TIME_MATCH = 0.01  # the moments' times must match the motion's to 1 % of the sampling interval
-# the torso's coordinates, when the model has them (reported as a reason for differences)
+# the torso's coordinates checked for plausibility when the motion has them
 TORSO = ("pelvis_ty", "pelvis_tilt", "lumbar_extension")
 # what the torso's coordinates can be (a rotation [deg] about a horizontal axis, the pelvis's height [m])
 TORSO_RANGES = {"pelvis_ty": (-10.0, 10.0), "pelvis_tilt": (-180.0, 180.0), "lumbar_extension": (-180.0, 180.0)}
@@ -39,13 +45,35 @@ TORSO_RANGES = {"pelvis_ty": (-10.0, 10.0), "pelvis_tilt": (-180.0, 180.0), "lum
 # Table 5 (Ma et al. 2010), 75.6 + 4 x 17.5 = 146 N.m at +4 SD, is a seventh of it
 MAX_MOMENT = 1000.0
 
+DOFS = tuple(DOF[role] for role in ROLES)
+ROLE_OF = {dof: role for role, dof in DOF.items()}
+# The arm's muscle groups: (group, degree of freedom, the sign of the moment that loads it)
+GROUPS = (
+    ("shoulder_flexion", "shoulder_flexion", 1), ("shoulder_extension", "shoulder_flexion", -1),
+    ("shoulder_adduction", "shoulder_adduction", 1), ("shoulder_abduction", "shoulder_adduction", -1),
+    ("shoulder_internal_rotation", "shoulder_internal_rotation", 1),
+    ("shoulder_external_rotation", "shoulder_internal_rotation", -1),
+    ("elbow_flexion", "elbow_flexion", 1), ("elbow_extension", "elbow_flexion", -1),
+    ("forearm_pronation", "forearm_pronation", 1), ("forearm_supination", "forearm_pronation", -1),
+)
+# an FMU with the two flexion groups only names them so, and their external loads so
+LEGACY_GROUPS = {"shoulder_flexion": "shoulder", "elbow_flexion": "elbow"}
+LEGACY_MOMENTS = {"shoulder_flexion": "shoulder.torque", "elbow_flexion": "elbow.torque"}
+BASE_INPUTS = ["base.pitch", "base.roll"] + [f"base.{p}{x}" for p in ("a", "w", "dw") for x in "xyz"]
+SEGMENT_PARAMETERS = [f"{s}.{p}" for s in ("upper_arm", "forearm")
+                      for p in ("mass", "length", "com", "inertia_x", "inertia_y", "inertia_z")]
+RUNS = ("external", "before", "after")
+RUN_TEXT = {"external": "OpenSim's moments (load_source = external)",
+            "before": "the FMU's own arm, the paper's segments, fixed torso",
+            "after": "the FMU's own arm, the model's segments, the torso's motion"}
+
 
 @dataclass(frozen=True)
 class Trial:
     """One trial, as the FMU's inputs."""
 
     motion_path: Path
-    moments_path: Path
+    moments_path: Path  # the inverse dynamics read (the .sto given, or the one computed in place)
     side: str
     naming: Naming
     cutoff: float  # Hz
@@ -53,9 +81,17 @@ class Trial:
     q: np.ndarray  # (n, 5) filtered joint angles [rad]
     qd: np.ndarray  # (n, 5) [rad/s]
     qdd: np.ndarray  # (n, 5) [rad/s2]
-    moments: np.ndarray  # (n, 2) OpenSim's shoulder and elbow flexion moments [N.m]
-    moment_names: tuple[str, str]
-    torso: dict  # name -> (values, second derivative) of the torso's coordinates in the file
+    moments: dict  # dof -> (n,) OpenSim's generalized force [N.m], OpenSim's sign; the degrees of freedom it has
+    moment_names: dict  # dof -> the .sto's column
+    filtering: str  # "opensim" (the model's own splines) or "scipy" (motion.smooth)
+    computed: bool = False  # the moments were computed in place by OpenSim's InverseDynamicsTool
+    arm: object = None  # model.Arm with --model
+    base: BaseMotion | None = None  # the torso's motion with --model
+    missing: tuple = field(default_factory=tuple)  # the model's coordinates the motion lacks (held at default)
+
+    @property
+    def dofs(self) -> tuple[str, ...]:
+        return tuple(d for d in DOFS if d in self.moments)
 
     @property
     def hold(self) -> np.ndarray:
@@ -91,7 +127,7 @@ def _check_torso(motion: Storage, name: str, x: np.ndarray, degrees: bool) -> No
                          f"{lo:g}…{hi:g}{'°' if rotation else ' m'}")
 
 
-def _check_moments(moments: Storage, names: tuple[str, ...]) -> None:
+def _check_moments(moments: Storage, names) -> None:
     for name in names:
         x = moments.column(name)
         k = int(np.argmax(np.abs(x)))
@@ -100,87 +136,162 @@ def _check_moments(moments: Storage, names: tuple[str, ...]) -> None:
                              f"{MAX_MOMENT:g} N·m is no human arm's moment")
 
 
-def load_trial(motion_path: Path, moments_path: Path, side: str, cutoff: float,
-               in_degrees: bool | None = None) -> Trial:
-    """Reads and checks both files; every problem is a UsageError (exit code 2).
-    `in_degrees` overrides the motion header's unit of the angles."""
+@dataclass(frozen=True)
+class Motion:
+    """The motion read and checked (before any OpenSim model or result directory is touched)."""
+
+    path: Path
+    storage: Storage
+    side: str
+    naming: Naming
+    cutoff: float
+    in_degrees: bool | None
+
+
+def read_motion(motion_path: Path, side: str, cutoff: float, in_degrees: bool | None = None) -> Motion:
+    """Reads and checks the motion; every problem is a UsageError (exit code 2).
+    `in_degrees` overrides the header's unit of the angles."""
     motion = read_storage(motion_path)
-    moments = read_storage(moments_path)
     names = find_naming(motion.labels, side, motion_path)
     h = check_uniform(motion.time, motion_path)
     nyquist = 0.5 / h
     if not 0 < cutoff < nyquist:
         raise UsageError(f"--cutoff {number(cutoff)} Hz must lie in (0, {nyquist:g}) Hz, the Nyquist frequency of "
                          f"{motion_path}")
-    moment_names = tuple(names.moment(r) for r in ROLES)
-    missing = [m for m in moment_names if not moments.has(m)]
-    if missing:
-        raise UsageError(f"{moments_path}: no column {', '.join(repr(m) for m in missing)} (side {side!r}); "
-                         "is it the inverse dynamics of this motion?")
-    if len(moments) != len(motion) or np.abs(moments.time - motion.time).max() > TIME_MATCH * h:
-        raise UsageError(f"time ranges differ: motion {motion_path} {_span(motion)}, moments {moments_path} "
-                         f"{_span(moments)}; the moments must be the inverse dynamics of this motion, frame by frame")
     check_angles(motion, names, in_degrees)
-    _check_moments(moments, moment_names)
-    q, qd, qdd = smooth(motion.time, fmu_joints(motion, names, in_degrees), cutoff)
-    torso = {}
     degrees = motion.degrees(in_degrees)
     for name in TORSO:
         if motion.has(name):
             _check_torso(motion, name, motion.column(name), degrees)
-            # translations stay in metres; rotations in radians
-            x = motion.column(name) if name.endswith(("_tx", "_ty", "_tz")) else motion.angle(name, in_degrees)
-            xf, _, xdd = smooth(motion.time, x, cutoff)
-            torso[name] = (xf, xdd)
-    return Trial(
-        motion_path=Path(motion_path), moments_path=Path(moments_path), side=side, naming=names, cutoff=cutoff,
-        time=motion.time, q=q, qd=qd, qdd=qdd,
-        moments=np.column_stack([moments.column(m) for m in moment_names]),
-        moment_names=moment_names, torso=torso,
-    )
+    return Motion(path=Path(motion_path), storage=motion, side=side, naming=names, cutoff=float(cutoff),
+                  in_degrees=in_degrees)
+
+
+def read_moments(motion: Motion, moments_path: Path) -> tuple[dict, dict]:
+    """The inverse dynamics' moments of the arm's degrees of freedom, paired frame by frame with the motion:
+    (dof -> (n,), dof -> column)."""
+    moments = read_storage(moments_path)
+    names = {DOF[role]: motion.naming.moment(role) for role in motion.naming.coordinates}
+    missing = [m for m in names.values() if not moments.has(m)]
+    if missing:
+        raise UsageError(f"{moments_path}: no column {', '.join(repr(m) for m in missing)} (side {motion.side!r}); "
+                         "is it the inverse dynamics of this motion?")
+    m = motion.storage
+    h = sample_interval(m.time)
+    if len(moments) != len(m) or np.abs(moments.time - m.time).max() > TIME_MATCH * h:
+        raise UsageError(f"time ranges differ: motion {motion.path} {_span(m)}, moments {moments_path} "
+                         f"{_span(moments)}; the moments must be the inverse dynamics of this motion, frame by frame")
+    _check_moments(moments, names.values())
+    return {dof: moments.column(c).copy() for dof, c in names.items()}, names
+
+
+def scipy_joints(motion: Motion) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """q, qd, qdd (n, 5) of the motion without a model: motion.smooth (SciPy, as OpenSim prepares them)."""
+    return smooth(motion.storage.time, fmu_joints(motion.storage, motion.naming, motion.in_degrees), motion.cutoff)
 
 
 @dataclass(frozen=True)
 class Run:
     """One FMU run over the repeated trial, at the communication points."""
 
-    load_source: int
+    name: str  # RUNS
     time: np.ndarray  # (m + 1,) [s]
-    torque: np.ndarray  # (m + 1, 2) the FMU's own flexion moments −τ1, −τ4 [N.m]
-    load: np.ndarray  # (m + 1, 2) Γ that drove the fatigue [N.m]
-    strength: np.ndarray  # (m + 1, 2) Γcem [N.m]
-    strength_max: np.ndarray  # (m + 1, 2) Γmax [N.m]
+    moment: dict  # dof -> (m + 1,) the FMU's own generalized force, OpenSim's sign: SIGN·τ_j [N.m]
+    load: dict  # group -> (m + 1,) Γ that drove its fatigue [N.m]
+    strength: dict  # group -> (m + 1,) Γcem [N.m]
+    strength_max: dict  # group -> (m + 1,) Γmax [N.m]
 
 
-INPUTS = [f"{p}{i}" for p in ("q", "qd", "qdd") for i in range(1, 6)] + ["shoulder.torque", "elbow.torque"]
-OUTPUTS = ["tau1", "tau4", "shoulder.load", "elbow.load", "shoulder.strength", "elbow.strength",
-           "shoulder.strength_max", "elbow.strength_max"]
+@dataclass(frozen=True)
+class FmuArm:
+    """What the FMU offers the command: its muscle groups, its external moment inputs, base motion, segments."""
+
+    groups: dict  # group -> the prefix of its variables (group itself, or shoulder/elbow)
+    moment_inputs: dict  # dof -> its input under load_source = external
+    base: bool  # the base.* inputs
+    segments: bool  # segment_model and the segments' parameters
+
+    @staticmethod
+    def of(variables) -> "FmuArm":
+        groups = {}
+        for g, _, _ in GROUPS:
+            if f"{g}.strength" in variables:
+                groups[g] = g
+            elif g in LEGACY_GROUPS and f"{LEGACY_GROUPS[g]}.strength" in variables:
+                groups[g] = LEGACY_GROUPS[g]
+        moments = {}
+        for dof in DOFS:
+            if f"moment.{dof}" in variables:
+                moments[dof] = f"moment.{dof}"
+            elif dof in LEGACY_MOMENTS and LEGACY_MOMENTS[dof] in variables:
+                moments[dof] = LEGACY_MOMENTS[dof]
+        return FmuArm(groups=groups, moment_inputs=moments, base=all(v in variables for v in BASE_INPUTS),
+                      segments="segment_model" in variables and all(v in variables for v in SEGMENT_PARAMETERS))
+
+    def outputs(self) -> list[str]:
+        return [f"tau{i}" for i in range(1, 6)] + [f"{p}.{x}" for p in self.groups.values()
+                                                  for x in ("load", "strength", "strength_max")]
 
 
-def start_values(trial: Trial, body_mass: float, body_height: float, load_mass: float, load_source: int,
+def enumeration(variables: dict, name: str, item: str) -> int:
+    """The value of an enumeration's item, from the FMU's model description."""
+    for it in variables[name].declaredType.items:
+        if it.name == item:
+            return int(it.value)
+    raise CommandError(f"the FMU's {name} has no item {item!r}")
+
+
+def start_values(body_mass: float, body_height: float, load_mass: float, load_source: int,
                  recovery: str = "paper") -> dict:
-    """The FMU's parameters and first inputs: the drilling study's defaults (k, R,
-    Table 5's fixed strengths at z = 0), the recovery rule (RECOVERY), no thrust,
-    the trial's body and first sample."""
+    """The FMU's parameters: the drilling study's defaults (k, R, Table 5's fixed strengths of the two flexion
+    groups at z = 0), the recovery rule (RECOVERY), no thrust, the body, no tool offset change."""
     cfg = case.Config(fmu_path=Path(), out=Path(), body_mass=body_mass, body_height=body_height, thrust=0.0)
-    first = dict(zip(INPUTS, _inputs(trial, 0)))
-    return case.values(cfg, load_mass, 0.0, q1=first.pop("q1"), q4=first.pop("q4"), load_source=load_source,
-                       recovery_mode=RECOVERY[recovery], **first)
+    return case.values(cfg, load_mass, 0.0, q1=0.0, q4=0.0, load_source=load_source,
+                       recovery_mode=RECOVERY[recovery])
 
 
-def _inputs(trial: Trial, i: int) -> list[float]:
-    return [*trial.q[i], *trial.qd[i], *trial.qdd[i], *trial.moments[i]]
+def run_values(name: str, trial: Trial, fmu: FmuArm, variables: dict, body_mass: float, body_height: float,
+               load_mass: float, recovery: str) -> dict:
+    """The start values of run `name` (RUNS)."""
+    v = start_values(body_mass, body_height, load_mass, LOAD_EXTERNAL if name == "external" else LOAD_ARM, recovery)
+    if name == "after":
+        arm = trial.arm
+        v["gravity"] = arm.gravity
+        v["segment_model"] = enumeration(variables, "segment_model", "given")
+        for key, seg in (("upper_arm", arm.upper_arm), ("forearm", arm.forearm)):
+            v[f"{key}.mass"], v[f"{key}.length"], v[f"{key}.com"] = seg.mass, seg.length, seg.com
+            for axis, inertia in zip("xyz", seg.inertia):
+                v[f"{key}.inertia_{axis}"] = inertia
+    return v
 
 
-def run(inst, trial: Trial, repeat: int, values: dict) -> Run:
+def run_inputs(name: str, trial: Trial, fmu: FmuArm) -> tuple[list[str], np.ndarray]:
+    """The inputs set at every frame of run `name` and their values (n, k)."""
+    names = [f"{p}{i}" for p in ("q", "qd", "qdd") for i in range(1, 6)]
+    cols = [trial.q, trial.qd, trial.qdd]
+    if name == "external":
+        for dof, var in fmu.moment_inputs.items():
+            names.append(var)
+            cols.append(trial.moments.get(dof, np.zeros(len(trial.time)))[:, None])
+    if fmu.base:
+        base = trial.base if name == "after" else BaseMotion.still(len(trial.time))
+        for var, x in base.inputs().items():
+            names.append(var)
+            cols.append(np.asarray(x)[:, None])
+    return names, np.column_stack(cols)
+
+
+def run(inst, trial: Trial, repeat: int, name: str, values: dict, fmu: FmuArm) -> Run:
     """Steps the FMU instance `inst` (armfatigue.fmu.Instance) over the repeated trial."""
     from fmpy.fmi1 import FMICallException
 
-    inst.start(values)
+    names, inputs = run_inputs(name, trial, fmu)
+    first = dict(zip(names, inputs[0]))
+    inst.start({**values, **first})
     times, index = trial.schedule(repeat)
-    vin, vout = inst.vrs(INPUTS), inst.vrs(OUTPUTS)
-    rows = np.empty((len(times), len(OUTPUTS)))
-    inputs = np.column_stack([trial.q, trial.qd, trial.qdd, trial.moments])
+    outputs = fmu.outputs()
+    vin, vout = inst.vrs(names), inst.vrs(outputs)
+    rows = np.empty((len(times), len(outputs)))
     slave = inst.slave
     try:
         for k, i in enumerate(index):
@@ -192,23 +303,23 @@ def run(inst, trial: Trial, repeat: int, values: dict) -> Run:
         rows[-1] = slave.getReal(vout)  # the end of the run; the inputs are still the last sample's
     except FMICallException as e:
         raise inst._fail(what, e) from e
-    return Run(
-        load_source=values["load_source"], time=times, torque=-rows[:, 0:2], load=rows[:, 2:4],
-        strength=rows[:, 4:6], strength_max=rows[:, 6:8],
-    )
+    col = {o: rows[:, k] for k, o in enumerate(outputs)}
+    moment = {DOF[role]: SIGN[role] * col[f"tau{JOINT[role] + 1}"] for role in ROLES}
+    per = {x: {g: col[f"{p}.{x}"] for g, p in fmu.groups.items()} for x in ("load", "strength", "strength_max")}
+    return Run(name=name, time=times, moment=moment, load=per["load"], strength=per["strength"],
+               strength_max=per["strength_max"])
 
 
-def check_repeat(repeat: int, trial: Trial, max_steps: int = 10_000_000) -> None:
+def check_repeat(repeat: int, n: int, max_steps: int = 10_000_000) -> None:
     """At most `max_steps` FMU steps (the histories are kept in memory)."""
-    if repeat * len(trial.time) > max_steps:
-        raise UsageError(f"--repeat {number(repeat)}: {number(repeat * len(trial.time))} steps is more than "
-                         f"{number(max_steps)}")
+    if repeat * n > max_steps:
+        raise UsageError(f"--repeat {number(repeat)}: {number(repeat * n)} steps is more than {number(max_steps)}")
 
 
 def check_finite(runs: dict, *more) -> None:
     """A run whose outputs are not all finite is a failure (exit code 1), never a report of inf or nan."""
-    arrays = [(f"load_source {r.load_source}", a) for r in runs.values()
-              for a in (r.torque, r.load, r.strength, r.strength_max)]
+    arrays = [(f"run {r.name}", a) for r in runs.values()
+              for d in (r.moment, r.load, r.strength, r.strength_max) for a in d.values()]
     arrays += [(label, np.asarray(t)) for extra in more if extra for label, t in extra]
     for label, a in arrays:
         if not np.all(np.isfinite(a)):
@@ -222,12 +333,16 @@ def stats(a: np.ndarray, b: np.ndarray) -> dict:
     sa, sb = float(np.std(a)), float(np.std(b))
     r = float(np.mean((a - a.mean()) * (b - b.mean())) / (sa * sb)) if sa > 0 and sb > 0 else math.nan
     bb = float(np.dot(b, b))
+    rms_a = float(np.sqrt(np.mean(a * a)))
+    rms_d = float(np.sqrt(np.mean(d * d)))
     return {
-        "rms_diff": float(np.sqrt(np.mean(d * d))),
+        "rms_diff": rms_d,
+        "rms_ratio": rms_d / rms_a if rms_a > 0 else math.nan,
+        "max_diff": float(np.abs(d).max()),
         "mean_diff": float(np.mean(d)),
         "correlation": r,
         "factor": float(np.dot(a, b) / bb) if bb > 0 else math.nan,
-        "rms_opensim": float(np.sqrt(np.mean(a * a))),
+        "rms_opensim": rms_a,
         "rms_fmu": float(np.sqrt(np.mean(b * b))),
         "n": int(len(a)),
     }

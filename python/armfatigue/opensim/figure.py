@@ -1,52 +1,89 @@
-"""The OpenSim coupling's figure: both torque histories and both strength histories."""
+"""The OpenSim coupling's figures: the moments per degree of freedom (OpenSim's and the FMU's own, before and
+after), and the strength of each muscle group over the run (loaded by each), one row per side."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from .. import paper
 from ..plotting import note, plt, save
 from . import coupling
+from .report import DOF_TEXT, SIDE_TEXT
 
-NAME = "opensim_fatigue.png"
+MOMENTS = "opensim_moments.png"
+FATIGUE = "opensim_fatigue.png"
+COLOURS = {"opensim": "#1b7837", "external": "#1b7837", "before": "#bf812d", "after": "#762a83"}
+LABELS = {"opensim": "OpenSim", "external": "loaded by OpenSim's moments", "before": "FMU before (paper's segments, "
+          "fixed torso)", "after": "FMU after (model's segments, torso's motion)"}
 
 
-def figure(out: Path, trial: coupling.Trial, runs: dict, cmp: dict, repeat: int, recovery: str) -> Path:
-    ext, arm = runs[coupling.LOAD_EXTERNAL], runs[coupling.LOAD_ARM]
-    n = len(trial.time)
-    t1 = ext.time[:n]
-    minutes = ext.time[-1] > 300
-    ts = ext.time / 60 if minutes else ext.time
-    fig, axes = plt.subplots(2, 2, figsize=(12, 7.6))
-    for k, joint in enumerate(paper.JOINTS):
-        ax = axes[0][k]
-        s = cmp[(joint, "all")]
-        ax.plot(t1, trial.moments[:, k], color="#1b7837", lw=1.4, label=f"OpenSim `{trial.moment_names[k]}`")
-        ax.plot(t1, arm.torque[:n, k], color="#762a83", lw=1.4, label="FMU's own, −τ" + ("1" if k == 0 else "4"))
-        ax.axhline(0, color="0.5", lw=0.7)
-        ax.set_title(f"{joint} flexion moment, one repetition: RMS diff {s['rms_diff']:.2f} N·m, r = "
-                     f"{s['correlation']:.3f}", fontsize=10)
-        ax.set_xlabel("time [s]")
-        ax.set_ylabel("flexion moment [N·m]")
-        ax.set_xlim(t1[0], t1[-1])
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="upper right")
+def _grid(rows: int, cols: int):
+    fig, axes = plt.subplots(rows, cols, figsize=(3.4 * cols + 1.0, 3.0 * rows + 0.8), squeeze=False)
+    return fig, axes
 
-        ax = axes[1][k]
-        ax.plot(ts, ext.strength[:, k], color="#1b7837", lw=1.6, label="load_source = external (OpenSim's moments)")
-        ax.plot(ts, arm.strength[:, k], color="#762a83", lw=1.6, label="load_source = arm (the FMU's own torques)")
-        ax.plot(ts, arm.strength_max[:, k], color="0.4", lw=1.0, ls="--", label="Γmax")
-        ax.set_title(f"{joint} strength Γcem over {repeat} repetition{'s' if repeat > 1 else ''}", fontsize=10)
-        ax.set_xlabel("time [min]" if minutes else "time [s]")
-        ax.set_ylabel("strength Γcem [N·m]")
-        ax.set_xlim(ts[0], ts[-1])
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, loc="lower left")
-    fig.suptitle(f"{trial.motion_path.name}, side {trial.side}: OpenSim's inverse dynamics and the FMU's own arm",
-                 fontsize=11)
-    rule = "paper's recovery rule (no recovery while working)" if recovery == "paper" else "recovery_mode simultaneous"
-    note(fig, "Flexion moments positive = flexion; only positive moments load the flexors (Γ = max(0, moment)). "
-               f"Each frame held until the next (zero-order hold); {rule}; Table 5's fixed strengths. The FMU's arm "
-               "has a fixed, upright shoulder and segments from body mass and height (Eq. 7–8); OpenSim's torso moves.")
-    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
-    return save(fig, out / NAME)
+
+def moments(out: Path, trials: dict, runs: dict) -> Path:
+    cols = max(len(t.dofs) for t in trials.values())
+    fig, axes = _grid(len(trials), cols)
+    for row, (side, trial) in enumerate(trials.items()):
+        n = len(trial.time)
+        t = runs[side]["external"].time[:n]
+        for k in range(cols):
+            ax = axes[row][k]
+            if k >= len(trial.dofs):
+                ax.axis("off")
+                continue
+            dof = trial.dofs[k]
+            ax.plot(t, trial.moments[dof], color=COLOURS["opensim"], lw=1.5, label=LABELS["opensim"])
+            for name in ("before", "after"):
+                if name in runs[side]:
+                    ax.plot(t, runs[side][name].moment[dof][:n], color=COLOURS[name], lw=1.0, label=LABELS[name])
+            ax.axhline(0, color="0.5", lw=0.6)
+            ax.set_title(f"{SIDE_TEXT[side]}: {DOF_TEXT[dof]}", fontsize=9)
+            ax.set_xlim(t[0], t[-1])
+            ax.set_xlabel("time [s]", fontsize=8)
+            ax.set_ylabel("moment [N·m]", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="upper right")
+    first = next(iter(trials.values()))
+    fig.suptitle(f"{first.motion_path.name}: OpenSim's generalized forces and the FMU's own (one repetition)",
+                 fontsize=10)
+    note(fig, "OpenSim's sign (flexion, adduction, internal rotation, pronation positive). Before: Eq. 7–9 segments "
+              "from body mass and height, the shoulder fixed and upright; after: the model's segments and the "
+              "torso's orientation, rotation and the shoulder's acceleration as the FMU's base inputs.")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.95))
+    return save(fig, out / MOMENTS)
+
+
+def fatigue(out: Path, trials: dict, runs: dict, repeat: int, recovery: str) -> Path:
+    groups = list(next(iter(runs.values()))["external"].strength)
+    fig, axes = _grid(len(trials), len(groups))
+    for row, side in enumerate(trials):
+        r = runs[side]
+        t = r["external"].time
+        minutes = t[-1] > 300
+        ts = t / 60 if minutes else t
+        for k, g in enumerate(groups):
+            ax = axes[row][k]
+            for name in coupling.RUNS:
+                if name in r:
+                    ax.plot(ts, r[name].strength[g], color=COLOURS[name], lw=1.3, label=LABELS[name])
+            ax.plot(ts, r["external"].strength_max[g], color="0.4", lw=0.8, ls="--", label="Γmax")
+            ax.set_title(f"{SIDE_TEXT[side]}: {g.replace('_', ' ')}", fontsize=9)
+            ax.set_xlim(ts[0], ts[-1])
+            ax.set_xlabel("time [min]" if minutes else "time [s]", fontsize=8)
+            ax.set_ylabel("strength Γcem [N·m]", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+    axes[0][0].legend(fontsize=7, loc="lower left")
+    fig.suptitle(f"Strength over {repeat} repetition{'s' if repeat > 1 else ''}, per muscle group", fontsize=10)
+    rule = "the paper's recovery rule (no recovery while working)" if recovery == "paper" else \
+        "recovery_mode simultaneous"
+    note(fig, "Each group loaded by the moment that pulls on it; each frame held until the next (zero-order hold); "
+              f"{rule}; Table 5's fixed strengths for the flexion groups.")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.95))
+    return save(fig, out / FATIGUE)
+
+
+def figures(out: Path, trials: dict, runs: dict, repeat: int, recovery: str) -> list[Path]:
+    return [moments(out, trials, runs), fatigue(out, trials, runs, repeat, recovery)]

@@ -60,6 +60,14 @@ SIDES = ("r", "l")
 # (FMU joint index, role, sign): q_joint = sign * coordinate
 MAPPING = ((0, "flexion", -1.0), (1, "adduction", 1.0), (2, "rotation", 1.0), (3, "elbow", -1.0),
            (4, "pronation", 1.0))
+ROLES = tuple(role for _, role, _ in MAPPING)
+# the degree of freedom of each role, named as the FMU's moment inputs (moment.<dof>) and muscle groups name them;
+# a positive coordinate (OpenSim's sign) is a motion of the first word's group: flexion, adduction, internal
+# rotation, flexion, pronation
+DOF = {"flexion": "shoulder_flexion", "adduction": "shoulder_adduction", "rotation": "shoulder_internal_rotation",
+       "elbow": "elbow_flexion", "pronation": "forearm_pronation"}
+SIGN = {role: sign for _, role, sign in MAPPING}
+JOINT = {role: j for j, role, _ in MAPPING}
 
 
 @dataclass(frozen=True)
@@ -84,9 +92,10 @@ def naming(scheme: str, side: str) -> Naming:
     raise ValueError(scheme)
 
 
-def find_naming(labels, side: str, path) -> Naming:
-    """The naming scheme of `side` in a coordinates file's labels; every
-    coordinate of the scheme must be there."""
+def find_naming(labels, side: str, path, what: str = "column") -> Naming:
+    """The naming scheme of `side` in a coordinates file's labels (or a model's
+    coordinate names, `what` = "coordinate"); every coordinate of the scheme
+    must be there."""
     if side not in SIDES:
         raise UsageError(f"side {side!r}: expected one of {', '.join(SIDES)}")
     labels = set(labels)
@@ -95,7 +104,7 @@ def find_naming(labels, side: str, path) -> Naming:
             n = naming(scheme, side)
             missing = [c for c in n.coordinates.values() if c not in labels]
             if missing:
-                raise UsageError(f"{path}: no column {', '.join(repr(c) for c in missing)} (side {side!r}, "
+                raise UsageError(f"{path}: no {what} {', '.join(repr(c) for c in missing)} (side {side!r}, "
                                  f"{scheme} naming)")
             return n
     other = [s for s in SIDES if s != side]

@@ -1,34 +1,22 @@
-"""The OpenSim coupling's output: the CSV files, the comparison of the FMU's own
-torques with OpenSim's, and its reasons (segments, the moving torso), in Markdown."""
+"""The OpenSim coupling's output: the CSV files, the comparison of the FMU's own moments with OpenSim's (before:
+the paper's segments and a fixed torso; after: the model's segments and the torso's motion), what remains and
+why, and the fatigue each gives, in Markdown."""
 
 from __future__ import annotations
 
-import dataclasses
+import math
 from pathlib import Path
 
 import numpy as np
 
-from .. import paper
 from ..formatting import md_table, num, write_csv
 from . import coupling
-from .motion import smooth
+from .motion import DOF, ROLE_TEXT
 
-JOINTS = paper.JOINTS
 END_MARGIN = 0.3  # s: the filtered derivatives (OpenSim's and ours) are unreliable nearer the ends (test_opensim)
 REPORT = "opensim_report.md"
-
-# The OpenSim models' arm segments in their default pose, read from the model files
-# (the scaled subject02_registered.osim of Hamner, Seth & Delp 2010, J Biomech 43(14),
-# and OpenSim's arm26.osim, both of the opensim-models distribution): upper arm mass
-# and shoulder -> elbow length, forearm + hand mass, elbow -> wrist length and centre
-# of mass from the elbow. None: not given.
-OPENSIM_MODELS = {
-    "hamner": {"label": "Hamner subject02_registered.osim", "upper_mass": 1.782, "upper_length": 0.2724,
-               "forearm_mass": 1.466, "forearm_length": 0.2685, "forearm_com": 0.1905},
-    "arm26": {"label": "arm26.osim", "upper_mass": 1.8646, "upper_length": 0.2907,
-              "forearm_mass": 1.5343, "forearm_length": None, "forearm_com": 0.1815},
-}
-MODEL_OF_SCHEME = {"gait": "hamner", "arm26": "arm26"}
+SIDE_TEXT = {"r": "right", "l": "left"}
+DOF_TEXT = {DOF[role]: text for role, text in ROLE_TEXT.items()}
 RECOVERY_TEXT = {
     "paper": "the paper's recovery rule (Eq. 3 only while resting, so no recovery during the trial)",
     "simultaneous": "recovery_mode simultaneous (Eq. 2 and Eq. 3 at once: recovery whenever a load is below the "
@@ -36,224 +24,270 @@ RECOVERY_TEXT = {
 }
 
 
+def fatigue_name(side: str) -> str:
+    return f"opensim_fatigue_{side}.csv"
+
+
+def joints_name(side: str) -> str:
+    return f"opensim_joints_{side}.csv"
+
+
 def fmu_segments(body_mass: float, body_height: float) -> dict:
-    """The FMU's segments (src/arm/segments.rs): Eq. 7 masses, Eq. 8 lengths, uniform
-    solid cylinders of radius 0.125 h with the centre of mass at mid-length; the
-    forearm's moment of inertia about the elbow m(3r² + h²)/12 + m(h/2)² (Eq. 9
-    and the parallel axes)."""
+    """The FMU's segments from body mass and height (src/arm/segments.rs): Eq. 7 masses, Eq. 8 lengths, uniform
+    solid cylinders of radius 0.125 h with the centre of mass at mid-length, Eq. 9 inertias about it."""
     arm = 0.051 * body_mass
-    h_u, h_f = 0.186 * body_height, 0.146 * body_height
-    m_u, m_f = 0.549 * arm, 0.451 * arm
-    r_f = 0.125 * h_f
-    return {"upper_mass": m_u, "upper_length": h_u, "forearm_mass": m_f, "forearm_length": h_f,
-            "forearm_com": h_f / 2, "forearm_inertia_elbow": m_f * (3 * r_f**2 + h_f**2) / 12 + m_f * (h_f / 2) ** 2}
-
-
-def segments_md(fmu: dict, osim: dict | None, body_mass: float, body_height: float) -> str:
-    def fmt(x, nd=4):
-        return "—" if x is None else num(x, nd)
-
-    def ratio(a, b):
-        return "—" if a is None or b is None else f"{a / b:.3f}"
-
-    o = osim or {}
-    first = {k: (d["forearm_mass"] * d["forearm_com"] if d.get("forearm_com") else None) for k, d in
-             (("fmu", fmu), ("osim", o))}
-    rows = [
-        ["upper arm mass [kg]", fmt(fmu["upper_mass"]), fmt(o.get("upper_mass")), ratio(o.get("upper_mass"), fmu["upper_mass"])],
-        ["shoulder → elbow [m]", fmt(fmu["upper_length"]), fmt(o.get("upper_length")),
-         ratio(o.get("upper_length"), fmu["upper_length"])],
-        ["forearm + hand mass [kg]", fmt(fmu["forearm_mass"]), fmt(o.get("forearm_mass")),
-         ratio(o.get("forearm_mass"), fmu["forearm_mass"])],
-        ["elbow → wrist [m]", fmt(fmu["forearm_length"]), fmt(o.get("forearm_length")),
-         ratio(o.get("forearm_length"), fmu["forearm_length"])],
-        ["forearm centre of mass from the elbow [m]", fmt(fmu["forearm_com"]), fmt(o.get("forearm_com")),
-         ratio(o.get("forearm_com"), fmu["forearm_com"])],
-        ["forearm first moment m·c [kg·m] (elbow gravity moment / g at 90°)", fmt(first["fmu"]), fmt(first["osim"]),
-         ratio(first["osim"], first["fmu"])],
-        ["forearm inertia about the elbow [kg·m²]", fmt(fmu["forearm_inertia_elbow"]),
-         "≥ " + fmt(o["forearm_mass"] * o["forearm_com"] ** 2) if o.get("forearm_com") else "—",
-         "≥ " + ratio(o["forearm_mass"] * o["forearm_com"] ** 2, fmu["forearm_inertia_elbow"]) if o.get("forearm_com")
-         else "—"],
-    ]
-    head = ["segment", f"FMU (Eq. 7–9, {body_mass:g} kg, {body_height:g} m)",
-            f"OpenSim ({o['label']})" if osim else "OpenSim (not given)", "OpenSim / FMU"]
-    text = md_table(head, rows, "lrrr")
-    if osim and o.get("forearm_com"):
-        text += ("\n\nThe OpenSim model's forearm inertia about the elbow is not among the segments above; m·c² is its lower "
-                 "bound (the parallel-axis term alone). The hand's 0.4 kg at the far end puts OpenSim's forearm centre "
-                 "of mass at " f"{o['forearm_com']:.4g} m where the FMU's uniform cylinder has it at mid-length "
-                 f"({fmu['forearm_com']:.4g} m).")
-    return text
-
-
-def comparison(trial: coupling.Trial, fmu_torque: np.ndarray) -> dict:
-    """coupling.stats per joint over the whole trial and without its first and last END_MARGIN seconds."""
-    t = trial.time
-    inner = (t >= t[0] + END_MARGIN) & (t <= t[-1] - END_MARGIN)
-    return {
-        (j, part): coupling.stats(trial.moments[mask, k], fmu_torque[mask, k])
-        for k, j in enumerate(JOINTS) for part, mask in (("all", np.ones_like(inner)), ("inner", inner))
-    }
-
-
-def torso_check(inst, trial: coupling.Trial, values: dict) -> list | None:
-    """What the FMU's fixed shoulder misses, put back in two approximate ways (only
-    when the motion has the pelvis and lumbar coordinates):
-
-    * the pelvis's vertical acceleration ÿ added to gravity (exact for a shoulder
-      that translates vertically with the pelvis); the torques are affine in g,
-      so one more run with 2g gives τ(g + ÿ) = τ(g) + ÿ·(τ(2g) − τ(g))/g;
-    * the torso's pitch θ = pelvis_tilt + lumbar_extension (sagittal-plane sum)
-      added to the shoulder flexion, q1 − θ, with its derivatives (the FMU's
-      first axis is the torso's pitch axis), and the vertical acceleration.
-
-    Returns [(label, torques (n, 2))] over one trial, or None."""
-    if not all(name in trial.torso for name in coupling.TORSO):
-        return None
-    n = len(trial.time)
-    g = values["gravity"]
-    ydd = trial.torso["pelvis_ty"][1][:, None]
-    pitch = trial.torso["pelvis_tilt"][0] + trial.torso["lumbar_extension"][0]
-    _, pd, pdd = smooth(trial.time, pitch, trial.cutoff)
-    q, qd, qdd = trial.q.copy(), trial.qd.copy(), trial.qdd.copy()
-    q[:, 0] -= pitch
-    qd[:, 0] -= pd
-    qdd[:, 0] -= pdd
-    tilted = dataclasses.replace(trial, q=q, qd=qd, qdd=qdd)
-    out = []
-    for label, tr in (("+ pelvis vertical acceleration in gravity", trial),
-                      ("+ torso pitch in q1, and the vertical acceleration", tilted)):
-        one = coupling.run(inst, tr, 1, {**values, "load_source": coupling.LOAD_ARM}).torque[:n]
-        two = coupling.run(inst, tr, 1, {**values, "load_source": coupling.LOAD_ARM, "gravity": 2 * g}).torque[:n]
-        out.append((label, one + ydd * (two - one) / g))
+    out = {}
+    for key, mass, length in (("upper_arm", 0.549 * arm, 0.186 * body_height),
+                              ("forearm", 0.451 * arm, 0.146 * body_height)):
+        r = 0.125 * length
+        t = mass * (3 * r * r + length * length) / 12
+        out[key] = {"mass": mass, "length": length, "com": length / 2, "inertia": (t, t, mass * r * r / 2)}
     return out
 
 
-def torso_md(trial: coupling.Trial, check, base: dict) -> str:
-    if check is None:
-        return ("The motion has no pelvis or lumbar coordinates (`pelvis_ty`, `pelvis_tilt`, `lumbar_extension`): the "
-                "model's shoulder is fixed like the FMU's, and the torso adds nothing.")
-    y, ydd = trial.torso["pelvis_ty"]
-    pitch = np.degrees(trial.torso["pelvis_tilt"][0] + trial.torso["lumbar_extension"][0])
-    g = paper.GRAVITY
-    lines = [
-        f"The torso moves: the pelvis rises and falls {100 * (y.max() - y.min()):.1f} cm with vertical accelerations "
-        f"{ydd.min():.1f}…{ydd.max():+.1f} m/s², so the shoulder feels an effective gravity of "
-        f"{g + ydd.min():.1f}…{g + ydd.max():.1f} m/s² instead of {g:g}; the torso pitches "
-        f"{pitch.min():.1f}…{pitch.max():.1f}° (pelvis_tilt + lumbar_extension; negative = leaning forward) and "
-        "turns about the vertical. OpenSim's moments include all of this; the FMU's base is fixed and upright. "
-        "Putting two parts of it back into the FMU's own torques (approximately: see docs/opensim.md):",
-        "",
-    ]
-    rows = [["FMU's own torques (fixed shoulder)"] + _cells(base)]
-    for label, st in check:
-        rows.append([label] + _cells(st))
-    lines.append(md_table(["FMU variant", "shoulder RMS diff [N·m]", "shoulder r", "shoulder factor",
-                           "elbow RMS diff [N·m]", "elbow r", "elbow factor"], rows, "lrrrrrr"))
-    return "\n".join(lines)
+def comparison(trial: coupling.Trial, run: coupling.Run) -> dict:
+    """coupling.stats per degree of freedom over the whole trial and without its first and last END_MARGIN
+    seconds: {(dof, "all" | "inner"): stats}."""
+    t = trial.time
+    n = len(t)
+    inner = (t >= t[0] + END_MARGIN) & (t <= t[-1] - END_MARGIN)
+    return {(dof, part): coupling.stats(trial.moments[dof][mask], run.moment[dof][:n][mask])
+            for dof in trial.dofs for part, mask in (("all", np.ones(n, bool)), ("inner", inner))}
 
 
-def _cells(st: dict) -> list[str]:
-    return [num(st[(j, "all")][k], nd) for j in JOINTS for k, nd in (("rms_diff", 2), ("correlation", 3), ("factor", 2))]
+def remains(model_path: Path, trial: coupling.Trial, osim: dict, after: coupling.Run) -> list:
+    """The FMU's own moments (after) against OpenSim's inverse dynamics of the model made, step by step, into
+    the FMU's arm (armfatigue.opensim.idealise): [(label, {dof: stats})], the model as it is first."""
+    from . import idealise, inverse_dynamics
+
+    n = len(trial.time)
+    coords = {DOF[role]: c for role, c in trial.naming.coordinates.items()}
+    out = [("the model as it is", {d: coupling.stats(trial.moments[d], after.moment[d][:n]) for d in trial.dofs})]
+    for step, variant in idealise.variants(model_path, trial.arm):
+        tau = inverse_dynamics.solve(variant, osim["prepared"], list(coords.values()))
+        out.append(("+ " + idealise.TEXT[step], {d: coupling.stats(tau[coords[d]], after.moment[d][:n])
+                                                 for d in trial.dofs}))
+    return out
 
 
-def comparison_md(cmp: dict) -> str:
+# --------------------------------------------------------------------------
+# Markdown
+# --------------------------------------------------------------------------
+
+def _pct(x: float) -> str:
+    return "—" if not math.isfinite(x) else f"{100 * x:.1f} %"
+
+
+def segments_md(trial: coupling.Trial, body_mass: float, body_height: float) -> str:
+    paper = fmu_segments(body_mass, body_height)
+    arm = trial.arm
     rows = []
-    for j in JOINTS:
-        for part, label in (("all", "whole trial"), ("inner", f"without the first and last {END_MARGIN:g} s")):
-            s = cmp[(j, part)]
-            rows.append([j, label, str(s["n"]), num(s["rms_diff"], 3), num(s["mean_diff"], 3), num(s["correlation"], 4),
-                         num(s["factor"], 3), num(s["rms_opensim"], 3), num(s["rms_fmu"], 3)])
-    return md_table(["joint", "samples", "n", "RMS(FMU − OpenSim) [N·m]", "mean(FMU − OpenSim) [N·m]", "correlation r",
-                     "factor s (OpenSim ≈ s·FMU)", "RMS OpenSim [N·m]", "RMS FMU [N·m]"], rows, "llrrrrrrr")
+    for key, label, proximal in (("upper_arm", "upper arm", "shoulder"), ("forearm", "forearm + hand", "elbow")):
+        p = paper[key]
+        m = getattr(arm, key) if arm else None
+        cells = [("mass [kg]", p["mass"], m and m.mass, 4), ("length, joint to joint [m]", p["length"], m and m.length, 4),
+                 (f"centre of mass from the {proximal} [m]", p["com"], m and m.com, 4)]
+        cells += [(f"inertia {a} about the centre of mass [kg·m²]", p["inertia"][k], m and m.inertia[k], 5)
+                  for k, a in enumerate(("x", "y", "z (along)"))]
+        for what, a, b, nd in cells:
+            rows.append([f"{label}: {what}", num(a, nd), "—" if b is None else num(b, nd),
+                         "—" if b is None else f"{b / a:.3f}"])
+    head = ["segment", f"paper (Eq. 7–9, {body_mass:g} kg, {body_height:g} m)",
+            f"model (`{arm.path.name}`)" if arm else "model (none given)", "model / paper"]
+    text = md_table(head, rows, "lrrr")
+    if arm:
+        u, f = arm.upper_arm, arm.forearm
+        text += (
+            f"\n\nUpper arm: {', '.join(u.bodies)}, shoulder → {u.distal.replace('joint ', 'joint `')}`; forearm + hand: "
+            f"{', '.join(f.bodies)}, elbow → {f.distal.replace('joint ', 'joint `').replace('marker ', 'marker `')}`. "
+            "What the FMU's segment leaves out: the centre of mass's distance from the line "
+            f"({1000 * u.off_axis:.1f} mm, {1000 * f.off_axis:.1f} mm), the largest product of inertia "
+            f"({u.products:.2g}, {f.products:.2g} kg·m²) and the line's tilt from the FMU's straight segment at "
+            f"q = 0 ({math.degrees(u.tilt):.1f}°, {math.degrees(f.tilt):.1f}°).")
+    return text
 
 
-def markdown(trial, args, runs: dict, cmp: dict, segments: str, torso: str, figure: Path | None) -> str:
-    ext, arm = runs[coupling.LOAD_EXTERNAL], runs[coupling.LOAD_ARM]
-    duration = ext.time[-1]
+def axes_md(arm) -> str:
+    rows = [[DOF_TEXT[DOF[ax.role]], f"`{ax.coordinate}` ({ax.joint})",
+             "(" + ", ".join(f"{v:+.3f}" for v in ax.model) + ")", "(" + ", ".join(f"{v:+.0f}" for v in ax.fmu) + ")",
+             f"{math.degrees(ax.angle):.2f}°"] for ax in arm.axes]
+    return md_table(["degree of freedom", "coordinate (joint)", "model's axis in the base frame",
+                     "FMU's (Table 3)", "angle"], rows, "llrrr")
+
+
+def torso_md(trial: coupling.Trial) -> str:
+    b, arm = trial.base, trial.arm
+    if not arm.base_coordinates:
+        return (f"The model's torso (`{arm.base_body}`) is fixed to the ground: the base inputs are zero, the FMU's "
+                "base upright and still like the model's.")
+    acc = np.linalg.norm(b.a, axis=1)
+    text = (f"The torso (`{arm.base_body}`, moved by {', '.join(f'`{c}`' for c in arm.base_coordinates)}) pitches "
+            f"{math.degrees(b.pitch.min()):.1f}…{math.degrees(b.pitch.max()):.1f}° (> 0 leaning forward) and rolls "
+            f"{math.degrees(b.roll.min()):.1f}…{math.degrees(b.roll.max()):.1f}°; the shoulder centre accelerates "
+            f"by up to {acc.max():.1f} m/s² (vertical {b.a[:, 2].min():.1f}…{b.a[:, 2].max():+.1f} m/s², so it feels "
+            f"an effective gravity of {arm.gravity + b.a[:, 2].min():.1f}…{arm.gravity + b.a[:, 2].max():.1f} m/s²), "
+            f"the torso turns at up to {np.linalg.norm(b.w, axis=1).max():.2f} rad/s and "
+            f"{np.linalg.norm(b.dw, axis=1).max():.1f} rad/s². These are the FMU's base inputs in the after run "
+            f"(`{joints_name(trial.side)}`); gravity is the model's, {arm.gravity:g} m/s².")
+    if trial.missing:
+        text += (f" The motion lacks {len(trial.missing)} of the model's coordinates, held at their default values "
+                 f"as OpenSim's inverse dynamics holds them: {', '.join(f'`{c}`' for c in trial.missing)}.")
+    return text
+
+
+def moments_md(trial: coupling.Trial, cmps: dict) -> str:
+    rows = []
+    for dof in trial.dofs:
+        for name, cmp in cmps.items():
+            s, si = cmp[(dof, "all")], cmp[(dof, "inner")]
+            rows.append([DOF_TEXT[dof], name, num(s["correlation"], 4), num(s["rms_diff"], 3), _pct(s["rms_ratio"]),
+                         num(s["factor"], 3), num(s["rms_opensim"], 3), num(s["rms_fmu"], 3),
+                         num(si["correlation"], 4), _pct(si["rms_ratio"])])
+    return md_table(["degree of freedom", "FMU", "r", "RMS(FMU − OpenSim) [N·m]", "/ RMS OpenSim",
+                     "s (OpenSim ≈ s·FMU)", "RMS OpenSim [N·m]", "RMS FMU [N·m]",
+                     f"r without {END_MARGIN:g} s ends", "/ RMS without the ends"], rows, "llrrrrrrrr")
+
+
+def remains_md(trial: coupling.Trial, rem: list) -> str:
+    dofs = trial.dofs
+    rows = [[label] + [f"{num(st[d]['correlation'], 4)} / {_pct(st[d]['rms_ratio'])}" for d in dofs]
+            for label, st in rem]
+    last = rem[-1][1]
+    text = md_table(["OpenSim's inverse dynamics of"] + [f"{DOF_TEXT[d]}: r / RMS diff" for d in dofs], rows,
+                    "l" + "r" * len(dofs))
+    text += ("\n\nEach row turns the model one more step into the FMU's arm and recomputes OpenSim's inverse dynamics "
+             "(the same filtered coordinates; docs/opensim.md). After the last step the two arms are the same: the "
+             "largest difference left is " + f"{max(last[d]['max_diff'] for d in dofs):.2g} N·m.")
+    return text
+
+
+def fatigue_md(trial: coupling.Trial, runs: dict, repeat: int) -> str:
+    names = [n for n in coupling.RUNS if n in runs]
+    ext = runs["external"]
+    rows = []
+    for g in ext.strength:
+        gmax = ext.strength_max[g][0]
+        row = [g.replace("_", " "), num(gmax, 3)]
+        for n in names:
+            end = runs[n].strength[g][-1]
+            row.append(f"{num(end, 3)} ({100 * (1 - end / runs[n].strength_max[g][-1]):.2f} %)")
+        rows.append(row)
+    return md_table(["muscle group", "Γmax [N·m]"] + [f"Γcem at the end (loss): {n}" for n in names], rows,
+                    "l" + "r" * (1 + len(names)))
+
+
+def side_md(a, trial: coupling.Trial, runs: dict, computed, given, rem) -> list[str]:
+    side = trial.side
     names = trial.naming.coordinates
-    s0, e0 = trial.moment_names
-    end = [[j, num(ext.strength_max[0, k], 3), num(ext.strength[-1, k], 3), num(arm.strength[-1, k], 3),
-            num(100 * (1 - ext.strength[-1, k] / ext.strength_max[-1, k]), 2),
-            num(100 * (1 - arm.strength[-1, k] / arm.strength_max[-1, k]), 2)] for k, j in enumerate(JOINTS)]
+    cmps = {n: comparison(trial, runs[n]) for n in ("before", "after") if n in runs}
+    text = [f"## The {SIDE_TEXT[side]} arm", "",
+            "Coordinates: " + ", ".join(f"{DOF_TEXT[DOF[r]]} `{c}`" for r, c in names.items()) + ". The FMU's "
+            "joints are q1 = −shoulder flexion, q2 = +adduction, q3 = +internal rotation, q4 = −elbow flexion, "
+            "q5 = +pronation (the same body-fixed sequence as OpenSim's shoulder; docs/opensim.md), and each of "
+            "OpenSim's generalized forces is the FMU's joint torque times the same sign.", ""]
+    if computed and given:
+        diff = max(float(np.abs(computed[side][0][d] - given[side][0][d]).max()) for d in trial.dofs)
+        text += [f"The moments given (`{a.moments}`) and OpenSim's inverse dynamics computed in place differ by at "
+                 f"most {diff:.2g} N·m.", ""]
+    if trial.arm:
+        text += ["### The model's arm as the FMU takes it", "", segments_md(trial, a.body_mass, a.body_height), "",
+                 axes_md(trial.arm), "", torso_md(trial), ""]
+    else:
+        text += ["### The paper's segments", "", segments_md(trial, a.body_mass, a.body_height), "",
+                 "No model given (--model): the FMU's own arm has the paper's segments and a fixed, upright torso "
+                 "only.", ""]
+    text += ["### Moments: the FMU's own against OpenSim's", "",
+             "Generalized forces in OpenSim's sign, over one repetition: before (the paper's segments, a fixed "
+             "torso) and, with the model, after (the model's segments, the torso's motion).", "",
+             moments_md(trial, cmps), ""]
+    if rem:
+        text += ["### What remains, one cause at a time", "", remains_md(trial, rem), ""]
+    text += [f"### Fatigue over {a.repeat} repetition{'s' if a.repeat > 1 else ''}", "",
+             "Each muscle group is loaded by the moment that pulls on it (OpenSim's sign: flexion, adduction, "
+             "internal rotation, pronation positive), by its magnitude; Γcem at the end of the run, and the loss "
+             "from Γmax:", "", fatigue_md(trial, runs, a.repeat), "",
+             f"`{fatigue_name(side)}`: the moments and strengths at every communication point, full precision (the "
+             f"last row is the end of the run, its inputs the last frame's); `{joints_name(side)}`: the FMU's inputs "
+             "over one repetition.", ""]
+    return text
+
+
+def markdown(a, trials: dict, runs: dict, computed, given, remains: dict | None, figures: list[Path]) -> str:
+    first = next(iter(trials.values()))
+    n = len(first.time)
+    duration = next(iter(runs.values()))["external"].time[-1]
+    if first.computed:
+        moments = (f"OpenSim's `InverseDynamicsTool` computed in place from the model (`{first.moments_path.name}`, "
+                   "every actuator excluded, no external loads)")
+    else:
+        moments = f"the inverse dynamics `{a.moments}`"
+    model = (f"the model `{a.model}` (OpenSim model `{first.arm.name}`, read with OpenSim's own library)"
+             if first.arm else "no model")
+    filtering = ("as OpenSim's inverse dynamics prepares them, with its own library (padding, "
+                 f"low-pass IIR at {first.cutoff:g} Hz, quintic GCV splines)" if first.filtering == "opensim" else
+                 f"as OpenSim's inverse dynamics prepares them, with SciPy (padding, 3rd-order Butterworth forward "
+                 f"and backward at {first.cutoff:g} Hz, quintic spline)")
     text = [
         "# OpenSim trial on the ArmFatigue FMU",
         "",
-        f"Motion `{trial.motion_path}` and its inverse dynamics `{trial.moments_path}`, side `{trial.side}` "
-        f"({trial.naming.scheme} naming: {', '.join(f'{r} `{c}`' for r, c in names.items())}); "
-        f"{len(trial.time)} frames, {trial.time[0]:.6g}…{trial.time[-1]:.6g} s, repeated {args.repeat} × back to back "
-        f"({duration:.6g} s, zero-order hold: each frame held until the next). Body {args.body_mass:g} kg, "
-        f"{args.body_height:g} m; load in the hand {args.load_mass:g} kg (FMU arm mode only: OpenSim's moments have "
-        f"none). Strength: Table 5's fixed means; k = 1/min, R = 2.4/min; " + RECOVERY_TEXT[args.recovery] + ".",
+        f"Motion `{first.motion_path}`, {moments}, {model}; side{'s' if len(trials) > 1 else ''} "
+        f"{', '.join(f'`{s}`' for s in trials)}. {n} frames, {first.time[0]:.6g}…{first.time[-1]:.6g} s, repeated "
+        f"{a.repeat} × back to back ({duration:.6g} s, zero-order hold: each frame held until the next). Body "
+        f"{a.body_mass:g} kg, {a.body_height:g} m (the paper's segments); load in the hand {a.load_mass:g} kg (the "
+        "FMU's own arm only: OpenSim's moments have none). Strength: Table 5's fixed means for the two flexion "
+        "groups, the FMU's defaults for the others; k = 1/min, R = 2.4/min; " + RECOVERY_TEXT[a.recovery] + ". "
+        f"The coordinates are filtered and differentiated {filtering}; the FMU's runs: "
+        + "; ".join(f"**{n}**, {coupling.RUN_TEXT[n]}" for n in coupling.RUNS if n in next(iter(runs.values())))
+        + ".",
         "",
-        "Joints: q1 = −arm_flex, q2 = +arm_add, q3 = +arm_rot, q4 = −elbow_flex, q5 = +pro_sup (the same body-fixed "
-        f"sequence as OpenSim's shoulder; docs/opensim.md). Angles low-pass filtered at {trial.cutoff:g} Hz "
-        "(3rd-order Butterworth, forward and backward, after padding with the odd reflection, as OpenSim's "
-        "inverse dynamics), velocities and accelerations from a quintic spline through them.",
-        "",
-        f"## Torques: the FMU's own (−τ1, −τ4) against OpenSim's (`{s0}`, `{e0}`)",
-        "",
-        "Flexion moments, positive = flexion, over one repetition (the others repeat it).",
-        "",
-        comparison_md(cmp),
-        "",
-        "## Why they differ",
-        "",
-        "**Segments.** The FMU's arm comes from body mass and height alone (Eq. 7–8), the OpenSim model's from its "
-        "scaled bodies:",
-        "",
-        segments,
-        "",
-        "**A fixed shoulder against a moving torso.** " + torso,
-        "",
-        "**Rotation sequences.** They are the same: OpenSim's shoulder is body-fixed Z (flexion) → X (adduction) → "
-        "Y (rotation) in the torso frame, the FMU's modified-DH chain turns about the same axes in the same order "
-        "(lateral, forward, along the humerus; q = 0 both hanging), so the angles map one to one and the flexion "
-        "moments are the same generalized forces (checked at known postures through the FMU's hand position). "
-        "Beyond the shoulder the chains are not the same: the FMU's elbow axis is perpendicular to the humerus and "
-        "its forearm a cylinder about its own axis, so q5 (pronation) moves no mass; the OpenSim forearm is ulna, "
-        "radius and hand, each with its own mass and joint axes (their orientations were not read from the model and "
-        "not checked here).",
-        "",
-        "## Fatigue",
-        "",
-        md_table(["joint", "Γmax [N·m]", "Γcem end, external [N·m]", "Γcem end, arm [N·m]", "loss external [%]",
-                  "loss arm [%]"], end, "lrrrrr"),
-        "",
-        "`opensim_fatigue.csv`: the histories at every communication point, full precision; the last row is the end "
-        "of the run (its inputs are the last frame's). `opensim_joints.csv`: the FMU's joint inputs over one "
-        "repetition.",
     ]
-    if figure is not None:
-        text += ["", f"Figure: `{figure.name}`."]
+    for s, trial in trials.items():
+        text += side_md(a, trial, runs[s], computed, given, remains[s] if remains else None)
+    if figures:
+        text += ["Figures: " + ", ".join(f"`{f.name}`" for f in figures) + "."]
     return "\n".join(text) + "\n"
 
 
-FATIGUE_COLUMNS = [
-    "time_s", "repeat", "frame",
-    "shoulder.torque_opensim", "elbow.torque_opensim", "shoulder.torque_fmu", "elbow.torque_fmu",
-    "shoulder.strength_external", "elbow.strength_external", "shoulder.strength_arm", "elbow.strength_arm",
-    "shoulder.strength_max", "elbow.strength_max",
-]
+# --------------------------------------------------------------------------
+# CSV
+# --------------------------------------------------------------------------
+
+def fatigue_columns(trial: coupling.Trial, runs: dict) -> list[str]:
+    names = [n for n in coupling.RUNS if n in runs]
+    cols = ["time_s", "repeat", "frame"]
+    for dof in coupling.DOFS:
+        if dof in trial.moments:
+            cols.append(f"{dof}.moment_opensim")
+        cols += [f"{dof}.moment_{n}" for n in names if n != "external"]
+    for g in runs["external"].strength:
+        cols += [f"{g}.strength_{n}" for n in names] + [f"{g}.strength_max"]
+    return cols
 
 
 def fatigue_csv(path: Path, trial: coupling.Trial, runs: dict, repeat: int) -> None:
-    ext, arm = runs[coupling.LOAD_EXTERNAL], runs[coupling.LOAD_ARM]
+    names = [n for n in coupling.RUNS if n in runs]
     _, index = trial.schedule(repeat)
     n = len(trial.time)
     frames = np.append(index, index[-1])
     reps = np.append(np.arange(len(index)) // n, repeat - 1)
-    rows = []
-    for k, t in enumerate(ext.time):
-        i = frames[k]
-        rows.append([t, int(reps[k]), int(i), trial.moments[i, 0], trial.moments[i, 1], arm.torque[k, 0],
-                     arm.torque[k, 1], ext.strength[k, 0], ext.strength[k, 1], arm.strength[k, 0], arm.strength[k, 1],
-                     arm.strength_max[k, 0], arm.strength_max[k, 1]])
-    write_csv(path, FATIGUE_COLUMNS, rows)
+    columns = [np.asarray(runs["external"].time), reps, frames]
+    for dof in coupling.DOFS:
+        if dof in trial.moments:
+            columns.append(trial.moments[dof][frames])
+        columns += [runs[r].moment[dof] for r in names if r != "external"]
+    for g in runs["external"].strength:
+        columns += [runs[r].strength[g] for r in names] + [runs["external"].strength_max[g]]
+    rows = [[c[k] if j > 2 else (float(c[k]) if j == 0 else int(c[k])) for j, c in enumerate(columns)]
+            for k in range(len(frames))]
+    write_csv(path, fatigue_columns(trial, runs), rows)
 
 
 def joints_csv(path: Path, trial: coupling.Trial) -> None:
     head = ["time_s"] + [f"{p}{i}" for p in ("q", "qd", "qdd") for i in range(1, 6)]
-    rows = [[t, *trial.q[i], *trial.qd[i], *trial.qdd[i]] for i, t in enumerate(trial.time)]
-    write_csv(path, head, rows)
+    cols = [trial.q, trial.qd, trial.qdd]
+    if trial.base is not None:
+        base = trial.base.inputs()
+        head += list(base)
+        cols += [np.column_stack(list(base.values()))]
+    data = np.column_stack([trial.time[:, None], *cols])
+    write_csv(path, head, data.tolist())
