@@ -210,6 +210,38 @@ def test_left_torso_motion_is_the_mirror(hamner):
         assert np.abs(a - b * [-1, 1, -1]).max() < 1e-12
 
 
+def test_scipy_filtering_is_opensims(hamner):
+    """Without a model the command filters and differentiates the arm's coordinates with SciPy as OpenSim's
+    inverse dynamics does (motion.smooth); against OpenSim's own (GCV splines of the padded, IIR-filtered
+    motion), relative to each coordinate's RMS: angles 1e-4, velocities 5e-4, accelerations 1e-3 beyond 0.3 s
+    of the ends, accelerations 0.1 at the ends (where both guess how the motion goes on)."""
+    from armfatigue.opensim import coupling, kinematics
+
+    _, arms, prepared, _ = hamner
+    opensim = kinematics.arm_joints(arms["r"], prepared)
+    scipy = coupling.scipy_joints(coupling.read_motion(HAMNER["motion"], "r", 6.0))
+    t = prepared.time
+    inner = (t >= t[0] + 0.3) & (t <= t[-1] - 0.3)
+    for a, b, tol in zip(opensim, scipy, (1e-4, 5e-4, 1e-3)):
+        rms = np.sqrt(np.mean(a * a, axis=0))
+        assert np.all(np.abs(a - b)[inner].max(axis=0) <= tol * rms)
+    assert np.all(np.abs(opensim[2] - scipy[2]).max(axis=0) <= 0.1 * np.sqrt(np.mean(opensim[2] ** 2, axis=0)))
+
+
+def test_solver_gives_the_tools_moments(hamner):
+    """OpenSim's InverseDynamicsSolver frame by frame on the prepared coordinates (how the command solves the
+    model's variants) gives the shared .sto's arm moments to its rounding (8 decimals)."""
+    from armfatigue.opensim import inverse_dynamics
+
+    loaded, arms, prepared, _ = hamner
+    coords = [c for side in SIDES for c in arms[side].naming.coordinates.values()]
+    tau = inverse_dynamics.solve(loaded, prepared, coords)
+    labels, sto = plain(HAMNER["moments"])
+    assert np.abs(prepared.time - sto[:, 0]).max() < 1e-8
+    for c in coords:
+        assert np.abs(tau[c] - sto[:, labels.index(c + "_moment")]).max() <= 1e-8, c
+
+
 def test_model_checks_the_motion(hamner, tmp_path):
     from armfatigue.errors import UsageError
     from armfatigue.opensim import model
@@ -297,18 +329,16 @@ def test_running_flexion_moments_reach_the_targets(hamner_run, side):
 
 
 @pytest.mark.parametrize("side", SIDES)
-def test_fmu_equals_opensim_with_the_fmus_arm(hamner_run, side):
+def test_fmu_equals_opensim_with_the_fmus_arm(hamner_run, hamner, side):
     """OpenSim's inverse dynamics of the model turned into the FMU's arm (its axes, joint centres and segments:
     idealise) is the FMU's own (after) at every frame and degree of freedom, to 1e-6 N·m: the torso's motion
     and the segments enter the FMU as they enter OpenSim."""
-    from armfatigue.opensim import idealise, inverse_dynamics, kinematics, model
+    from armfatigue.opensim import idealise, inverse_dynamics
 
     out, _ = hamner_run
+    _, arms, prepared, _ = hamner
     col = read_csv(out / f"opensim_fatigue_{side}.csv")
-    loaded = model.Loaded(HAMNER["model"])
-    arm = model.read_arm(loaded, side)
-    prepared = kinematics.prepare(loaded, kinematics.storage(loaded, HAMNER["motion"]), 6.0)
-    *_, (_, fmu_arm) = idealise.variants(HAMNER["model"], arm)
+    *_, (_, fmu_arm) = idealise.variants(HAMNER["model"], arms[side])
     names = dict(zip(("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion",
                       "forearm_pronation"), (f"{c}_{side}" for c in ("arm_flex", "arm_add", "arm_rot", "elbow_flex",
                                                                       "pro_sup"))))
@@ -369,11 +399,12 @@ BAD = {
     "model without the elbow": (
         lambda d: {"model": _renamed(ARM26["model"], d / "m.osim", "r_elbow_flex", "r_elbow_bend")},
         "m.osim: no coordinate 'r_elbow_flex' (side 'r', arm26 naming)"),
-    "a side the model lacks": (lambda d: {"side": "l", "motion": _renamed(ARM26["motion"], d / "l.mot", "r_", "l_")},
+    "a side the model lacks": (lambda d: {"side": "l", "motion": _renamed(_renamed(
+        ARM26["motion"], d / "l.mot", "r_shoulder_elev", "l_shoulder_elev"), d / "l.mot", "r_elbow_flex", "l_elbow_flex")},
                                "arm26.osim: no arm coordinates of side 'l'"),
     "a motion of another model": (lambda d: {"motion": HAMNER["motion"]},
                                   "arm26.osim does not have: 'pelvis_tilt', 'pelvis_list', 'pelvis_rotation', "
-                                  "'pelvis_tx' and 31 more; is it a motion of this model?"),
+                                  "'pelvis_tx' and 33 more; is it a motion of this model?"),
     "neither model nor moments": (lambda d: {"model": None}, "--moments ID.sto is needed without --model"),
 }
 

@@ -11,6 +11,7 @@ from .report import DOF_TEXT, SIDE_TEXT
 
 MOMENTS = "opensim_moments.png"
 FATIGUE = "opensim_fatigue.png"
+MAX_COLUMNS = 5  # panels per row: the ten groups of the arm in two rows per side
 COLOURS = {"opensim": "#1b7837", "external": "#1b7837", "before": "#bf812d", "after": "#762a83"}
 LABELS = {"opensim": "OpenSim", "external": "loaded by OpenSim's moments", "before": "FMU before (paper's segments, "
           "fixed torso)", "after": "FMU after (model's segments, torso's motion)"}
@@ -57,14 +58,20 @@ def moments(out: Path, trials: dict, runs: dict) -> Path:
 
 def fatigue(out: Path, trials: dict, runs: dict, repeat: int, recovery: str) -> Path:
     groups = list(next(iter(runs.values()))["external"].strength)
-    fig, axes = _grid(len(trials), len(groups))
+    cols = min(MAX_COLUMNS, len(groups))
+    per_side = -(-len(groups) // cols)
+    fig, axes = _grid(len(trials) * per_side, cols)
     for row, side in enumerate(trials):
         r = runs[side]
         t = r["external"].time
         minutes = t[-1] > 300
         ts = t / 60 if minutes else t
-        for k, g in enumerate(groups):
-            ax = axes[row][k]
+        for k in range(per_side * cols):
+            ax = axes[row * per_side + k // cols][k % cols]
+            if k >= len(groups):
+                ax.axis("off")
+                continue
+            g = groups[k]
             for name in coupling.RUNS:
                 if name in r:
                     ax.plot(ts, r[name].strength[g], color=COLOURS[name], lw=1.3, label=LABELS[name])
