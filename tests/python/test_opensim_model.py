@@ -21,6 +21,7 @@ import numpy as np
 import pytest
 
 from commands import armfatigue
+from test_opensim import data as opensim_data  # noqa: F401 (a fixture)
 
 REPO = Path(__file__).resolve().parents[2]
 DATA = REPO.parent / "shared" / "data" / "opensim"
@@ -38,18 +39,18 @@ COORDINATE = {"r": {"shoulder_flexion": "arm_flex_r", "elbow_flexion": "elbow_fl
               "arm26": {"shoulder_flexion": "r_shoulder_elev", "elbow_flexion": "r_elbow_flex"}}
 
 
-@pytest.fixture(scope="session")
-def data() -> Path:
-    missing = [str(p) for p in (*HAMNER.values(), *ARM26.values()) if not p.is_file()]
-    if missing:
-        pytest.fail(f"the OpenSim data are missing: {', '.join(missing)} (../shared/data/opensim from the repository "
-                    "root, which make test and CI have)", pytrace=False)
+@pytest.fixture(scope="module")
+def data(opensim_data) -> Path:
+    """The shared data (test_opensim's fixture: these tests fail without them) and OpenSim's package."""
+    for p in (HAMNER["model"], ARM26["model"]):
+        if not p.is_file():
+            pytest.fail(f"{p} is missing (../shared/data/opensim, which make test and CI have)", pytrace=False)
     try:
         import opensim  # noqa: F401
     except ImportError as e:
         pytest.fail(f"OpenSim's Python package is not installed ({e}): make venv-opensim (make test installs it)",
                     pytrace=False)
-    return DATA
+    return opensim_data
 
 
 def read_csv(path: Path) -> dict:
@@ -83,7 +84,7 @@ def xml_axis(path: Path, joint: str, coordinate: str) -> np.ndarray:
 # the model's arm, the torso's motion (OpenSim's library, in this process)
 # --------------------------------------------------------------------------
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def hamner(data):
     """The hamner model loaded, both arms read, the motion prepared as the inverse dynamics prepares it, the
     torso's motion of both sides."""
@@ -261,7 +262,7 @@ def command(*args, timeout=900) -> subprocess.CompletedProcess:
     return armfatigue("opensim", *args, timeout=timeout)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def hamner_run(data, fmu_path, tmp_path_factory) -> tuple[Path, subprocess.CompletedProcess]:
     out = tmp_path_factory.mktemp("hamner_model") / "out"
     proc = command("--motion", HAMNER["motion"], "--model", HAMNER["model"], "--side", "both", "--body-mass",
@@ -270,7 +271,7 @@ def hamner_run(data, fmu_path, tmp_path_factory) -> tuple[Path, subprocess.Compl
     return out, proc
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def arm26_run(data, fmu_path, tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("arm26_model") / "out"
     proc = command("--motion", ARM26["motion"], "--model", ARM26["model"], "--side", "r", "--body-mass", ARM26_BODY[0],
