@@ -2,6 +2,8 @@
 #
 #   make venv               Python 3.11 virtual environment in .venv: python/requirements.txt and the
 #                           armfatigue package (python/, installed in place: the `armfatigue` command)
+#   make venv-opensim       the same and OpenSim's Python package (python/requirements-opensim.txt), which
+#                           `armfatigue opensim --model` and its tests need (make test installs it)
 #   make build              cargo build --release  -> target/release/libarmfatigue.so
 #   make build-win64        the same cross-compiled for Windows (MinGW-w64)
 #                           -> target/x86_64-pc-windows-gnu/release/armfatigue.dll
@@ -36,6 +38,8 @@ VENV        := .venv
 VENV_PY     := $(VENV)/bin/python
 VENV_STAMP  := $(VENV)/.installed
 REQUIREMENTS := python/requirements.txt
+OPENSIM_REQUIREMENTS := python/requirements-opensim.txt
+OPENSIM_STAMP := $(VENV)/.installed-opensim
 PYPROJECT   := python/pyproject.toml
 ARMFATIGUE  := $(VENV)/bin/armfatigue
 INSTALL_LOG := target/install.log
@@ -47,8 +51,9 @@ FMU         := target/fmu/ArmFatigue.fmu
 FMU3        := target/fmu/ArmFatigue-fmi3.fmu
 MODEL_DESCRIPTION := modelDescription.xml
 
-.PHONY: all venv build build-win64 toolchain-win64 build-aarch64 toolchain-aarch64 decay fmi-sim wine model-description \
-        fmu test test-rust test-c test-aarch64 test-python met-example demo population bench clean distclean
+.PHONY: all venv venv-opensim build build-win64 toolchain-win64 build-aarch64 toolchain-aarch64 decay fmi-sim wine \
+        model-description fmu test test-rust test-c test-aarch64 test-python met-example demo population bench clean \
+        distclean
 
 all: fmu
 
@@ -79,6 +84,15 @@ $(VENV_STAMP): $(REQUIREMENTS) $(PYPROJECT)
 	    { test -x $(VENV_PY) || $(PYTHON) -m venv $(VENV); } && \
 	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input -r $(REQUIREMENTS) && \
 	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input --no-deps -e python)
+	@touch $@
+
+# OpenSim's Python package (about 280 MB installed) on top: only the OpenSim tests and
+# `armfatigue opensim --model` need it, so `make venv` and `make demo` do without it.
+venv-opensim: $(OPENSIM_STAMP)
+
+$(OPENSIM_STAMP): $(VENV_STAMP) $(OPENSIM_REQUIREMENTS)
+	@$(call logged,OpenSim's Python package into $(VENV) ($(OPENSIM_REQUIREMENTS)),\
+	    $(VENV_PY) -m pip install --disable-pip-version-check --no-input -r $(OPENSIM_REQUIREMENTS))
 	@touch $@
 
 # --- Tools from Debian ----------------------------------------------------------
@@ -163,7 +177,7 @@ test-c: build
 test-aarch64: build build-aarch64 venv
 	tests/aarch64/run.sh
 
-test-python: venv fmu wine met-example decay fmi-sim
+test-python: venv venv-opensim fmu wine met-example decay fmi-sim
 	$(VENV_PY) -m pytest tests/python -q
 
 # The MET comparison binary `armfatigue met` runs (and the tests).
