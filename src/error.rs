@@ -8,6 +8,9 @@ pub enum Error {
     /// A parameter or input is outside its documented domain
     /// (`name`, offending value, what is allowed).
     InvalidParameter { name: &'static str, value: f64, expected: &'static str },
+    /// A value outside its domain, for a quantity whose name is made at run
+    /// time (a muscle group's, say).
+    Invalid { name: String, value: f64, expected: String },
     /// A value outside the inclusive range `lo..=hi` the model represents.
     OutOfRange { name: String, value: f64, lo: f64, hi: f64 },
     /// A quantity the model computed is not finite (`name`, what it came from):
@@ -21,6 +24,9 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::InvalidParameter { name, value, expected } => {
+                write!(f, "invalid {name} = {}: expected {expected}", Brief(*value))
+            }
+            Error::Invalid { name, value, expected } => {
                 write!(f, "invalid {name} = {}: expected {expected}", Brief(*value))
             }
             Error::OutOfRange { name, value, lo, hi } => {

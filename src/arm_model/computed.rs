@@ -5,7 +5,7 @@
 //! only for the joints that moved.
 
 use super::inputs::Parts;
-use super::Loading;
+use super::loading::Loading;
 use crate::arm::kinematics::{JointTrig, N_JOINTS};
 
 #[derive(Debug, Clone)]

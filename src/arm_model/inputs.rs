@@ -8,6 +8,7 @@ use std::f64::consts::TAU;
 
 use crate::arm::kinematics::N_JOINTS;
 use crate::error::{Error, Result};
+use crate::muscle::groups::{Dof, N_DOFS};
 
 /// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2, the value that
 /// reproduces Table 5's torques (docs/sources.md).
@@ -30,14 +31,16 @@ pub enum Input {
     Thrust,
     /// Extra force on the hand, base frame (x forward, y left, z up) [N].
     ForceX, ForceY, ForceZ,
-    /// Flexion moments of shoulder and elbow given from outside [N·m],
-    /// positive = flexion (as OpenSim's inverse dynamics reports them): the
-    /// loads with [`LoadSource::External`](super::LoadSource::External).
-    ShoulderMoment, ElbowMoment,
+    /// The moments about the five degrees of freedom given from outside
+    /// [N·m], OpenSim's signs (positive = shoulder flexion, adduction,
+    /// internal rotation, elbow flexion, pronation, as its inverse dynamics
+    /// reports them): the loads with
+    /// [`LoadSource::External`](super::LoadSource::External).
+    ShoulderFlexionMoment, ShoulderAdductionMoment, ShoulderRotationMoment, ElbowFlexionMoment, ForearmPronationMoment,
 }
 
 /// How many Real inputs there are.
-pub const N_INPUTS: usize = 22;
+pub const N_INPUTS: usize = 25;
 
 /// What an input is, for what depends on it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -68,7 +71,8 @@ impl Input {
     pub const ALL: [Input; N_INPUTS] = {
         use Input::*;
         [Q1, Q2, Q3, Q4, Q5, Qd1, Qd2, Qd3, Qd4, Qd5, Qdd1, Qdd2, Qdd3, Qdd4, Qdd5,
-         LoadMass, Thrust, ForceX, ForceY, ForceZ, ShoulderMoment, ElbowMoment]
+         LoadMass, Thrust, ForceX, ForceY, ForceZ,
+         ShoulderFlexionMoment, ShoulderAdductionMoment, ShoulderRotationMoment, ElbowFlexionMoment, ForearmPronationMoment]
     };
 
     /// q_{k+1} (k < 5).
@@ -87,9 +91,9 @@ impl Input {
     pub const fn force(k: usize) -> Input {
         Input::ALL[Input::ForceX as usize + k]
     }
-    /// The external moment of joint j ([`SHOULDER`](super::SHOULDER) or [`ELBOW`](super::ELBOW)).
-    pub const fn moment(j: usize) -> Input {
-        Input::ALL[Input::ShoulderMoment as usize + j]
+    /// The external moment about degree of freedom `dof`.
+    pub const fn moment(dof: Dof) -> Input {
+        Input::ALL[Input::ShoulderFlexionMoment as usize + dof as usize]
     }
 
     /// The position in [`ArmInputs::values`].
@@ -103,7 +107,8 @@ impl Input {
             Q1 | Q2 | Q3 | Q4 | Q5 => InputKind::Posture,
             Qd1 | Qd2 | Qd3 | Qd4 | Qd5 | Qdd1 | Qdd2 | Qdd3 | Qdd4 | Qdd5 => InputKind::Motion,
             LoadMass | Thrust | ForceX | ForceY | ForceZ => InputKind::HandLoad,
-            ShoulderMoment | ElbowMoment => InputKind::ExternalMoment,
+            ShoulderFlexionMoment | ShoulderAdductionMoment | ShoulderRotationMoment | ElbowFlexionMoment
+            | ForearmPronationMoment => InputKind::ExternalMoment,
         }
     }
 
@@ -151,11 +156,10 @@ impl Input {
             InputKind::Posture => format!("q{}", k + 1),
             InputKind::Motion if k < Input::Qdd1 as usize => format!("qd{}", k - N_JOINTS + 1),
             InputKind::Motion => format!("qdd{}", k - 2 * N_JOINTS + 1),
-            _ => match self {
+            InputKind::ExternalMoment => format!("moment.{}", Dof::ALL[k - Input::ShoulderFlexionMoment as usize].name()),
+            InputKind::HandLoad => match self {
                 Input::LoadMass => "load_mass".into(),
                 Input::Thrust => "thrust".into(),
-                Input::ShoulderMoment => "shoulder.torque".into(),
-                Input::ElbowMoment => "elbow.torque".into(),
                 _ => format!("force_{}", ["x", "y", "z"][k - Input::ForceX as usize]),
             },
         }
@@ -293,9 +297,9 @@ impl ArmInputs {
     pub fn hand_force(&self) -> &[f64; 3] {
         self.slice(Input::ForceX)
     }
-    /// The external flexion moments of shoulder and elbow [N·m].
-    pub fn moments(&self) -> &[f64; 2] {
-        self.slice(Input::ShoulderMoment)
+    /// The external moments about the five degrees of freedom [N·m].
+    pub fn moments(&self) -> &[f64; N_DOFS] {
+        self.slice(Input::ShoulderFlexionMoment)
     }
 
     /// Every value within its input's range ([`Input::check`]).

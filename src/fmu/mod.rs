@@ -14,10 +14,11 @@ use std::sync::OnceLock;
 use fmi2::{Access, BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
 use serde::{Deserialize, Serialize};
 
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep};
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, GroupView, Input, StepOutcome as ArmStep};
 use crate::error::Error;
 use crate::muscle::fatigue::JointState;
-use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
+use crate::muscle::groups::N_GROUPS;
+use crate::muscle::strength::StrengthCoefficients;
 use variables::*;
 
 /// File in the FMU's `resources/` holding the posture-regression coefficients.
@@ -28,7 +29,7 @@ pub const COEFFICIENTS_FILE: &str = "strength_coefficients.json";
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Settings {
     params: ArmParameters,
-    fixed: [Population; 2],
+    /// The posture regression of the flexion groups (used in posture mode).
     coefficients: StrengthCoefficients,
     /// Chaffin's shoulder angle at q1 = 0 [rad], as set (the coefficients
     /// keep it in degrees).
@@ -41,7 +42,6 @@ impl Settings {
     fn new(coefficients: StrengthCoefficients) -> Settings {
         Settings {
             params: ArmParameters::default(),
-            fixed: [TABLE5_SHOULDER, TABLE5_ELBOW],
             coefficients,
             shoulder_angle_offset: coefficients.angles.shoulder_offset_deg.to_radians(),
             strength_mode: STRENGTH_FIXED,
@@ -51,14 +51,12 @@ impl Settings {
 
     /// The model's parameters.
     fn parameters(&self) -> ArmParameters {
-        let strength = if self.strength_mode == STRENGTH_POSTURE {
+        let posture_strength = (self.strength_mode == STRENGTH_POSTURE).then(|| {
             let mut c = self.coefficients;
             c.angles.shoulder_offset_deg = self.shoulder_angle_offset.to_degrees();
-            StrengthModel::Posture(c)
-        } else {
-            StrengthModel::Fixed { shoulder: self.fixed[0], elbow: self.fixed[1] }
-        };
-        ArmParameters { strength, ..self.params }
+            c
+        });
+        ArmParameters { posture_strength, ..self.params }
     }
 }
 
@@ -67,7 +65,7 @@ impl Settings {
 pub struct Snapshot {
     settings: Settings,
     inputs: ArmInputs,
-    state: [JointState; 2],
+    state: [JointState; N_GROUPS],
 }
 
 /// One FMU instance's model.
@@ -128,11 +126,11 @@ impl ArmFmu {
         self.model.check_input(input, value).err().map_or_else(String::new, |e| e.to_string())
     }
 
-    /// `f` of joint `j`'s outputs; NaN if there are none (the model's loading
+    /// `f` of group `g`'s outputs; NaN if there are none (the model's loading
     /// failed, which the checks of every input and parameter prevent).
     #[inline]
-    fn joint_value(&self, j: usize, f: impl FnOnce(&JointView) -> f64) -> f64 {
-        self.model.with_joint(j, f).unwrap_or(f64::NAN)
+    fn group_value(&self, g: usize, f: impl FnOnce(&GroupView) -> f64) -> f64 {
+        self.model.with_group(g, f).unwrap_or(f64::NAN)
     }
 }
 
@@ -163,7 +161,7 @@ impl fmi2::Inputs for ArmFmu {
 }
 
 /// A model with these settings, inputs and fatigue state.
-fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; 2]) -> crate::Result<ArmModel> {
+fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; N_GROUPS]) -> crate::Result<ArmModel> {
     let mut model = ArmModel::new(settings.parameters())?;
     model.set_inputs(*inputs)?;
     model.set_state(state)?;

@@ -1,25 +1,25 @@
 //! Model Exchange: the FMU's continuous states and event indicators.
 //!
-//! The states are Γcem and U of the shoulder and the elbow, in the order of
+//! The states are Γcem and U of every muscle group, in the order of
 //! [`CONTINUOUS_STATES`] (the order of the `der(...)` variables in the
 //! description). The model keeps the capacity x = Γcem/Γmax, as co-simulation
 //! does: `fmi2GetContinuousStates` gives x·Γmax (the `strength` outputs),
 //! `fmi2SetContinuousStates` stores x = Γcem/Γmax for the Γmax of the current
 //! inputs, and the derivatives are the `der(...)` outputs (Eq. 1–3, from
-//! [`crate::arm_model::JointView`]). Γmax depends only on q1 and q4, which are
-//! discrete inputs (set in event mode only), so it is constant between events;
-//! a posture change in event mode rescales Γcem with Γmax, which the wrapper
-//! reports as `valuesOfContinuousStatesChanged` (docs/fmu.md).
+//! [`crate::arm_model::GroupView`]). Γmax depends only on q1 and q4 (the
+//! flexion groups, in posture mode), which are discrete inputs (set in event
+//! mode only), so it is constant between events; a posture change in event
+//! mode rescales Γcem with Γmax, which the wrapper reports as
+//! `valuesOfContinuousStatesChanged` (docs/fmu.md).
 //!
-//! Event indicators: Γcem − Γ per joint (exhaustion is a state event). With
+//! Event indicators: Γcem − Γ per group (exhaustion is a state event). With
 //! `stop_at_exhaustion` the event update asks the importer to end the
-//! simulation when a working, loaded joint has reached its load.
+//! simulation when a working, loaded group has reached its load.
 
-use super::variables::JOINTS;
 use super::ArmFmu;
-use crate::arm_model::{ELBOW, SHOULDER};
+use crate::muscle::groups::{Group, N_GROUPS};
 
-/// What a continuous state is of its joint.
+/// What a continuous state is of its group.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum StateKind {
     /// Γcem [N·m].
@@ -28,65 +28,70 @@ pub enum StateKind {
     FatigueIndex,
 }
 
-/// The continuous states, in the order of the state vector.
-pub const CONTINUOUS_STATES: [(usize, StateKind); 4] = [
-    (SHOULDER, StateKind::Strength),
-    (SHOULDER, StateKind::FatigueIndex),
-    (ELBOW, StateKind::Strength),
-    (ELBOW, StateKind::FatigueIndex),
-];
+/// The continuous states, in the order of the state vector: Γcem and U of
+/// each group in turn.
+pub const CONTINUOUS_STATES: [(usize, StateKind); 2 * N_GROUPS] = {
+    let mut states = [(0, StateKind::Strength); 2 * N_GROUPS];
+    let mut g = 0;
+    while g < N_GROUPS {
+        states[2 * g] = (g, StateKind::Strength);
+        states[2 * g + 1] = (g, StateKind::FatigueIndex);
+        g += 1;
+    }
+    states
+};
 
-/// A joint counts as exhausted at an event when Γcem ≤ Γ·(1 + this): the
+/// A group counts as exhausted at an event when Γcem ≤ Γ·(1 + this): the
 /// integrator locates the zero of Γcem − Γ only to its own tolerance.
 pub const EVENT_TOLERANCE: f64 = 1e-9;
 
 #[cold]
-fn out_of_domain(joint: &str, what: &str, value: f64, expected: &str) -> String {
-    format!("{joint}.{what} = {value} must be {expected}")
+fn out_of_domain(g: usize, what: &str, value: f64, expected: &str) -> String {
+    format!("{}.{what} = {value:?} must be {expected}", Group::ALL[g].name())
 }
 
 impl ArmFmu {
-    /// `fmi2SetContinuousStates`: Γcem > 0 and U ≥ 0 for both joints, else
+    /// `fmi2SetContinuousStates`: Γcem > 0 and U ≥ 0 for every group, else
     /// nothing is changed. Γcem above Γmax (an integrator's overshoot near full
     /// recovery) is taken as Γmax, as co-simulation caps x at 1.
     pub(super) fn take_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {
         let mut state = self.model.state();
-        for (&(j, what), &value) in CONTINUOUS_STATES.iter().zip(x) {
+        for (&(g, what), &value) in CONTINUOUS_STATES.iter().zip(x) {
             if what == StateKind::FatigueIndex {
                 if value < 0.0 {
-                    return Err(out_of_domain(JOINTS[j], "U", value, ">= 0"));
+                    return Err(out_of_domain(g, "U", value, ">= 0"));
                 }
-                state[j].fatigue_index = value;
+                state[g].fatigue_index = value;
             } else {
                 if value <= 0.0 {
-                    return Err(out_of_domain(JOINTS[j], "strength", value, "> 0"));
+                    return Err(out_of_domain(g, "strength", value, "> 0"));
                 }
-                let strength_max = self.model.with_joint(j, |o| o.strength_max()).map_err(|e| e.to_string())?;
-                state[j].capacity = (value / strength_max).min(1.0);
+                let strength_max = self.model.with_group(g, |o| o.strength_max()).map_err(|e| e.to_string())?;
+                state[g].capacity = (value / strength_max).min(1.0);
             }
         }
         self.model.set_state(state).map_err(|e| e.to_string())
     }
 
-    /// `fmi2GetEventIndicators`: Γcem − Γ of shoulder and elbow.
+    /// `fmi2GetEventIndicators`: Γcem − Γ of every group.
     pub(super) fn exhaustion_margins(&self, z: &mut [f64]) {
-        for (j, z) in z.iter_mut().enumerate().take(2) {
-            *z = self.model.with_joint(j, |o| o.strength() - o.load()).unwrap_or(f64::NAN);
+        for (g, z) in z.iter_mut().enumerate().take(N_GROUPS) {
+            *z = self.model.with_group(g, |o| o.strength() - o.load()).unwrap_or(f64::NAN);
         }
     }
 
     /// The event update: with `stop_at_exhaustion`, the reason to end the
-    /// simulation if a working, loaded joint has reached its load.
+    /// simulation if a working, loaded group has reached its load.
     pub(super) fn exhaustion_stop(&self, time: f64) -> Option<String> {
         if !self.settings.stop_at_exhaustion || self.model.inputs().resting {
             return None;
         }
-        [SHOULDER, ELBOW].into_iter().find_map(|j| {
-            let (strength, load) = self.model.with_joint(j, |o| (o.strength(), o.load())).ok()?;
+        (0..N_GROUPS).find_map(|g| {
+            let (strength, load) = self.model.with_group(g, |o| (o.strength(), o.load())).ok()?;
             (load > 0.0 && strength - load <= EVENT_TOLERANCE * load).then(|| {
                 format!(
-                    "the {} is exhausted at t = {time} s (strength {strength} N.m, load {load} N.m): stop_at_exhaustion",
-                    JOINTS[j]
+                    "{} is exhausted at t = {time:?} s (strength {strength:?} N.m, load {load:?} N.m): stop_at_exhaustion",
+                    Group::ALL[g].name()
                 )
             })
         })
@@ -104,7 +109,7 @@ mod tests {
         let names: Vec<&str> = d.states().iter().map(|&(s, _)| d.variables[s].name.as_str()).collect();
         let expected: Vec<String> = CONTINUOUS_STATES
             .iter()
-            .map(|&(j, x)| format!("{}.{}", JOINTS[j], if x == StateKind::FatigueIndex { "U" } else { "strength" }))
+            .map(|&(g, x)| format!("{}.{}", Group::ALL[g].name(), if x == StateKind::FatigueIndex { "U" } else { "strength" }))
             .collect();
         assert_eq!(names, expected);
     }

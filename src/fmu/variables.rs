@@ -12,7 +12,9 @@ use fmi2::{
 };
 
 use super::ArmFmu;
-use crate::arm_model::{Input, InputKind, LoadSource, ELBOW, JOINTS as JOINT_INDICES, SHOULDER};
+use crate::arm_model::{Input, InputKind, LoadSource};
+use crate::muscle::groups::{Dof, Group, N_GROUPS};
+use crate::posture::discomfort::Discomfort;
 use crate::muscle::fatigue::RecoveryMode;
 use crate::muscle::strength::MAX_ABS_Z;
 use crate::posture::discomfort::PenaltyForm;
@@ -67,16 +69,23 @@ pub mod range {
     pub const WEIGHT: (f64, f64) = (0.0, 1e6);
 }
 
-/// Inputs that never move a joint's rates, whatever the parameters: the other
-/// joint's external torque, and structural zeros of the chain. q5 turns the
-/// forearm about its own axis, an axis of symmetry of the forearm that also
-/// carries the tool and the thrust; the shoulder's flexion axis (joint 1) is
-/// the base y axis, along which `force_y` acts; the elbow's axis is
-/// perpendicular to the forearm (the thrust's line passes through the elbow)
-/// and to joint 3's axis, so that the forearm's inertia about it is the same in
-/// every posture (no `qd4` term) and couples with neither `qdd3` nor `qdd5`.
-pub const NO_EFFECT: [&[&str]; 2] =
-    [&["q5", "force_y", "elbow.torque"], &["q5", "qd4", "qdd3", "qdd5", "thrust", "shoulder.torque"]];
+/// Inputs that never move the rates of a degree of freedom's two groups,
+/// whatever the parameters, beyond the other degrees of freedom's external
+/// moments: structural zeros of the chain, known for the two flexions. q5
+/// turns the forearm about its own axis, an axis of symmetry of the forearm
+/// that also carries the tool and the thrust; the shoulder's flexion axis
+/// (joint 1) is the base y axis, along which `force_y` acts; the elbow's axis
+/// is perpendicular to the forearm (the thrust's line passes through the
+/// elbow) and to joint 3's axis, so that the forearm's inertia about it is the
+/// same in every posture (no `qd4` term) and couples with neither `qdd3` nor
+/// `qdd5`. For the other degrees of freedom none is claimed.
+pub fn no_effect(dof: Dof) -> &'static [&'static str] {
+    match dof {
+        Dof::ShoulderFlexion => &["q5", "force_y"],
+        Dof::ElbowFlexion => &["q5", "qd4", "qdd3", "qdd5", "thrust"],
+        Dof::ShoulderAdduction | Dof::ShoulderRotation | Dof::ForearmPronation => &[],
+    }
+}
 
 /// The declarations of an [`ArmFmu`].
 pub type Decl = Declarations<Access<ArmFmu>>;
@@ -97,6 +106,30 @@ macro_rules! setting {
     };
 }
 
+/// The names of earlier versions, kept as aliases (the same value
+/// reference): the paper's shoulder and elbow are the two flexion groups,
+/// their external torques the flexion moments.
+const ALIASES: [(&str, &str); 6] = [
+    ("shoulder_flexion.", "shoulder."),
+    ("elbow_flexion.", "elbow."),
+    ("der(shoulder_flexion.", "der(shoulder."),
+    ("der(elbow_flexion.", "der(elbow."),
+    ("moment.shoulder_flexion", "shoulder.torque"),
+    ("moment.elbow_flexion", "elbow.torque"),
+];
+
+/// `v` with the alias [`ALIASES`] gives its name, if any.
+fn with_alias(v: Variable) -> Variable {
+    let alias = ALIASES.iter().find_map(|(new, old)| {
+        let rest = v.name.strip_prefix(new)?;
+        (new.ends_with('.') || rest.is_empty()).then(|| format!("{old}{rest}"))
+    });
+    match alias {
+        Some(name) => v.alias(name),
+        None => v,
+    }
+}
+
 /// The builders of one declaration list, with the default instance whose
 /// values are the start values.
 struct Declare {
@@ -105,18 +138,16 @@ struct Declare {
 }
 
 impl Declare {
+    /// Declares `v` (with its alias, [`ALIASES`]) and its access.
+    fn declare(&mut self, v: Variable, access: Access<ArmFmu>) -> u32 {
+        self.d.declare(with_alias(v), access)
+    }
+
     /// A fixed Real parameter in `range`, starting at its default.
-    fn parameter(
-        &mut self,
-        name: String,
-        unit: &str,
-        (min, max): (f64, f64),
-        what: &str,
-        a: Accessor<ArmFmu, f64>,
-    ) -> u32 {
+    fn parameter(&mut self, name: String, unit: &str, (min, max): (f64, f64), what: &str, a: Accessor<ArmFmu, f64>) -> u32 {
         let start = (a.get)(&self.defaults, a.index);
         let v = real(name, unit).parameter(Variability::Fixed, start).min(min).max(max);
-        self.d.declare(v.description(what), Access::Real(a))
+        self.declare(v.description(what), Access::Real(a))
     }
 
     /// As [`Declare::parameter`], refusing values that are not > 0.
@@ -127,14 +158,14 @@ impl Declare {
     /// A Real output.
     fn output(&mut self, name: String, unit: &str, what: &str, index: usize, get: fn(&ArmFmu, usize) -> f64) -> u32 {
         let v = real(name, unit).output().description(what);
-        self.d.declare(v, Access::Real(Accessor::read(index, get)))
+        self.declare(v, Access::Real(Accessor::read(index, get)))
     }
 
     /// A fixed enumeration parameter of type `type_name`.
     fn enumeration(&mut self, name: &str, type_name: &str, what: &str, a: Accessor<ArmFmu, i32>) -> u32 {
         let start = (a.get)(&self.defaults, a.index);
         let v = Variable::enumeration(name, 0, type_name).parameter(Variability::Fixed, start).description(what);
-        self.d.declare(v, Access::Integer(a))
+        self.declare(v, Access::Integer(a))
     }
 }
 
@@ -160,8 +191,9 @@ fn input_variable(input: Input, start: f64) -> Variable {
         },
         InputKind::ExternalMoment => (
             "N.m",
-            "external flexion moment, positive = flexion (as OpenSim's inverse dynamics); \
-             the load when load_source = external, ignored otherwise",
+            "external moment about this degree of freedom, OpenSim's sign (positive = flexion, adduction, \
+             internal rotation, pronation); loads the muscle group it pulls on when load_source = external, \
+             ignored otherwise",
         ),
     };
     let (min, max) = input.range();
@@ -181,7 +213,7 @@ pub fn declarations() -> Decl {
 
     for input in Input::ALL {
         let start = d.defaults.model.input(input);
-        d.d.declare(input_variable(input, start), Access::Input(input));
+        d.declare(input_variable(input, start), Access::Input(input));
     }
 
     use range::*;
@@ -196,31 +228,31 @@ pub fn declarations() -> Decl {
     d.positive("gravity".into(), "m/s2", GRAVITY, "gravitational acceleration", setting!(0, |s, _i| s.params.gravity));
     let what = "tool centre of mass beyond the wrist on the forearm axis";
     d.parameter("tool_offset".into(), "m", TOOL_OFFSET, what, setting!(0, |s, _i| s.params.tool_offset));
-    for j in JOINT_INDICES {
-        let n = JOINTS[j];
-        // a joint's rates: SI inside, per minute (the paper's unit) for display
+    for g in Group::ALL {
+        let (n, k) = (g.name(), g as usize);
+        // rates: SI inside, per minute (the paper's unit) for display
         let what = "fatigue rate k (Eq. 2); the paper: 1 per minute";
-        d.positive(format!("{n}.fatigue_rate"), "1/s", RATE, what, setting!(j, |s, j| s.params.rates[j].fatigue));
+        d.positive(format!("{n}.fatigue_rate"), "1/s", RATE, what, setting!(k, |s, k| s.params.rates[k].fatigue));
         let what = "recovery rate R (Eq. 3); the paper: 2.4 per minute";
-        d.positive(format!("{n}.recovery_rate"), "1/s", RATE, what, setting!(j, |s, j| s.params.rates[j].recovery));
-    }
-    for j in JOINT_INDICES {
-        let n = JOINTS[j];
-        let what = "population position z of this joint: strength = mean + z SD";
+        d.positive(format!("{n}.recovery_rate"), "1/s", RATE, what, setting!(k, |s, k| s.params.rates[k].recovery));
+        let what = "population position z of this muscle group: strength = mean + z SD";
         let z_range = (-MAX_ABS_Z, MAX_ABS_Z);
-        d.parameter(format!("{n}.strength_z"), "1", z_range, what, setting!(j, |s, j| s.params.strength_z[j]));
-        let what = "mean flexion strength (fixed mode; Table 5)";
-        d.positive(format!("{n}.strength_mean"), "N.m", STRENGTH_MEAN, what, setting!(j, |s, j| s.fixed[j].mean));
-        let what = "SD of flexion strength (fixed mode; Table 5)";
-        d.parameter(format!("{n}.strength_sd"), "N.m", STRENGTH_SD, what, setting!(j, |s, j| s.fixed[j].sd));
+        d.parameter(format!("{n}.strength_z"), "1", z_range, what, setting!(k, |s, k| s.params.strength_z[k]));
+        let (mean, sd) = if g.is_flexion() {
+            ("mean strength (fixed mode; Table 5)", "SD of strength (fixed mode; Table 5)")
+        } else {
+            ("mean strength (docs/sources.md)", "SD of strength (docs/sources.md)")
+        };
+        let a = setting!(k, |s, k| s.params.populations[k].mean);
+        d.positive(format!("{n}.strength_mean"), "N.m", STRENGTH_MEAN, mean, a);
+        d.parameter(format!("{n}.strength_sd"), "N.m", STRENGTH_SD, sd, setting!(k, |s, k| s.params.populations[k].sd));
     }
     let what = "posture mode: Chaffin's shoulder angle at q1 = 0 (assumption, docs/model.md)";
     let a = setting!(0, |s, _i| s.shoulder_angle_offset);
     d.parameter("strength.shoulder_angle_offset".into(), "rad", ANGLE, what, a);
     let what = "endurance reported when the joint never exhausts";
     d.positive("endurance_cap".into(), "s", ENDURANCE_CAP, what, setting!(0, |s, _i| s.params.endurance_cap));
-    for j in JOINT_INDICES {
-        let n = JOINTS[j];
+    for (j, n) in JOINTS.iter().enumerate() {
         let what = "discomfort (Eq. 12-15), flexion angle, flexion positive";
         for (name, a) in [
             ("lower", setting!(j, |s, j| s.params.discomfort[j].lower)),
@@ -238,12 +270,17 @@ pub fn declarations() -> Decl {
     for declare in [torque::<0>, torque::<1>, torque::<2>, torque::<3>, torque::<4>] {
         declare(&mut d);
     }
-    joint_outputs::<SHOULDER>(&mut d);
-    joint_outputs::<ELBOW>(&mut d);
+    for declare in GROUP_OUTPUTS {
+        declare(&mut d);
+    }
+    for (j, n) in JOINTS.iter().enumerate() {
+        let what = "discomfort (Eq. 12) of this joint's flexion";
+        d.output(format!("{n}.discomfort"), "1", what, j, |f, j| joint_discomfort(&f.model.discomfort(), j));
+    }
     d.output("stress_index".into(), "1", "stress index (Eq. 11)", 0, |f, _| {
-        f.model.with_joint(0, |o| o.stress_index()).unwrap_or(f64::NAN)
+        f.model.with_group(0, |o| o.stress_index()).unwrap_or(f64::NAN)
     });
-    d.output("discomfort".into(), "1", "discomfort of shoulder plus elbow (Eq. 12)", 0, |f, _| {
+    d.output("discomfort".into(), "1", "discomfort of shoulder plus elbow flexion (Eq. 12)", 0, |f, _| {
         f.model.discomfort().total
     });
     for k in 0..3 {
@@ -302,10 +339,8 @@ pub fn declarations() -> Decl {
         |f, _, v| f.settings.stop_at_exhaustion = v,
     );
     d.d.declare(v, Access::Boolean(stop));
-    for j in JOINT_INDICES {
-        let v = Variable::boolean(format!("{}.exhausted", JOINTS[j]), 0).output();
-        let exhausted = Accessor::read(j, |f: &ArmFmu, j| f.model.with_joint(j, |o| o.exhausted()).unwrap_or(false));
-        d.d.declare(v.description("strength has fallen to the load"), Access::Boolean(exhausted));
+    for declare in GROUP_EXHAUSTED {
+        declare(&mut d);
     }
 
     declare_derivative_dependencies(d.d.variables_mut());
@@ -318,29 +353,69 @@ fn torque<const K: usize>(d: &mut Declare) {
     d.output(format!("tau{}", K + 1), "N.m", what, K, |f, _| f.model.torque(K));
 }
 
-/// The outputs of joint `J`, its two continuous states and their derivatives.
-fn joint_outputs<const J: usize>(d: &mut Declare) {
-    let n = JOINTS[J];
-    d.output(format!("{n}.load"), "N.m", "flexion load (>= 0)", J, |f, _| f.joint_value(J, |o| o.load()));
+/// The outputs of group `G`, its two continuous states and their
+/// derivatives, with `G` a constant in each function (no bounds checks on
+/// the hot path of an importer reading outputs every step).
+fn group_outputs<const G: usize>(d: &mut Declare) {
+    let n = Group::ALL[G].name();
+    d.output(format!("{n}.load"), "N.m", "load: the moment that pulls on this group (>= 0)", G, |f, _| {
+        f.group_value(G, |o| o.load())
+    });
     let what = "maximum strength now (mean + z SD)";
-    d.output(format!("{n}.strength_max"), "N.m", what, J, |f, _| f.joint_value(J, |o| o.strength_max()));
+    d.output(format!("{n}.strength_max"), "N.m", what, G, |f, _| f.group_value(G, |o| o.strength_max()));
     let what = "current strength (continuous state)";
-    let strength = d.output(format!("{n}.strength"), "N.m", what, J, |f, _| f.joint_value(J, |o| o.strength()));
+    let strength = d.output(format!("{n}.strength"), "N.m", what, G, |f, _| f.group_value(G, |o| o.strength()));
     let what = "fatigue index U (Eq. 1, continuous state)";
-    let u = d.output(format!("{n}.U"), "s", what, J, |f, _| f.model.joint_state(J).fatigue_index);
+    let u = d.output(format!("{n}.U"), "s", what, G, |f, _| f.model.group_state(G).fatigue_index);
     let what = "ln(strength_max/strength), Table 6 'U of 30 s'";
-    d.output(format!("{n}.fatigue_level"), "1", what, J, |f, _| f.model.joint_state(J).fatigue_level());
-    d.output(format!("{n}.load_ratio"), "1", "load / strength_max", J, |f, _| f.joint_value(J, |o| o.load_ratio()));
+    d.output(format!("{n}.fatigue_level"), "1", what, G, |f, _| f.model.group_state(G).fatigue_level());
+    d.output(format!("{n}.load_ratio"), "1", "load / strength_max", G, |f, _| f.group_value(G, |o| o.load_ratio()));
     let what = "time left at this load until strength = load (capped)";
-    d.output(format!("{n}.endurance"), "s", what, J, |f, _| f.joint_value(J, |o| o.endurance()));
-    let what = "discomfort (Eq. 12) of this joint";
-    d.output(format!("{n}.discomfort"), "1", what, J, |f, _| f.joint_value(J, |o| o.discomfort()));
+    d.output(format!("{n}.endurance"), "s", what, G, |f, _| f.group_value(G, |o| o.endurance()));
     let v = real(format!("der({n}.strength)"), "N.m/s").derivative_of(strength);
-    let rate = Accessor::read(J, |f: &ArmFmu, _| f.joint_value(J, |o| o.strength_rate()));
-    d.d.declare(v.description("rate of change of the strength"), Access::Real(rate));
+    let rate = Accessor::read(G, |f: &ArmFmu, _| f.group_value(G, |o| o.strength_rate()));
+    d.declare(v.description("rate of change of the strength"), Access::Real(rate));
     let v = real(format!("der({n}.U)"), "1").derivative_of(u);
-    let rate = Accessor::read(J, |f: &ArmFmu, _| f.joint_value(J, |o| o.fatigue_index_rate()));
-    d.d.declare(v.description("rate of change of U (Eq. 1)"), Access::Real(rate));
+    let rate = Accessor::read(G, |f: &ArmFmu, _| f.group_value(G, |o| o.fatigue_index_rate()));
+    d.declare(v.description("rate of change of U (Eq. 1)"), Access::Real(rate));
+}
+
+/// [`group_outputs`] of every group.
+const GROUP_OUTPUTS: [fn(&mut Declare); N_GROUPS] = [
+    group_outputs::<0>,
+    group_outputs::<1>,
+    group_outputs::<2>,
+    group_outputs::<3>,
+    group_outputs::<4>,
+    group_outputs::<5>,
+    group_outputs::<6>,
+    group_outputs::<7>,
+    group_outputs::<8>,
+    group_outputs::<9>,
+];
+
+/// The Boolean `exhausted` of group `g`.
+fn group_exhausted(d: &mut Declare, g: usize) {
+    let v = Variable::boolean(format!("{}.exhausted", Group::ALL[g].name()), 0).output();
+    let exhausted = Accessor::read(g, |f: &ArmFmu, g| f.model.with_group(g, |o| o.exhausted()).unwrap_or(false));
+    d.declare(v.description("strength has fallen to the load"), Access::Boolean(exhausted));
+}
+
+/// [`group_exhausted`] of every group.
+const GROUP_EXHAUSTED: [fn(&mut Declare); N_GROUPS] = {
+    fn each<const G: usize>(d: &mut Declare) {
+        group_exhausted(d, G)
+    }
+    [each::<0>, each::<1>, each::<2>, each::<3>, each::<4>, each::<5>, each::<6>, each::<7>, each::<8>, each::<9>]
+};
+
+/// Eq. 12 of joint `j` (0 the shoulder, 1 the elbow).
+fn joint_discomfort(d: &Discomfort, j: usize) -> f64 {
+    if j == 0 {
+        d.shoulder
+    } else {
+        d.elbow
+    }
 }
 
 /// A Real variable in `unit`, shown in the unit users think in: angles in
@@ -399,7 +474,7 @@ fn header() -> ModelDescription {
     ];
     d.default_experiment = Some(fmi2::DefaultExperiment::new(0.0, 600.0, 1.0));
     d.model_exchange = true;
-    d.number_of_event_indicators = JOINT_INDICES.len();
+    d.number_of_event_indicators = N_GROUPS;
     d
 }
 
@@ -408,18 +483,24 @@ pub fn description(declarations: &Decl) -> ModelDescription {
     declarations.describe(header())
 }
 
-/// `dependencies` of the four derivatives (Eq. 1–3): a joint's rates depend on
-/// its own Γcem (not on U, nor on the other joint's states) and on the inputs
-/// that move its load Γ (the arm's with `load_source = arm`, its own torque
-/// input with `external`), its Γmax or its law — every input but those of
-/// [`NO_EFFECT`]. A test (tests/fmu_model_exchange.rs) perturbs each known at
-/// several postures, in both load sources, and checks the list.
+/// `dependencies` of the derivatives (Eq. 1–3): a group's rates depend on
+/// its own Γcem (not on U, nor on another group's states) and on the inputs
+/// that move its load Γ (the arm's with `load_source = arm`, its degree of
+/// freedom's moment input with `external`), its Γmax or its law — every
+/// input but the other degrees of freedom's moments and those of
+/// [`no_effect`]. A test (tests/fmu_model_exchange.rs) perturbs each known
+/// at several postures, in both load sources, and checks the lists.
 fn declare_derivative_dependencies(vars: &mut [Variable]) {
     let inputs: Vec<String> = vars.iter().filter(|v| v.causality == Causality::Input).map(|v| v.name.clone()).collect();
     for v in vars.iter_mut() {
         let Some(state) = v.name.strip_prefix("der(").and_then(|n| n.strip_suffix(')')) else { continue };
-        let Some(j) = JOINTS.iter().position(|n| state.split('.').next() == Some(*n)) else { continue };
-        let moving = inputs.iter().filter(|i| !NO_EFFECT[j].contains(&i.as_str())).cloned();
-        v.dependencies = Some(moving.chain([format!("{}.strength", JOINTS[j])]).collect());
+        let Some(g) = state.split('.').next().and_then(Group::from_name) else { continue };
+        let own = Input::moment(g.dof()).name();
+        let moves = |i: &&String| {
+            let other_moment = i.starts_with("moment.") && **i != own;
+            !other_moment && !no_effect(g.dof()).contains(&i.as_str())
+        };
+        let knowns = inputs.iter().filter(moves).cloned();
+        v.dependencies = Some(knowns.chain([format!("{}.strength", g.name())]).collect());
     }
 }

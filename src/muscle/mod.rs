@@ -5,10 +5,12 @@
 //! * [`fatigue`] — Eq. 1–4, integrated exactly for a load held over a step;
 //! * [`endurance`] — the closed forms of Table 6: endurance time, "U of 30 s",
 //!   recovery time (Eq. 5), holes;
+//! * [`groups`] — the ten muscle groups and which moment loads each;
 //! * [`strength`] — Γmax by posture and population position (Table 5, Fig. 5);
 //! * [`schedule`] — work–rest cycles (Fig. 10–11) and shifts.
 
 pub mod endurance;
 pub mod fatigue;
+pub mod groups;
 pub mod schedule;
 pub mod strength;

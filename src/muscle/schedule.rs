@@ -274,7 +274,7 @@ pub fn run_shift(model: &mut ArmModel, schedule: &Schedule, duration: f64) -> Re
     for hole in 0..holes_planned {
         model.set_resting(false);
         if let StepOutcome::Exhausted { elapsed, .. } = model.step(schedule.work, true)? {
-            let exhausted = |j| model.with_joint(j, |o| o.exhausted());
+            let exhausted = |j| model.with_group(j, |o| o.exhausted());
             let joints = [exhausted(SHOULDER)?, exhausted(ELBOW)?];
             outcome.exhaustion = Some(ShiftExhaustion { time: t + elapsed, joints });
             break;

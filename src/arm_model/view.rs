@@ -1,0 +1,114 @@
+//! One muscle group's outputs, computed on demand from the model.
+
+use serde::{Deserialize, Serialize};
+
+use super::{ArmModel, Loading};
+use crate::muscle::fatigue::{self, Exertion, JointState};
+use crate::muscle::groups::Group;
+
+/// All outputs of one group.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct GroupOutputs {
+    /// Γ [N·m].
+    pub load: f64,
+    /// Γmax [N·m].
+    pub strength_max: f64,
+    /// Γcem [N·m].
+    pub strength: f64,
+    /// U, Eq. 1 [s].
+    pub fatigue_index: f64,
+    /// ln(Γmax/Γcem).
+    pub fatigue_level: f64,
+    /// Γ/Γmax.
+    pub load_ratio: f64,
+    /// Time left at this load until Γcem = Γ [s], capped.
+    pub endurance: f64,
+    /// Γcem ≤ Γ.
+    pub exhausted: bool,
+    /// dΓcem/dt [N·m/s].
+    pub strength_rate: f64,
+    /// dU/dt [1].
+    pub fatigue_index_rate: f64,
+}
+
+/// The outputs of group `g` of an [`ArmModel`], computed on demand; see
+/// [`GroupOutputs`] for their meaning.
+#[derive(Debug, Clone, Copy)]
+pub struct GroupView<'a> {
+    model: &'a ArmModel,
+    loading: &'a Loading,
+    g: usize,
+}
+
+impl<'a> GroupView<'a> {
+    pub(super) fn new(model: &'a ArmModel, loading: &'a Loading, g: usize) -> Self {
+        GroupView { model, loading, g }
+    }
+    fn state(&self) -> JointState {
+        self.model.state[self.g]
+    }
+    fn exertion(&self) -> Exertion {
+        Exertion { load_ratio: self.load_ratio(), resting: self.model.inputs.resting }
+    }
+    /// The group.
+    pub fn group(&self) -> Group {
+        Group::ALL[self.g]
+    }
+    pub fn load(&self) -> f64 {
+        self.loading.loads[self.g]
+    }
+    pub fn strength_max(&self) -> f64 {
+        self.loading.strengths[self.g]
+    }
+    pub fn strength(&self) -> f64 {
+        self.state().capacity * self.strength_max()
+    }
+    pub fn fatigue_index(&self) -> f64 {
+        self.state().fatigue_index
+    }
+    pub fn fatigue_level(&self) -> f64 {
+        self.state().fatigue_level()
+    }
+    pub fn load_ratio(&self) -> f64 {
+        self.loading.load_ratios[self.g]
+    }
+    /// The stress index of the whole arm (Eq. 11).
+    pub fn stress_index(&self) -> f64 {
+        self.loading.stress_index
+    }
+    pub fn endurance(&self) -> f64 {
+        // No exhaustion while resting or unloaded: the cap.
+        let p = &self.model.params;
+        fatigue::time_to_exhaustion(&self.state(), &p.rates[self.g], p.recovery_mode, &self.exertion())
+            .map_or(p.endurance_cap, |t| t.min(p.endurance_cap))
+    }
+    pub fn exhausted(&self) -> bool {
+        let (s, f) = (self.state(), self.load_ratio());
+        s.capacity <= f && f > 0.0 && !self.model.inputs.resting
+    }
+    pub fn strength_rate(&self) -> f64 {
+        let p = &self.model.params;
+        let law = fatigue::ExponentialLaw::new(&p.rates[self.g], p.recovery_mode, &self.exertion());
+        self.strength_max() * law.rate * (law.target - self.state().capacity)
+    }
+    pub fn fatigue_index_rate(&self) -> f64 {
+        let s = self.state();
+        self.exertion().effective_ratio() / (s.capacity * s.capacity)
+    }
+
+    /// All of them.
+    pub fn outputs(&self) -> GroupOutputs {
+        GroupOutputs {
+            load: self.load(),
+            strength_max: self.strength_max(),
+            strength: self.strength(),
+            fatigue_index: self.fatigue_index(),
+            fatigue_level: self.fatigue_level(),
+            load_ratio: self.load_ratio(),
+            endurance: self.endurance(),
+            exhausted: self.exhausted(),
+            strength_rate: self.strength_rate(),
+            fatigue_index_rate: self.fatigue_index_rate(),
+        }
+    }
+}
