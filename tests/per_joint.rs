@@ -1,11 +1,13 @@
-//! Per-joint parameters of the arm: each joint's fatigue and recovery rates
-//! (Eq. 2, Eq. 3) and population position z (Sec. 4.5) act on that joint alone.
+//! Per-group parameters of the arm: each muscle group's fatigue and recovery
+//! rates (Eq. 2, Eq. 3) and population position z (Sec. 4.5) act on that
+//! group alone (here the paper's two, shoulder and elbow flexion).
 //! Expected values are the closed forms of Eq. 2 and Eq. 4 written here.
 
 mod common;
 
 use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, ELBOW, SHOULDER};
 use armfatigue::muscle::fatigue::Rates;
+use armfatigue::muscle::groups::N_GROUPS;
 use armfatigue::muscle::strength::{TABLE5_ELBOW, TABLE5_SHOULDER};
 use armfatigue::Error;
 use common::rel;
@@ -20,7 +22,7 @@ fn model(params: ArmParameters) -> ArmModel {
 fn each_joint_fatigues_and_recovers_at_its_own_rates() {
     let shoulder = Rates::per_minute(2.0, 1.2).unwrap();
     let elbow = Rates::per_minute(0.5, 3.0).unwrap();
-    let mut rates = [Rates::paper(); 2];
+    let mut rates = [Rates::paper(); N_GROUPS];
     rates[SHOULDER] = shoulder;
     rates[ELBOW] = elbow;
     let mut m = model(ArmParameters { rates, ..ArmParameters::default() });
@@ -28,7 +30,7 @@ fn each_joint_fatigues_and_recovers_at_its_own_rates() {
     for j in [SHOULDER, ELBOW] {
         // Endurance from rest: −ln f / (k f).
         let et = -f[j].ln() / (rates[j].fatigue * f[j]);
-        assert!(rel(m.joint_outputs(j).unwrap().endurance, et) < 1e-12, "joint {j}");
+        assert!(rel(m.group_outputs(j).unwrap().endurance, et) < 1e-12, "joint {j}");
     }
     m.step(30.0, false).unwrap();
     let worked = m.state();
@@ -57,15 +59,22 @@ fn the_default_rates_are_the_papers_at_both_joints() {
 
 #[test]
 fn each_joint_has_its_own_strength_position() {
-    let m = model(ArmParameters { strength_z: [-2.0, 1.5], ..ArmParameters::default() });
-    let s = m.instant().unwrap().strengths;
-    assert!(rel(s.shoulder, TABLE5_SHOULDER.mean - 2.0 * TABLE5_SHOULDER.sd) < 1e-15);
-    assert!(rel(s.elbow, TABLE5_ELBOW.mean + 1.5 * TABLE5_ELBOW.sd) < 1e-15);
+    let m = model(ArmParameters { strength_z: z(-2.0, 1.5), ..ArmParameters::default() });
+    let i = m.instant().unwrap();
+    assert!(rel(i.strength(SHOULDER), TABLE5_SHOULDER.mean - 2.0 * TABLE5_SHOULDER.sd) < 1e-15);
+    assert!(rel(i.strength(ELBOW), TABLE5_ELBOW.mean + 1.5 * TABLE5_ELBOW.sd) < 1e-15);
 }
 
-fn refused_name(params: ArmParameters) -> &'static str {
+/// z of shoulder and elbow flexion, every other group's 0.
+fn z(shoulder: f64, elbow: f64) -> [f64; N_GROUPS] {
+    let mut z = [0.0; N_GROUPS];
+    (z[SHOULDER], z[ELBOW]) = (shoulder, elbow);
+    z
+}
+
+fn refused_name(params: ArmParameters) -> String {
     match ArmModel::new(params) {
-        Err(Error::InvalidParameter { name, .. }) => name,
+        Err(Error::Invalid { name, .. }) => name,
         other => panic!("expected an invalid parameter, got {other:?}"),
     }
 }
@@ -75,10 +84,13 @@ fn bad_per_joint_values_are_refused_by_name() {
     let d = ArmParameters::default();
     let mut rates = d.rates;
     rates[ELBOW].fatigue = 0.0;
-    assert_eq!(refused_name(ArmParameters { rates, ..d }), "elbow fatigue rate k");
+    assert_eq!(refused_name(ArmParameters { rates, ..d }), "elbow_flexion fatigue rate k");
     let mut rates = d.rates;
     rates[SHOULDER].recovery = f64::NAN;
-    assert_eq!(refused_name(ArmParameters { rates, ..d }), "shoulder recovery rate R");
-    assert_eq!(refused_name(ArmParameters { strength_z: [0.0, 4.5], ..d }), "elbow population position z");
-    assert_eq!(refused_name(ArmParameters { strength_z: [f64::INFINITY, 0.0], ..d }), "shoulder population position z");
+    assert_eq!(refused_name(ArmParameters { rates, ..d }), "shoulder_flexion recovery rate R");
+    assert_eq!(refused_name(ArmParameters { strength_z: z(0.0, 4.5), ..d }), "elbow_flexion population position z");
+    assert_eq!(
+        refused_name(ArmParameters { strength_z: z(f64::INFINITY, 0.0), ..d }),
+        "shoulder_flexion population position z"
+    );
 }

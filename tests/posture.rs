@@ -59,7 +59,7 @@ fn the_reach_posture_puts_the_drill_tip_on_the_hole() {
 #[test]
 fn the_sweep_normalises_eq_10_and_finds_its_minimum() {
     let m = ArmModel::new(ArmParameters::default()).unwrap();
-    let p = m.parameters();
+    let strength = m.parameters().flexion_strength();
     let study = PostureStudy {
         dynamics: m.dynamics(),
         loads: ExternalLoads {
@@ -68,7 +68,7 @@ fn the_sweep_normalises_eq_10_and_finds_its_minimum() {
             thrust: PAPER_THRUST,
             hand_force: Default::default(),
         },
-        strength: &p.strength,
+        strength: &strength,
         strength_z: [0.0; 2],
         discomfort: DiscomfortParameters::default(),
         geometry: HoleGeometry::default(),

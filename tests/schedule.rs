@@ -185,10 +185,13 @@ mod shift {
     use super::rel;
     use armfatigue::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, ELBOW, SHOULDER};
     use armfatigue::muscle::fatigue::{JointState, Rates};
+    use armfatigue::muscle::groups::N_GROUPS;
     use armfatigue::muscle::schedule::{holes_in_shift, run_shift, Schedule, MAX_SHIFT_HOLES, SHIFT};
 
     fn arm(mass: f64, height: f64, z: [f64; 2], load: f64) -> ArmModel {
-        let params = ArmParameters { body_mass: mass, body_height: height, strength_z: z, ..ArmParameters::default() };
+        let mut strength_z = [0.0; N_GROUPS];
+        (strength_z[SHOULDER], strength_z[ELBOW]) = (z[0], z[1]);
+        let params = ArmParameters { body_mass: mass, body_height: height, strength_z, ..ArmParameters::default() };
         let mut m = ArmModel::new(params).unwrap();
         m.set_inputs(ArmInputs::default().with(Input::LoadMass, load)).unwrap();
         m
@@ -239,7 +242,7 @@ mod shift {
                                 assert!(rel(e.time, first) < 1e-9, "{case}: {} vs {first}", e.time);
                                 for j in [SHOULDER, ELBOW] {
                                     let gives_out = ends[j].is_some_and(|(t, _)| rel(t, first) < 1e-9);
-                                    assert_eq!(e.joints[j], gives_out, "{case}: joint {j}");
+                                    assert_eq!(e.groups[j], gives_out, "{case}: joint {j}");
                                     if gives_out {
                                         assert_eq!(out.holes_completed, ends[j].unwrap().1, "{case}");
                                         exhausted[j] += 1;
@@ -262,7 +265,7 @@ mod shift {
         let out = run_shift(&mut m, &Schedule::new(30.0, 0.0).unwrap(), SHIFT).unwrap();
         let e = out.exhaustion.unwrap();
         assert!(rel(e.time, 233.984) < 5e-4, "{}", e.time);
-        assert_eq!(e.joints, [true, false]);
+        assert_eq!(e.groups, shoulder_only());
         assert_eq!(out.holes_completed, 7);
         // The arm is left at exhaustion, its `resting` input as on entry.
         let s = m.state()[SHOULDER].capacity;
@@ -270,11 +273,18 @@ mod shift {
         assert!(!m.inputs().resting);
     }
 
+    /// Shoulder flexion exhausted, no other group.
+    fn shoulder_only() -> [bool; N_GROUPS] {
+        let mut groups = [false; N_GROUPS];
+        groups[SHOULDER] = true;
+        groups
+    }
+
     #[test]
     fn a_load_above_the_strength_stops_at_time_zero() {
         let mut m = arm(70.0, 1.70, [-4.0, 0.0], 3.5);
         let out = run_shift(&mut m, &Schedule::new(30.0, 30.0).unwrap(), SHIFT).unwrap();
-        assert_eq!(out.exhaustion.map(|e| (e.time, e.joints)), Some((0.0, [true, false])));
+        assert_eq!(out.exhaustion.map(|e| (e.time, e.groups)), Some((0.0, shoulder_only())));
         assert_eq!(out.holes_completed, 0);
     }
 
@@ -300,7 +310,7 @@ mod shift {
     #[test]
     fn at_most_a_million_holes() {
         let mut m = arm(70.0, 1.70, [0.0; 2], 2.5);
-        let tired = [JointState { capacity: 0.8, fatigue_index: 3.0 }; 2];
+        let tired = [JointState { capacity: 0.8, fatigue_index: 3.0 }; N_GROUPS];
         m.set_state(tired).unwrap();
         let e = run_shift(&mut m, &Schedule::new(30.0, 30.0).unwrap(), 1e12).unwrap_err();
         assert_eq!(
@@ -321,14 +331,14 @@ mod shift {
     #[test]
     fn bad_arguments_change_nothing() {
         let mut m = arm(70.0, 1.70, [0.0; 2], 3.5);
-        m.set_state([JointState { capacity: 0.8, fatigue_index: 3.0 }; 2]).unwrap();
+        m.set_state([JointState { capacity: 0.8, fatigue_index: 3.0 }; N_GROUPS]).unwrap();
         m.set_resting(true);
         for (work, rest, duration) in
             [(0.0, 1.0, 10.0), (30.0, -1.0, 10.0), (30.0, 1.0, f64::NAN), (f64::NAN, 1.0, 1.0)]
         {
             let schedule = Schedule { work, rest };
             assert!(run_shift(&mut m, &schedule, duration).is_err(), "{work} {rest} {duration}");
-            assert_eq!(m.state(), [JointState { capacity: 0.8, fatigue_index: 3.0 }; 2]);
+            assert_eq!(m.state(), [JointState { capacity: 0.8, fatigue_index: 3.0 }; N_GROUPS]);
             assert!(m.inputs().resting);
         }
     }

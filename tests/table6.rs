@@ -16,7 +16,7 @@ fn model_loads(mass: f64) -> (f64, f64) {
     let mut m = ArmModel::new(ArmParameters::default()).unwrap();
     m.set_inputs(ArmInputs::default().with(Input::LoadMass, mass)).unwrap();
     let i = m.instant().unwrap();
-    (i.loads[SHOULDER], i.loads[ELBOW])
+    (i.load(SHOULDER), i.load(ELBOW))
 }
 
 /// One (tool mass, joint) row group of Table 6.
@@ -160,21 +160,23 @@ fn the_model_stops_at_the_exact_endurance_time() {
     let k = Rates::paper().fatigue;
     for t in &TABLE6 {
         for z in Z {
-            let params = ArmParameters { strength_z: [z, z], ..ArmParameters::default() };
+            let mut strength_z = [0.0; armfatigue::muscle::groups::N_GROUPS];
+            (strength_z[SHOULDER], strength_z[ELBOW]) = (z, z);
+            let params = ArmParameters { strength_z, ..ArmParameters::default() };
             let mut m = ArmModel::new(params).unwrap();
             m.set_inputs(ArmInputs::default().with(Input::LoadMass, t.mass)).unwrap();
             let f = m.instant().unwrap().load_ratio(SHOULDER);
             let expected = endurance_time(f, k);
             match m.step(10_000.0, true).unwrap() {
-                StepOutcome::Exhausted { elapsed, joint } => {
-                    assert_eq!(joint, SHOULDER);
+                StepOutcome::Exhausted { elapsed, group } => {
+                    assert_eq!(group, SHOULDER);
                     assert!(rel(elapsed, expected) < 1e-12);
                 }
                 other => panic!("expected exhaustion, got {other:?}"),
             }
             // Starting exhausted, the next step stops at once and changes nothing.
             let before = m.state();
-            assert_eq!(m.step(1.0, true).unwrap(), StepOutcome::Exhausted { elapsed: 0.0, joint: SHOULDER });
+            assert_eq!(m.step(1.0, true).unwrap(), StepOutcome::Exhausted { elapsed: 0.0, group: SHOULDER });
             assert_eq!(m.state(), before);
         }
     }

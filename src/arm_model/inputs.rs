@@ -9,6 +9,7 @@ use std::f64::consts::{PI, TAU};
 use crate::arm::base::BaseMotion;
 use crate::arm::kinematics::N_JOINTS;
 use crate::error::{Error, Result};
+use crate::muscle::groups::{Dof, N_DOFS};
 
 /// The paper's thrust for one arm: 5 kg × 9.81 m/s² / 2, the value that
 /// reproduces Table 5's torques (docs/sources.md).
@@ -31,10 +32,12 @@ pub enum Input {
     Thrust,
     /// Extra force on the hand, base frame (x forward, y left, z up) [N].
     ForceX, ForceY, ForceZ,
-    /// Flexion moments of shoulder and elbow given from outside [N·m],
-    /// positive = flexion (as OpenSim's inverse dynamics reports them): the
-    /// loads with [`LoadSource::External`](super::LoadSource::External).
-    ShoulderMoment, ElbowMoment,
+    /// The moments about the five degrees of freedom given from outside
+    /// [N·m], OpenSim's signs (positive = shoulder flexion, adduction,
+    /// internal rotation, elbow flexion, pronation, as its inverse dynamics
+    /// reports them): the loads with
+    /// [`LoadSource::External`](super::LoadSource::External).
+    ShoulderFlexionMoment, ShoulderAdductionMoment, ShoulderRotationMoment, ElbowFlexionMoment, ForearmPronationMoment,
     /// The torso's orientation to gravity [rad]: R = Ry(pitch)·Rx(roll),
     /// pitch > 0 leans forward, roll > 0 to the right ([`BaseMotion`]).
     BasePitch, BaseRoll,
@@ -47,7 +50,7 @@ pub enum Input {
 }
 
 /// How many Real inputs there are.
-pub const N_INPUTS: usize = 33;
+pub const N_INPUTS: usize = 36;
 
 /// What an input is, for what depends on it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,7 +83,8 @@ impl Input {
     pub const ALL: [Input; N_INPUTS] = {
         use Input::*;
         [Q1, Q2, Q3, Q4, Q5, Qd1, Qd2, Qd3, Qd4, Qd5, Qdd1, Qdd2, Qdd3, Qdd4, Qdd5,
-         LoadMass, Thrust, ForceX, ForceY, ForceZ, ShoulderMoment, ElbowMoment,
+         LoadMass, Thrust, ForceX, ForceY, ForceZ,
+         ShoulderFlexionMoment, ShoulderAdductionMoment, ShoulderRotationMoment, ElbowFlexionMoment, ForearmPronationMoment,
          BasePitch, BaseRoll, BaseAx, BaseAy, BaseAz, BaseWx, BaseWy, BaseWz, BaseDwx, BaseDwy, BaseDwz]
     };
 
@@ -100,9 +104,9 @@ impl Input {
     pub const fn force(k: usize) -> Input {
         Input::ALL[Input::ForceX as usize + k]
     }
-    /// The external moment of joint j ([`SHOULDER`](super::SHOULDER) or [`ELBOW`](super::ELBOW)).
-    pub const fn moment(j: usize) -> Input {
-        Input::ALL[Input::ShoulderMoment as usize + j]
+    /// The external moment about degree of freedom `dof`.
+    pub const fn moment(dof: Dof) -> Input {
+        Input::ALL[Input::ShoulderFlexionMoment as usize + dof as usize]
     }
 
     /// The position in [`ArmInputs::values`].
@@ -116,7 +120,8 @@ impl Input {
             Q1 | Q2 | Q3 | Q4 | Q5 => InputKind::Posture,
             Qd1 | Qd2 | Qd3 | Qd4 | Qd5 | Qdd1 | Qdd2 | Qdd3 | Qdd4 | Qdd5 => InputKind::Motion,
             LoadMass | Thrust | ForceX | ForceY | ForceZ => InputKind::HandLoad,
-            ShoulderMoment | ElbowMoment => InputKind::ExternalMoment,
+            ShoulderFlexionMoment | ShoulderAdductionMoment | ShoulderRotationMoment | ElbowFlexionMoment
+            | ForearmPronationMoment => InputKind::ExternalMoment,
             BasePitch | BaseRoll | BaseAx | BaseAy | BaseAz | BaseWx | BaseWy | BaseWz | BaseDwx | BaseDwy | BaseDwz => {
                 InputKind::Torso
             }
@@ -177,11 +182,10 @@ impl Input {
                 let names = ["pitch", "roll", "ax", "ay", "az", "wx", "wy", "wz", "dwx", "dwy", "dwz"];
                 format!("base.{}", names[k - Input::BasePitch as usize])
             }
-            _ => match self {
+            InputKind::ExternalMoment => format!("moment.{}", Dof::ALL[k - Input::ShoulderFlexionMoment as usize].name()),
+            InputKind::HandLoad => match self {
                 Input::LoadMass => "load_mass".into(),
                 Input::Thrust => "thrust".into(),
-                Input::ShoulderMoment => "shoulder.torque".into(),
-                Input::ElbowMoment => "elbow.torque".into(),
                 _ => format!("force_{}", ["x", "y", "z"][k - Input::ForceX as usize]),
             },
         }
@@ -340,9 +344,9 @@ impl ArmInputs {
     pub fn hand_force(&self) -> &[f64; 3] {
         self.slice(Input::ForceX)
     }
-    /// The external flexion moments of shoulder and elbow [N·m].
-    pub fn moments(&self) -> &[f64; 2] {
-        self.slice(Input::ShoulderMoment)
+    /// The external moments about the five degrees of freedom [N·m].
+    pub fn moments(&self) -> &[f64; N_DOFS] {
+        self.slice(Input::ShoulderFlexionMoment)
     }
 
     /// The torso's motion.

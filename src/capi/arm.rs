@@ -4,7 +4,10 @@
 
 use std::ffi::c_int;
 
-use super::arm_types::{check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
+use super::arm_types::{
+    check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfJointOutputs, AfLoads, AfShiftResult, AfStrengths,
+    AF_N_GROUPS,
+};
 use super::joint::AfJointState;
 use super::ranges::{AF_MAX_SHIFT_HOLES, ANGLE, DURATION, POSITIVE_DURATION};
 use super::{computed_finite, guard, input, input_array, invalid, null, output, show, AfStatus, Failure, Outcome};
@@ -12,6 +15,8 @@ use crate::arm::dynamics::ExternalLoads;
 use crate::arm::kinematics::JointTrig;
 use crate::arm::torques;
 use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, StepOutcome, ELBOW, SHOULDER};
+use crate::muscle::fatigue::JointState;
+use crate::muscle::groups::Group;
 use crate::muscle::schedule::{holes_in_shift, run_shift, Schedule};
 
 /// An arm: its parameters, current inputs and the fatigue state of shoulder
@@ -23,7 +28,7 @@ pub struct AfArm(ArmModel);
 
 /// The outputs of `arm`, each checked finite.
 fn outputs_of(arm: &ArmModel) -> Result<AfArmOutputs, Failure> {
-    const JOINT: [&str; 9] = [
+    const GROUP: [&str; 9] = [
         "load",
         "strength_max",
         "strength",
@@ -35,11 +40,12 @@ fn outputs_of(arm: &ArmModel) -> Result<AfArmOutputs, Failure> {
         "fatigue_index_rate",
     ];
     let i = arm.instant()?;
-    let (shoulder, elbow) = (arm.joint_outputs(SHOULDER)?, arm.joint_outputs(ELBOW)?);
     computed_finite(|k| format!("tau[{k}]"), &i.tau)?;
     computed_finite(|k| format!("hand[{k}]"), &i.hand)?;
-    computed_finite(|k| ["stress_index", "discomfort"][k].into(), &[i.stress_index, i.discomfort])?;
-    for (name, o) in [("shoulder", &shoulder), ("elbow", &elbow)] {
+    computed_finite(|k| ["stress_index", "discomfort"][k].into(), &[i.loading.stress_index, i.discomfort])?;
+    let mut groups = [AfJointOutputs::from(arm.group_outputs(0)?); AF_N_GROUPS];
+    for (g, out) in groups.iter_mut().enumerate() {
+        let o = arm.group_outputs(g)?;
         let values = [
             o.load,
             o.strength_max,
@@ -51,16 +57,10 @@ fn outputs_of(arm: &ArmModel) -> Result<AfArmOutputs, Failure> {
             o.strength_rate,
             o.fatigue_index_rate,
         ];
-        computed_finite(|k| format!("{name}.{}", JOINT[k]), &values)?;
+        computed_finite(|k| format!("groups[{g}].{}", GROUP[k]), &values)?;
+        *out = o.into();
     }
-    Ok(AfArmOutputs {
-        tau: i.tau,
-        hand: i.hand,
-        stress_index: i.stress_index,
-        discomfort: i.discomfort,
-        shoulder: shoulder.into(),
-        elbow: elbow.into(),
-    })
+    Ok(AfArmOutputs { tau: i.tau, hand: i.hand, stress_index: i.loading.stress_index, discomfort: i.discomfort, groups })
 }
 
 /// Runs `change` on `arm`, then checks its outputs: on any failure the
@@ -224,8 +224,10 @@ pub unsafe extern "C" fn af_strength(
         let out = output(out, "out")?;
         ANGLE.check("q1", q1)?;
         ANGLE.check("q4", q4)?;
-        let s = arm.parameters().strength.strengths(q1, q4, [z_shoulder, z_elbow])?;
-        out.write(AfStrengths { shoulder: s.shoulder, elbow: s.elbow });
+        let mut params = *arm.parameters();
+        (params.strength_z[SHOULDER], params.strength_z[ELBOW]) = (z_shoulder, z_elbow);
+        let s = params.checked().and_then(|p| p.strengths(q1, q4))?;
+        out.write(AfStrengths { shoulder: s[SHOULDER], elbow: s[ELBOW] });
         Ok(())
     })
 }
@@ -342,9 +344,9 @@ pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJ
     guard("af_arm_get_state", || {
         let arm = &input(arm, "arm")?.0;
         let out = output(state_out, "state_out")?;
-        let [s, e] = arm.state();
-        out.write(AfJointState::from_model(&s));
-        out.add(1).write(AfJointState::from_model(&e));
+        for (g, s) in arm.state().iter().enumerate() {
+            out.add(g).write(AfJointState::from_model(s));
+        }
         Ok(())
     })
 }
@@ -360,9 +362,12 @@ pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJ
 pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJointState) -> AfStatus {
     guard("af_arm_set_state", || {
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
-        let first = input(state, "state")?;
-        let second = &*state.add(1);
-        let state = [first.checked()?, second.checked()?];
+        input(state, "state")?;
+        let mut checked = [JointState::FRESH; AF_N_GROUPS];
+        for (g, s) in checked.iter_mut().enumerate() {
+            *s = (*state.add(g)).checked()?;
+        }
+        let state = checked;
         atomically(arm, |arm| Ok(arm.set_state(state)?))
     })
 }
@@ -383,9 +388,10 @@ pub unsafe extern "C" fn af_arm_outputs(arm: *const AfArm, out: *mut AfArmOutput
     })
 }
 
-/// Checks both joints' states after `what` (the failure names the joint).
-fn representable(state: [crate::muscle::fatigue::JointState; 2], what: &str) -> Outcome {
-    for (name, s) in [("shoulder", state[SHOULDER]), ("elbow", state[ELBOW])] {
+/// Checks every group's state after `what` (the failure names the group).
+fn representable(state: [JointState; AF_N_GROUPS], what: &str) -> Outcome {
+    for (g, s) in Group::ALL.iter().zip(state) {
+        let name = g.name();
         if s.check().is_err() {
             let (quantity, value) = if s.fatigue_index.is_finite() {
                 ("capacity Γcem/Γmax", s.capacity)

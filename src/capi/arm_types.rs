@@ -9,36 +9,97 @@ use super::ranges::{
     RATE_PER_MIN, STRENGTH, STRENGTH_SD, TOOL_MASS, TOOL_OFFSET,
 };
 use super::{invalid, Failure};
-use crate::arm_model::{ArmInputs, ArmParameters, Input, JointOutputs, LoadSource, ELBOW, N_INPUTS, SHOULDER};
+use crate::arm_model::{ArmInputs, ArmParameters, GroupOutputs, Input, LoadSource, N_INPUTS};
+use crate::muscle::groups::Group;
 use crate::muscle::fatigue::{Rates, RecoveryMode};
 use crate::muscle::schedule::ShiftOutcome;
-use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
+use crate::muscle::strength::{Population, StrengthCoefficients};
 use crate::units::to_per_minute;
 
-/// Where strengths come from; one of the `AF_STRENGTH_` constants (an `int`, so
-/// that any value can be checked).
+/// How many muscle groups the arm has: `AfArmParameters::groups`,
+/// `AfArmOutputs::groups` and the states of `af_arm_get_state` are indexed by
+/// the `AF_GROUP_` constants.
+pub const AF_N_GROUPS: usize = 10;
+/// How many degrees of freedom carry a moment: `AfArmInputs::moments` is
+/// indexed by the `AF_DOF_` constants.
+pub const AF_N_DOFS: usize = 5;
+
+/// Shoulder flexion (q1): loaded by a positive shoulder flexion moment.
+pub const AF_GROUP_SHOULDER_FLEXION: c_int = 0;
+/// Shoulder extension: loaded by a negative shoulder flexion moment.
+pub const AF_GROUP_SHOULDER_EXTENSION: c_int = 1;
+/// Shoulder adduction (q2): loaded by a positive adduction moment.
+pub const AF_GROUP_SHOULDER_ADDUCTION: c_int = 2;
+/// Shoulder abduction: loaded by a negative adduction moment.
+pub const AF_GROUP_SHOULDER_ABDUCTION: c_int = 3;
+/// Shoulder internal rotation (q3): loaded by a positive rotation moment.
+pub const AF_GROUP_SHOULDER_INTERNAL_ROTATION: c_int = 4;
+/// Shoulder external rotation: loaded by a negative rotation moment.
+pub const AF_GROUP_SHOULDER_EXTERNAL_ROTATION: c_int = 5;
+/// Elbow flexion (q4): loaded by a positive elbow flexion moment.
+pub const AF_GROUP_ELBOW_FLEXION: c_int = 6;
+/// Elbow extension: loaded by a negative elbow flexion moment.
+pub const AF_GROUP_ELBOW_EXTENSION: c_int = 7;
+/// Forearm pronation (q5): loaded by a positive pronation moment.
+pub const AF_GROUP_FOREARM_PRONATION: c_int = 8;
+/// Forearm supination: loaded by a negative pronation moment.
+pub const AF_GROUP_FOREARM_SUPINATION: c_int = 9;
+
+/// Shoulder flexion moment (OpenSim's `arm_flex` sign: positive = flexion).
+pub const AF_DOF_SHOULDER_FLEXION: c_int = 0;
+/// Shoulder adduction moment (`arm_add`: positive = adduction).
+pub const AF_DOF_SHOULDER_ADDUCTION: c_int = 1;
+/// Shoulder rotation moment (`arm_rot`: positive = internal rotation).
+pub const AF_DOF_SHOULDER_ROTATION: c_int = 2;
+/// Elbow flexion moment (`elbow_flex`: positive = flexion).
+pub const AF_DOF_ELBOW_FLEXION: c_int = 3;
+/// Forearm pronation moment (`pro_sup`: positive = pronation).
+pub const AF_DOF_FOREARM_PRONATION: c_int = 4;
+
+/// Where the two flexion groups' strengths come from; one of the
+/// `AF_STRENGTH_` constants (an `int`, so that any value can be checked).
+/// The other eight groups always take mean + z·SD.
 pub type AfStrengthMode = c_int;
 
-/// Γmax = mean + z·SD with the mean and SD of `AfArmParameters`, whatever the posture.
+/// Γmax = mean + z·SD with the group's mean and SD, whatever the posture.
 pub const AF_STRENGTH_FIXED: AfStrengthMode = 0;
-/// Γmax from the posture regressions with the default coefficients (an
-/// assumption: the Stobbe/Chaffin form scaled to Table 5 at α_E = α_S = 90°,
-/// docs/model.md); the mean and SD fields of `AfArmParameters` are checked
-/// but not used.
+/// The flexion groups' Γmax from the posture regressions with the default
+/// coefficients (an assumption: the Stobbe/Chaffin form scaled to Table 5 at
+/// α_E = α_S = 90°, docs/model.md); their mean and SD fields are checked but
+/// not used.
 pub const AF_STRENGTH_POSTURE: AfStrengthMode = 1;
 
-/// What drives the fatigue; one of the `AF_LOAD_` constants (an `int`, so that
-/// any value can be checked).
+/// What loads the muscle groups; one of the `AF_LOAD_` constants (an `int`,
+/// so that any value can be checked).
 pub type AfLoadSource = c_int;
 
-/// The built-in arm: loads Γ = max(0, −τ) of its inverse dynamics, joints 1
-/// and 4 (Sec. 4.4).
+/// The built-in arm: the moments of its inverse dynamics τ1…τ5 (Sec. 4.4),
+/// with OpenSim's signs (−τ1, τ2, τ3, −τ4, τ5: flexion is negative q in the
+/// chain).
 pub const AF_LOAD_ARM: AfLoadSource = 0;
-/// External flexion moments: loads Γ = max(0, torque) of the inputs'
-/// `shoulder_torque` and `elbow_torque` (a negative moment, an extensor demand,
-/// loads the flexors not at all); the arm's torques are still computed and
-/// reported in `AfArmOutputs::tau` but do not drive the fatigue.
+/// The five moments of `AfArmInputs::moments`; the arm's torques are still
+/// computed and reported in `AfArmOutputs::tau` but load nothing.
 pub const AF_LOAD_EXTERNAL: AfLoadSource = 1;
+
+/// One muscle group's rates and strength. A moment loads the group it pulls
+/// on by its magnitude (Γ = |moment|) and the opposite group not at all.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfGroupParameters {
+    /// Fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and `AF_MAX_RATE`
+    /// per second; Table 1: 1).
+    pub fatigue_rate_per_min: f64,
+    /// Recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
+    pub recovery_rate_per_min: f64,
+    /// Strength mean [N·m], in (0, 10⁴] (Table 5 for the flexion groups, the
+    /// published strengths of docs/sources.md for the others).
+    pub strength_mean: f64,
+    /// Strength SD [N·m], in [0, 10⁴].
+    pub strength_sd: f64,
+    /// Population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean
+    /// worker); mean + z·SD must be > 0.
+    pub strength_z: f64,
+}
 
 /// Everything fixed for an arm. `af_arm_parameters_default` fills in the
 /// paper's values; change fields from there. Each field has its range;
@@ -57,43 +118,24 @@ pub struct AfArmParameters {
     pub tool_offset: f64,
     /// `AF_LOAD_ARM` (default) or `AF_LOAD_EXTERNAL`.
     pub load_source: AfLoadSource,
-    /// Shoulder fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and
-    /// `AF_MAX_RATE` per second; Table 1: 1).
-    pub shoulder_fatigue_rate_per_min: f64,
-    /// Shoulder recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
-    pub shoulder_recovery_rate_per_min: f64,
-    /// Elbow fatigue rate k [1/min], in [6e-5, 60] (Table 1: 1).
-    pub elbow_fatigue_rate_per_min: f64,
-    /// Elbow recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
-    pub elbow_recovery_rate_per_min: f64,
-    /// Shoulder population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
-    pub shoulder_strength_z: f64,
-    /// Elbow population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
-    pub elbow_strength_z: f64,
     /// `AF_STRENGTH_FIXED` (default) or `AF_STRENGTH_POSTURE`.
     pub strength_mode: AfStrengthMode,
-    /// Shoulder flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.620),
-    /// fixed mode; mean + z·SD must be > 0.
-    pub shoulder_mean: f64,
-    /// Shoulder flexion strength SD [N·m], in [0, 10⁴] (Table 5: 17.476), fixed mode.
-    pub shoulder_sd: f64,
-    /// Elbow flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.141), fixed mode.
-    pub elbow_mean: f64,
-    /// Elbow flexion strength SD [N·m], in [0, 10⁴] (Table 5: 18.470), fixed mode.
-    pub elbow_sd: f64,
     /// `AF_RECOVERY_PAPER` (default) or `AF_RECOVERY_SIMULTANEOUS`.
     pub recovery_mode: AfRecoveryMode,
     /// Endurance reported when the load is never reached [s], in
     /// (0, `AF_MAX_HORIZON`] (86400).
     pub endurance_cap: f64,
+    /// Every muscle group's rates and strength, by `AF_GROUP_` index.
+    pub groups: [AfGroupParameters; AF_N_GROUPS],
+}
+
+/// The field name `groups[g].field` of a message.
+fn field(g: usize, name: &str) -> String {
+    format!("groups[{g}].{name} ({})", Group::ALL[g].name())
 }
 
 impl AfArmParameters {
     pub(super) fn from_model(p: &ArmParameters) -> Self {
-        let (shoulder, elbow) = match p.strength {
-            StrengthModel::Fixed { shoulder, elbow } => (shoulder, elbow),
-            StrengthModel::Posture(_) => (TABLE5_SHOULDER, TABLE5_ELBOW),
-        };
         AfArmParameters {
             body_mass: p.body_mass,
             body_height: p.body_height,
@@ -103,22 +145,19 @@ impl AfArmParameters {
                 LoadSource::Arm => AF_LOAD_ARM,
                 LoadSource::External => AF_LOAD_EXTERNAL,
             },
-            shoulder_fatigue_rate_per_min: to_per_minute(p.rates[SHOULDER].fatigue),
-            shoulder_recovery_rate_per_min: to_per_minute(p.rates[SHOULDER].recovery),
-            elbow_fatigue_rate_per_min: to_per_minute(p.rates[ELBOW].fatigue),
-            elbow_recovery_rate_per_min: to_per_minute(p.rates[ELBOW].recovery),
-            shoulder_strength_z: p.strength_z[SHOULDER],
-            elbow_strength_z: p.strength_z[ELBOW],
-            strength_mode: AF_STRENGTH_FIXED,
-            shoulder_mean: shoulder.mean,
-            shoulder_sd: shoulder.sd,
-            elbow_mean: elbow.mean,
-            elbow_sd: elbow.sd,
+            strength_mode: if p.posture_strength.is_some() { AF_STRENGTH_POSTURE } else { AF_STRENGTH_FIXED },
             recovery_mode: match p.recovery_mode {
                 RecoveryMode::Paper => AF_RECOVERY_PAPER,
                 RecoveryMode::Simultaneous => AF_RECOVERY_SIMULTANEOUS,
             },
             endurance_cap: p.endurance_cap,
+            groups: std::array::from_fn(|g| AfGroupParameters {
+                fatigue_rate_per_min: to_per_minute(p.rates[g].fatigue),
+                recovery_rate_per_min: to_per_minute(p.rates[g].recovery),
+                strength_mean: p.populations[g].mean,
+                strength_sd: p.populations[g].sd,
+                strength_z: p.strength_z[g],
+            }),
         }
     }
 
@@ -127,25 +166,29 @@ impl AfArmParameters {
         BODY_HEIGHT.check("body_height", self.body_height)?;
         GRAVITY.check("gravity", self.gravity)?;
         TOOL_OFFSET.check("tool_offset", self.tool_offset)?;
-        // Checked in both modes, so that no NaN passes unnoticed.
-        STRENGTH.check("shoulder_mean", self.shoulder_mean)?;
-        STRENGTH_SD.check("shoulder_sd", self.shoulder_sd)?;
-        STRENGTH.check("elbow_mean", self.elbow_mean)?;
-        STRENGTH_SD.check("elbow_sd", self.elbow_sd)?;
         POSITIVE_DURATION.check("endurance_cap", self.endurance_cap)?;
-        let strength = match self.strength_mode {
-            AF_STRENGTH_FIXED => StrengthModel::Fixed {
-                shoulder: Population { mean: self.shoulder_mean, sd: self.shoulder_sd },
-                elbow: Population { mean: self.elbow_mean, sd: self.elbow_sd },
-            },
-            AF_STRENGTH_POSTURE => StrengthModel::Posture(StrengthCoefficients::stobbe_scaled_to_table5()),
+        let mut params = ArmParameters::default();
+        for (g, p) in self.groups.iter().enumerate() {
+            // Checked in both strength modes, so that no NaN passes unnoticed.
+            let k = RATE_PER_MIN.check(&field(g, "fatigue_rate_per_min"), p.fatigue_rate_per_min)?;
+            let r = RATE_PER_MIN.check(&field(g, "recovery_rate_per_min"), p.recovery_rate_per_min)?;
+            params.rates[g] = Rates::per_minute(k, r)?;
+            params.populations[g] = Population {
+                mean: STRENGTH.check(&field(g, "strength_mean"), p.strength_mean)?,
+                sd: STRENGTH_SD.check(&field(g, "strength_sd"), p.strength_sd)?,
+            };
+            params.strength_z[g] = p.strength_z;
+        }
+        params.posture_strength = match self.strength_mode {
+            AF_STRENGTH_FIXED => None,
+            AF_STRENGTH_POSTURE => Some(StrengthCoefficients::stobbe_scaled_to_table5()),
             other => {
                 return Err(invalid(format!(
                     "invalid strength mode = {other}: expected AF_STRENGTH_FIXED or AF_STRENGTH_POSTURE"
                 )))
             }
         };
-        let load_source = match self.load_source {
+        params.load_source = match self.load_source {
             AF_LOAD_ARM => LoadSource::Arm,
             AF_LOAD_EXTERNAL => LoadSource::External,
             other => {
@@ -157,22 +200,9 @@ impl AfArmParameters {
             body_height: self.body_height,
             gravity: self.gravity,
             tool_offset: self.tool_offset,
-            load_source,
-            rates: [
-                Rates::per_minute(
-                    RATE_PER_MIN.check("shoulder_fatigue_rate_per_min", self.shoulder_fatigue_rate_per_min)?,
-                    RATE_PER_MIN.check("shoulder_recovery_rate_per_min", self.shoulder_recovery_rate_per_min)?,
-                )?,
-                Rates::per_minute(
-                    RATE_PER_MIN.check("elbow_fatigue_rate_per_min", self.elbow_fatigue_rate_per_min)?,
-                    RATE_PER_MIN.check("elbow_recovery_rate_per_min", self.elbow_recovery_rate_per_min)?,
-                )?,
-            ],
-            strength,
-            strength_z: [self.shoulder_strength_z, self.elbow_strength_z],
             recovery_mode: recovery_mode(self.recovery_mode)?,
             endurance_cap: self.endurance_cap,
-            ..ArmParameters::default()
+            ..params
         })
     }
 }
@@ -226,19 +256,17 @@ pub struct AfArmInputs {
     pub thrust: f64,
     /// Extra force on the hand, base frame [N], each component |·| ≤ 10⁴.
     pub hand_force: [f64; 3],
-    /// External shoulder flexion moment [N·m], |·| ≤ 10⁴, positive = flexion
-    /// (as OpenSim's inverse dynamics reports it); the shoulder's load with
-    /// `AF_LOAD_EXTERNAL`, ignored with `AF_LOAD_ARM` (default 0).
-    pub shoulder_torque: f64,
-    /// External elbow flexion moment [N·m], as `shoulder_torque`.
-    pub elbow_torque: f64,
+    /// External moments about the five degrees of freedom [N·m], by
+    /// `AF_DOF_` index, each |·| ≤ 10⁴, OpenSim's signs (as its inverse
+    /// dynamics reports them); the groups' loads with `AF_LOAD_EXTERNAL`,
+    /// ignored with `AF_LOAD_ARM` (default 0).
+    pub moments: [f64; AF_N_DOFS],
     /// Nonzero: the arm rests (no fatigue, recovery by Eq. 3).
     pub resting: c_int,
 }
 
 impl AfArmInputs {
     pub(super) fn from_model(i: &ArmInputs) -> Self {
-        let [shoulder_torque, elbow_torque] = *i.moments();
         AfArmInputs {
             q: *i.q(),
             qd: *i.qd(),
@@ -246,8 +274,7 @@ impl AfArmInputs {
             load_mass: i.get(Input::LoadMass),
             thrust: i.get(Input::Thrust),
             hand_force: *i.hand_force(),
-            shoulder_torque,
-            elbow_torque,
+            moments: *i.moments(),
             resting: i.resting.into(),
         }
     }
@@ -258,8 +285,7 @@ impl AfArmInputs {
         TOOL_MASS.check("load_mass", self.load_mass)?;
         FORCE.check("thrust", self.thrust)?;
         FORCE.check_all("hand_force", &self.hand_force)?;
-        MOMENT.check("shoulder_torque", self.shoulder_torque)?;
-        MOMENT.check("elbow_torque", self.elbow_torque)?;
+        MOMENT.check_all("moments", &self.moments)?;
         Ok(self.to_model())
     }
 
@@ -271,7 +297,7 @@ impl AfArmInputs {
             &self.qdd,
             &[self.load_mass, self.thrust],
             &self.hand_force,
-            &[self.shoulder_torque, self.elbow_torque],
+            &self.moments,
         ];
         for (slot, v) in values.iter_mut().zip(groups.into_iter().flatten()) {
             *slot = *v;
@@ -280,12 +306,11 @@ impl AfArmInputs {
     }
 }
 
-/// Outputs of one joint.
+/// Outputs of one muscle group (or, in `af_joint_outputs`, of one joint).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfJointOutputs {
-    /// Flexion load Γ [N·m]: max(0, −τ) with `AF_LOAD_ARM`, max(0, external
-    /// torque) with `AF_LOAD_EXTERNAL`.
+    /// Load Γ ≥ 0 [N·m]: the magnitude of the moment that pulls on the group.
     pub load: f64,
     /// Strength Γmax [N·m] (Sec. 4.5).
     pub strength_max: f64,
@@ -307,8 +332,8 @@ pub struct AfJointOutputs {
     pub fatigue_index_rate: f64,
 }
 
-impl From<JointOutputs> for AfJointOutputs {
-    fn from(o: JointOutputs) -> Self {
+impl From<GroupOutputs> for AfJointOutputs {
+    fn from(o: GroupOutputs) -> Self {
         AfJointOutputs {
             load: o.load,
             strength_max: o.strength_max,
@@ -337,10 +362,8 @@ pub struct AfArmOutputs {
     pub stress_index: f64,
     /// Discomfort of Eq. 12, shoulder plus elbow, default parameters.
     pub discomfort: f64,
-    /// Shoulder flexion (joint 1).
-    pub shoulder: AfJointOutputs,
-    /// Elbow flexion (joint 4).
-    pub elbow: AfJointOutputs,
+    /// Every muscle group, by `AF_GROUP_` index.
+    pub groups: [AfJointOutputs; AF_N_GROUPS],
 }
 
 /// Shoulder and elbow flexion strength Γmax [N·m].
@@ -353,23 +376,18 @@ pub struct AfStrengths {
     pub elbow: f64,
 }
 
-/// Bit of `AfShiftResult::exhausted_joints` for the shoulder.
-pub const AF_JOINT_SHOULDER_BIT: c_int = 1;
-/// Bit of `AfShiftResult::exhausted_joints` for the elbow.
-pub const AF_JOINT_ELBOW_BIT: c_int = 2;
-
 /// How a shift run by `af_arm_run_shift` ended.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfShiftResult {
-    /// 1 when no joint was exhausted in the shift, else 0.
+    /// 1 when no muscle group was exhausted in the shift, else 0.
     pub completed: c_int,
     /// Time of exhaustion from the start of the shift [s]; NaN when completed.
     pub exhausted_at: f64,
-    /// The joints exhausted at that instant: `AF_JOINT_SHOULDER_BIT` |
-    /// `AF_JOINT_ELBOW_BIT` (both only when they give out at the same
-    /// instant); 0 when completed.
-    pub exhausted_joints: c_int,
+    /// The groups exhausted at that instant, bit `1 << g` for group `g`
+    /// (`AF_GROUP_`; several only when they give out at the same instant); 0
+    /// when completed.
+    pub exhausted_groups: c_int,
     /// Holes (work phases) in the shift: ⌊(duration − work)/(work + rest)⌋ + 1,
     /// 0 when the shift is shorter than one hole; at most `AF_MAX_SHIFT_HOLES`.
     pub holes_planned: u64,
@@ -379,18 +397,14 @@ pub struct AfShiftResult {
 
 impl From<ShiftOutcome> for AfShiftResult {
     fn from(o: ShiftOutcome) -> Self {
-        let (exhausted_at, exhausted_joints) = match o.exhaustion {
+        let (exhausted_at, exhausted_groups) = match o.exhaustion {
             None => (f64::NAN, 0),
-            Some(e) => (
-                e.time,
-                c_int::from(e.joints[SHOULDER]) * AF_JOINT_SHOULDER_BIT
-                    + c_int::from(e.joints[ELBOW]) * AF_JOINT_ELBOW_BIT,
-            ),
+            Some(e) => (e.time, (0..AF_N_GROUPS).fold(0, |m, g| m | c_int::from(e.groups[g]) << g)),
         };
         AfShiftResult {
             completed: o.completed().into(),
             exhausted_at,
-            exhausted_joints,
+            exhausted_groups,
             holes_planned: o.holes_planned,
             holes_completed: o.holes_completed,
         }

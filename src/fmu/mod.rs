@@ -14,11 +14,12 @@ use std::sync::OnceLock;
 use fmi2::{Access, BaseType, EventUpdate, Log, Model, ModelDescription, StepOutcome};
 use serde::{Deserialize, Serialize};
 
-use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, Input, JointView, StepOutcome as ArmStep, JOINTS as JOINT_INDICES};
+use crate::arm_model::{ArmInputs, ArmModel, ArmParameters, GroupView, Input, StepOutcome as ArmStep};
 use crate::error::Error;
 use crate::arm::segments::{ArmSegmentParameters, BodySegments, Segment, SegmentParameters};
 use crate::muscle::fatigue::JointState;
-use crate::muscle::strength::{Population, StrengthCoefficients, StrengthModel, TABLE5_ELBOW, TABLE5_SHOULDER};
+use crate::muscle::groups::N_GROUPS;
+use crate::muscle::strength::StrengthCoefficients;
 use variables::*;
 
 /// File in the FMU's `resources/` holding the posture-regression coefficients.
@@ -29,7 +30,7 @@ pub const COEFFICIENTS_FILE: &str = "strength_coefficients.json";
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Settings {
     params: ArmParameters,
-    fixed: [Population; 2],
+    /// The posture regression of the flexion groups (used in posture mode).
     coefficients: StrengthCoefficients,
     /// Chaffin's shoulder angle at q1 = 0 [rad], as set (the coefficients
     /// keep it in degrees).
@@ -76,7 +77,6 @@ impl Settings {
     fn new(coefficients: StrengthCoefficients) -> Settings {
         Settings {
             params: ArmParameters::default(),
-            fixed: [TABLE5_SHOULDER, TABLE5_ELBOW],
             coefficients,
             shoulder_angle_offset: coefficients.angles.shoulder_offset_deg.to_radians(),
             strength_mode: STRENGTH_FIXED,
@@ -93,19 +93,17 @@ impl Settings {
 
     /// The model's parameters.
     fn parameters(&self) -> ArmParameters {
-        let strength = if self.strength_mode == STRENGTH_POSTURE {
+        let posture_strength = (self.strength_mode == STRENGTH_POSTURE).then(|| {
             let mut c = self.coefficients;
             c.angles.shoulder_offset_deg = self.shoulder_angle_offset.to_degrees();
-            StrengthModel::Posture(c)
-        } else {
-            StrengthModel::Fixed { shoulder: self.fixed[0], elbow: self.fixed[1] }
-        };
+            c
+        });
         let segments = if self.segment_model == SEGMENTS_GIVEN {
             ArmSegmentParameters { upper_arm: self.segments[0].given(), forearm: self.segments[1].given() }
         } else {
             ArmSegmentParameters::default()
         };
-        ArmParameters { strength, segments, ..self.params }
+        ArmParameters { posture_strength, segments, ..self.params }
     }
 }
 
@@ -114,7 +112,7 @@ impl Settings {
 pub struct Snapshot {
     settings: Settings,
     inputs: ArmInputs,
-    state: [JointState; 2],
+    state: [JointState; N_GROUPS],
 }
 
 /// One FMU instance's model.
@@ -129,7 +127,7 @@ pub struct ArmFmu {
     /// initialization ends).
     invalid: Option<String>,
     /// Which joints were exhausted at the last event update (bit per joint).
-    exhausted_at_event: u8,
+    exhausted_at_event: u16,
 }
 
 /// The declarations, built once for all instances.
@@ -171,9 +169,9 @@ impl ArmFmu {
         };
     }
 
-    /// The exhausted joints, a bit each.
-    fn exhausted_joints(&self) -> u8 {
-        JOINT_INDICES.iter().fold(0, |m, &j| m | (self.model.with_joint(j, |o| o.exhausted()).unwrap_or(false) as u8) << j)
+    /// The exhausted muscle groups, a bit each.
+    fn exhausted_groups(&self) -> u16 {
+        (0..N_GROUPS).fold(0, |m, g| m | (self.model.with_group(g, |o| o.exhausted()).unwrap_or(false) as u16) << g)
     }
 
     /// Why the model refuses `value` for `input`.
@@ -182,11 +180,11 @@ impl ArmFmu {
         self.model.check_input(input, value).err().map_or_else(String::new, |e| e.to_string())
     }
 
-    /// `f` of joint `j`'s outputs; NaN if there are none (the model's loading
+    /// `f` of group `g`'s outputs; NaN if there are none (the model's loading
     /// failed, which the checks of every input and parameter prevent).
     #[inline]
-    fn joint_value(&self, j: usize, f: impl FnOnce(&JointView) -> f64) -> f64 {
-        self.model.with_joint(j, f).unwrap_or(f64::NAN)
+    fn group_value(&self, g: usize, f: impl FnOnce(&GroupView) -> f64) -> f64 {
+        self.model.with_group(g, f).unwrap_or(f64::NAN)
     }
 }
 
@@ -217,7 +215,7 @@ impl fmi2::Inputs for ArmFmu {
 }
 
 /// A model with these settings, inputs and fatigue state.
-fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; 2]) -> crate::Result<ArmModel> {
+fn model_from(settings: &Settings, inputs: &ArmInputs, state: [JointState; N_GROUPS]) -> crate::Result<ArmModel> {
     let mut model = ArmModel::new(settings.parameters())?;
     model.set_inputs(*inputs)?;
     model.set_state(state)?;
@@ -345,7 +343,7 @@ impl Model for ArmFmu {
     /// restarts only on `valuesOfContinuousStatesChanged` does not integrate
     /// across the event.
     fn event_update(&mut self, time: f64, _log: &Log) -> EventUpdate {
-        let exhausted = self.exhausted_joints();
+        let exhausted = self.exhausted_groups();
         let changed = exhausted != self.exhausted_at_event;
         self.exhausted_at_event = exhausted;
         EventUpdate { terminate: self.exhaustion_stop(time), derivatives_changed: changed, ..EventUpdate::default() }

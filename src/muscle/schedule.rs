@@ -10,7 +10,8 @@
 //! [`run_shift`] runs a schedule on the whole arm ([`ArmModel`]) over a shift,
 //! one exact step per phase, as an FMU importer stepping phase by phase does.
 
-use crate::arm_model::{ArmModel, StepOutcome, ELBOW, SHOULDER};
+use crate::arm_model::{ArmModel, StepOutcome};
+use crate::muscle::groups::N_GROUPS;
 use crate::error::{non_negative, positive, Error, Result};
 use crate::math;
 use crate::muscle::fatigue::{step, Exertion, ExponentialLaw, JointState, Rates, RecoveryMode};
@@ -346,9 +347,10 @@ pub struct ShiftOutcome {
 pub struct ShiftExhaustion {
     /// Time from the start of the shift [s].
     pub time: f64,
-    /// The joints exhausted at that instant, indexed by [`SHOULDER`] and
-    /// [`ELBOW`] (both only when they give out at the same instant).
-    pub joints: [bool; 2],
+    /// The muscle groups exhausted at that instant, by
+    /// [`Group`](crate::muscle::groups::Group) index (several only when they
+    /// give out at the same instant).
+    pub groups: [bool; N_GROUPS],
 }
 
 impl ShiftOutcome {
@@ -400,9 +402,11 @@ fn run_holes(model: &mut ArmModel, schedule: &Schedule, holes_planned: u64) -> R
     for hole in 0..holes_planned {
         model.set_resting(false);
         if let StepOutcome::Exhausted { elapsed, .. } = model.step(schedule.work, true)? {
-            let exhausted = |j| model.with_joint(j, |o| o.exhausted());
-            let joints = [exhausted(SHOULDER)?, exhausted(ELBOW)?];
-            outcome.exhaustion = Some(ShiftExhaustion { time: t + elapsed, joints });
+            let mut groups = [false; N_GROUPS];
+            for (g, exhausted) in groups.iter_mut().enumerate() {
+                *exhausted = model.with_group(g, |o| o.exhausted())?;
+            }
+            outcome.exhaustion = Some(ShiftExhaustion { time: t + elapsed, groups });
             break;
         }
         t += schedule.work;
