@@ -61,7 +61,7 @@ LEGACY_GROUPS = {"shoulder_flexion": "shoulder", "elbow_flexion": "elbow"}
 LEGACY_MOMENTS = {"shoulder_flexion": "shoulder.torque", "elbow_flexion": "elbow.torque"}
 BASE_INPUTS = ["base.pitch", "base.roll"] + [f"base.{p}{x}" for p in ("a", "w", "dw") for x in "xyz"]
 SEGMENT_PARAMETERS = [f"{s}.{p}" for s in ("upper_arm", "forearm")
-                      for p in ("mass", "length", "com", "inertia_x", "inertia_y", "inertia_z")]
+                      for p in ("mass", "length", "com", "inertia_transverse", "inertia_axial")]
 RUNS = ("external", "before", "after")
 RUN_TEXT = {"external": "OpenSim's moments (load_source = external)",
             "before": "the FMU's own arm, the paper's segments, fixed torso",
@@ -260,8 +260,9 @@ def run_values(name: str, trial: Trial, fmu: FmuArm, variables: dict, body_mass:
         v["segment_model"] = enumeration(variables, "segment_model", "given")
         for key, seg in (("upper_arm", arm.upper_arm), ("forearm", arm.forearm)):
             v[f"{key}.mass"], v[f"{key}.length"], v[f"{key}.com"] = seg.mass, seg.length, seg.com
-            for axis, inertia in zip("xyz", seg.inertia):
-                v[f"{key}.inertia_{axis}"] = inertia
+            # The FMU's segments are symmetric about their line: the two transverse moments are averaged
+            # (their half-difference is reported with what the idealisation drops, Segment.asymmetry).
+            v[f"{key}.inertia_transverse"], v[f"{key}.inertia_axial"] = seg.transverse, seg.inertia[2]
     return v
 
 

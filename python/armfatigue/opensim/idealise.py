@@ -38,7 +38,7 @@ STEPS = ("axes", "centres", "masses")
 TEXT = {
     "axes": "the FMU's joint axes",
     "centres": "the FMU's joint centres (elbow below the shoulder, the forearm straight)",
-    "masses": "the FMU's segments (centres of mass on the lines, diagonal inertia, the forearm turning whole)",
+    "masses": "the FMU's segments (centres of mass on the lines, diagonal inertia symmetric about the line, the forearm turning whole)",
 }
 
 
@@ -182,7 +182,7 @@ def _masses(loaded: Loaded, arm: Arm) -> None:
             x = body.getTransformInGround(s)
             r_gb, p_gb = mat(x.R()), vec(x.p())
             com = r_gb.T @ (pose.point(proximal + seg.com * DOWN) - p_gb)
-            i_b = r_gb.T @ pose.tensor(np.diag(seg.inertia)) @ r_gb
+            i_b = r_gb.T @ pose.tensor(np.diag((seg.transverse, seg.transverse, seg.inertia[2]))) @ r_gb
             body.setMass(seg.mass)
             body.setMassCenter(osim.Vec3(*com))
             body.setInertia(osim.Inertia(i_b[0, 0], i_b[1, 1], i_b[2, 2], i_b[0, 1], i_b[0, 2], i_b[1, 2]))

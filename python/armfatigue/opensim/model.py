@@ -25,12 +25,13 @@ centre of mass of the segment's bodies, composed, at its distance from the
 proximal joint along the joint-to-joint line; its inertia about that centre
 of mass in the segment frame (z along the line, from the distal joint to the
 proximal one; x the base's x made perpendicular to it), of which the FMU
-takes the diagonal. A forearm with no joint below the elbow (arm26: one body
+takes the diagonal, the two transverse moments averaged (its segments are
+symmetric about their line). A forearm with no joint below the elbow (arm26: one body
 from the elbow to the hand) has one joint only: its line runs from the elbow
 through its centre of mass, and its length to the foot on that line of its
 marker farthest from the elbow (the hand end, where the FMU puts a tool).
 What that drops — the centre of mass's distance from the line, the products
-of inertia, the line's tilt from the FMU's straight-down segment — is kept
+of inertia, the transverse moments' half-difference, the line's tilt from the FMU's straight-down segment — is kept
 for the report.
 """
 
@@ -115,6 +116,17 @@ class Segment:
     tilt: float  # angle of the joint-to-joint line from the FMU's segment at q = 0 (straight down) [rad]
     bodies: tuple[str, ...]
     distal: str  # what the distal end is ("joint elbow_r", "marker r_radius_styloid")
+
+    @property
+    def transverse(self) -> float:
+        """The FMU's transverse moment of inertia (its segments are symmetric about their line): the mean of
+        the model's two [kg.m2]."""
+        return 0.5 * (self.inertia[0] + self.inertia[1])
+
+    @property
+    def asymmetry(self) -> float:
+        """Half the difference of the model's two transverse moments, which that mean drops [kg.m2]."""
+        return 0.5 * abs(self.inertia[0] - self.inertia[1])
 
 
 @dataclass(frozen=True)

@@ -102,7 +102,8 @@ def segments_md(trial: coupling.Trial, body_mass: float, body_height: float) -> 
             f"{', '.join(f.bodies)}, elbow → {f.distal.replace('joint ', 'joint `').replace('marker ', 'marker `')}`. "
             "What the FMU's segment leaves out: the centre of mass's distance from the line "
             f"({1000 * u.off_axis:.1f} mm, {1000 * f.off_axis:.1f} mm), the largest product of inertia "
-            f"({u.products:.2g}, {f.products:.2g} kg·m²) and the line's tilt from the FMU's straight segment at "
+            f"({u.products:.2g}, {f.products:.2g} kg·m²), half the difference of the two transverse moments, which "
+            f"the FMU's symmetric segment averages ({u.asymmetry:.2g}, {f.asymmetry:.2g} kg·m²) and the line's tilt from the FMU's straight segment at "
             f"q = 0 ({math.degrees(u.tilt):.1f}°, {math.degrees(f.tilt):.1f}°).")
     return text
 
