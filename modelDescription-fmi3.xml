@@ -113,83 +113,250 @@
     <Float64 name="force_x" valueReference="17" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous" declaredType="unit=N" start="0.0" min="-10000.0" max="10000.0"/>
     <Float64 name="force_y" valueReference="18" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous" declaredType="unit=N" start="0.0" min="-10000.0" max="10000.0"/>
     <Float64 name="force_z" valueReference="19" description="extra force on the hand, base frame (x forward, z up)" causality="input" variability="continuous" declaredType="unit=N" start="0.0" min="-10000.0" max="10000.0"/>
-    <Float64 name="shoulder.torque" valueReference="20" description="external flexion moment, positive = flexion (as OpenSim&apos;s inverse dynamics); the load when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0"/>
-    <Float64 name="elbow.torque" valueReference="21" description="external flexion moment, positive = flexion (as OpenSim&apos;s inverse dynamics); the load when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0"/>
-    <Float64 name="base.pitch" valueReference="22" description="the torso&apos;s lean forward to gravity: R = Ry(pitch) Rx(roll), base frame of Table 3" causality="input" variability="continuous" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-3.141592653589793" max="3.141592653589793"/>
-    <Float64 name="base.roll" valueReference="23" description="the torso&apos;s lean to the right to gravity: R = Ry(pitch) Rx(roll)" causality="input" variability="continuous" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-3.141592653589793" max="3.141592653589793"/>
-    <Float64 name="base.ax" valueReference="24" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
-    <Float64 name="base.ay" valueReference="25" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
-    <Float64 name="base.az" valueReference="26" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
-    <Float64 name="base.wx" valueReference="27" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
-    <Float64 name="base.wy" valueReference="28" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
-    <Float64 name="base.wz" valueReference="29" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
-    <Float64 name="base.dwx" valueReference="30" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
-    <Float64 name="base.dwy" valueReference="31" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
-    <Float64 name="base.dwz" valueReference="32" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
-    <Float64 name="body_mass" valueReference="33" description="body mass M (Eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="70.0" min="1.0" max="500.0"/>
-    <Float64 name="body_height" valueReference="34" description="body height H (Eq. 8)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="1.7" min="0.3" max="3.0"/>
-    <Float64 name="gravity" valueReference="35" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m/s2" start="9.81" min="0.0" max="100.0"/>
-    <Float64 name="tool_offset" valueReference="36" description="tool centre of mass beyond the wrist on the forearm axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.02" min="0.0" max="1.0"/>
-    <Float64 name="shoulder.fatigue_rate" valueReference="37" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
-    <Float64 name="shoulder.recovery_rate" valueReference="38" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
-    <Float64 name="elbow.fatigue_rate" valueReference="39" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
-    <Float64 name="elbow.recovery_rate" valueReference="40" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
-    <Float64 name="shoulder.strength_z" valueReference="41" description="population position z of this joint: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
-    <Float64 name="shoulder.strength_mean" valueReference="42" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="75.62" min="1.0" max="1000.0"/>
-    <Float64 name="shoulder.strength_sd" valueReference="43" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="17.476" min="0.0" max="500.0"/>
-    <Float64 name="elbow.strength_z" valueReference="44" description="population position z of this joint: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
-    <Float64 name="elbow.strength_mean" valueReference="45" description="mean flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="75.141" min="1.0" max="1000.0"/>
-    <Float64 name="elbow.strength_sd" valueReference="46" description="SD of flexion strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="18.47" min="0.0" max="500.0"/>
-    <Float64 name="strength.shoulder_angle_offset" valueReference="47" description="posture mode: Chaffin&apos;s shoulder angle at q1 = 0 (assumption, docs/model.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="upper_arm.mass" valueReference="48" description="segment_model = given: the upper_arm&apos;s mass" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="1.9599300000000002" min="0.01" max="50.0"/>
-    <Float64 name="upper_arm.length" valueReference="49" description="segment_model = given: the upper_arm&apos;s length, shoulder to elbow" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.3162" min="0.0" max="1.5"/>
-    <Float64 name="upper_arm.com" valueReference="50" description="segment_model = given: the upper_arm&apos;s centre of mass, distance from the shoulder" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.1581" min="0.0" max="1.5"/>
-    <Float64 name="upper_arm.inertia_transverse" valueReference="51" description="segment_model = given: the upper_arm&apos;s moment of inertia about its centre of mass, across the segment" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.017095345186401562" min="0.0" max="10.0"/>
-    <Float64 name="upper_arm.inertia_axial" valueReference="52" description="segment_model = given: the upper_arm&apos;s moment of inertia about its own axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.001530926434603125" min="0.0" max="10.0"/>
-    <Float64 name="forearm.mass" valueReference="53" description="segment_model = given: the forearm&apos;s mass" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="1.61007" min="0.01" max="50.0"/>
-    <Float64 name="forearm.length" valueReference="54" description="segment_model = given: the forearm&apos;s length, elbow to wrist, the hand included" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.24819999999999998" min="0.0" max="1.5"/>
-    <Float64 name="forearm.com" valueReference="55" description="segment_model = given: the forearm&apos;s centre of mass, distance from the elbow" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.12409999999999999" min="0.0" max="1.5"/>
-    <Float64 name="forearm.inertia_transverse" valueReference="56" description="segment_model = given: the forearm&apos;s moment of inertia about its centre of mass, across the segment" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.008652904190098435" min="0.0" max="10.0"/>
-    <Float64 name="forearm.inertia_axial" valueReference="57" description="segment_model = given: the forearm&apos;s moment of inertia about its own axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.0007748869423968748" min="0.0" max="10.0"/>
-    <Float64 name="endurance_cap" valueReference="58" description="endurance reported when the joint never exhausts" causality="parameter" variability="fixed" initial="exact" declaredType="unit=s" start="86400.0" min="1.0" max="1000000000.0"/>
-    <Float64 name="discomfort.shoulder.lower" valueReference="59" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="-1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.shoulder.upper" valueReference="60" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.shoulder.neutral" valueReference="61" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.shoulder.weight" valueReference="62" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="1.0" min="0.0" max="1000000.0"/>
-    <Float64 name="discomfort.elbow.lower" valueReference="63" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.elbow.upper" valueReference="64" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="2.6179938779914944" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.elbow.neutral" valueReference="65" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="1.2217304763960306" min="-6.283185307179586" max="6.283185307179586"/>
-    <Float64 name="discomfort.elbow.weight" valueReference="66" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="1.0" min="0.0" max="1000000.0"/>
-    <Float64 name="tau1" valueReference="67" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="tau2" valueReference="68" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="tau3" valueReference="69" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="tau4" valueReference="70" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="tau5" valueReference="71" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="shoulder.load" valueReference="72" description="flexion load (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="shoulder.strength_max" valueReference="73" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="shoulder.strength" valueReference="74" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="shoulder.U" valueReference="75" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
-    <Float64 name="shoulder.fatigue_level" valueReference="76" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="shoulder.load_ratio" valueReference="77" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="shoulder.endurance" valueReference="78" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
-    <Float64 name="shoulder.discomfort" valueReference="79" description="discomfort (Eq. 12) of this joint" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="der(shoulder.strength)" valueReference="80" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="74"/>
-    <Float64 name="der(shoulder.U)" valueReference="81" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="75"/>
-    <Float64 name="elbow.load" valueReference="82" description="flexion load (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="elbow.strength_max" valueReference="83" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="elbow.strength" valueReference="84" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
-    <Float64 name="elbow.U" valueReference="85" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
-    <Float64 name="elbow.fatigue_level" valueReference="86" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="elbow.load_ratio" valueReference="87" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="elbow.endurance" valueReference="88" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
-    <Float64 name="elbow.discomfort" valueReference="89" description="discomfort (Eq. 12) of this joint" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="der(elbow.strength)" valueReference="90" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="84"/>
-    <Float64 name="der(elbow.U)" valueReference="91" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="85"/>
-    <Float64 name="stress_index" valueReference="92" description="stress index (Eq. 11)" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="discomfort" valueReference="93" description="discomfort of shoulder plus elbow (Eq. 12)" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
-    <Float64 name="hand_x" valueReference="94" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
-    <Float64 name="hand_y" valueReference="95" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
-    <Float64 name="hand_z" valueReference="96" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
+    <Float64 name="moment.shoulder_flexion" valueReference="20" description="external moment about this degree of freedom, OpenSim&apos;s sign (positive = flexion, adduction, internal rotation, pronation); loads the muscle group it pulls on when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0">
+      <Alias name="shoulder.torque"/>
+    </Float64>
+    <Float64 name="moment.shoulder_adduction" valueReference="21" description="external moment about this degree of freedom, OpenSim&apos;s sign (positive = flexion, adduction, internal rotation, pronation); loads the muscle group it pulls on when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="moment.shoulder_internal_rotation" valueReference="22" description="external moment about this degree of freedom, OpenSim&apos;s sign (positive = flexion, adduction, internal rotation, pronation); loads the muscle group it pulls on when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="moment.elbow_flexion" valueReference="23" description="external moment about this degree of freedom, OpenSim&apos;s sign (positive = flexion, adduction, internal rotation, pronation); loads the muscle group it pulls on when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0">
+      <Alias name="elbow.torque"/>
+    </Float64>
+    <Float64 name="moment.forearm_pronation" valueReference="24" description="external moment about this degree of freedom, OpenSim&apos;s sign (positive = flexion, adduction, internal rotation, pronation); loads the muscle group it pulls on when load_source = external, ignored otherwise" causality="input" variability="continuous" declaredType="unit=N.m" start="0.0" min="-10000.0" max="10000.0"/>
+    <Float64 name="base.pitch" valueReference="25" description="the torso&apos;s lean forward to gravity: R = Ry(pitch) Rx(roll), base frame of Table 3" causality="input" variability="continuous" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="base.roll" valueReference="26" description="the torso&apos;s lean to the right to gravity: R = Ry(pitch) Rx(roll)" causality="input" variability="continuous" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-3.141592653589793" max="3.141592653589793"/>
+    <Float64 name="base.ax" valueReference="27" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
+    <Float64 name="base.ay" valueReference="28" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
+    <Float64 name="base.az" valueReference="29" description="linear acceleration of the shoulder&apos;s centre, base frame (x forward, y left, z up)" causality="input" variability="continuous" declaredType="unit=m/s2" start="0.0" min="-500.0" max="500.0"/>
+    <Float64 name="base.wx" valueReference="30" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
+    <Float64 name="base.wy" valueReference="31" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
+    <Float64 name="base.wz" valueReference="32" description="the torso&apos;s angular velocity, base frame" causality="input" variability="continuous" declaredType="unit=rad/s,displayUnit=deg/s" start="0.0" min="-200.0" max="200.0"/>
+    <Float64 name="base.dwx" valueReference="33" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
+    <Float64 name="base.dwy" valueReference="34" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
+    <Float64 name="base.dwz" valueReference="35" description="the torso&apos;s angular acceleration, base frame" causality="input" variability="continuous" declaredType="unit=rad/s2,displayUnit=deg/s2" start="0.0" min="-100000.0" max="100000.0"/>
+    <Float64 name="body_mass" valueReference="36" description="body mass M (Eq. 7)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="70.0" min="1.0" max="500.0"/>
+    <Float64 name="body_height" valueReference="37" description="body height H (Eq. 8)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="1.7" min="0.3" max="3.0"/>
+    <Float64 name="gravity" valueReference="38" description="gravitational acceleration" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m/s2" start="9.81" min="0.0" max="100.0"/>
+    <Float64 name="tool_offset" valueReference="39" description="tool centre of mass beyond the wrist on the forearm axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.02" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_flexion.fatigue_rate" valueReference="40" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0">
+      <Alias name="shoulder.fatigue_rate"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.recovery_rate" valueReference="41" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0">
+      <Alias name="shoulder.recovery_rate"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.strength_z" valueReference="42" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0">
+      <Alias name="shoulder.strength_z"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.strength_mean" valueReference="43" description="mean strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="75.62" min="1.0" max="1000.0">
+      <Alias name="shoulder.strength_mean"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.strength_sd" valueReference="44" description="SD of strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="17.476" min="0.0" max="500.0">
+      <Alias name="shoulder.strength_sd"/>
+    </Float64>
+    <Float64 name="shoulder_extension.fatigue_rate" valueReference="45" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_extension.recovery_rate" valueReference="46" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_extension.strength_z" valueReference="47" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="shoulder_extension.strength_mean" valueReference="48" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="91.9" min="1.0" max="1000.0"/>
+    <Float64 name="shoulder_extension.strength_sd" valueReference="49" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="19.7" min="0.0" max="500.0"/>
+    <Float64 name="shoulder_adduction.fatigue_rate" valueReference="50" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_adduction.recovery_rate" valueReference="51" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_adduction.strength_z" valueReference="52" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="shoulder_adduction.strength_mean" valueReference="53" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="89.6" min="1.0" max="1000.0"/>
+    <Float64 name="shoulder_adduction.strength_sd" valueReference="54" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="26.9" min="0.0" max="500.0"/>
+    <Float64 name="shoulder_abduction.fatigue_rate" valueReference="55" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_abduction.recovery_rate" valueReference="56" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_abduction.strength_z" valueReference="57" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="shoulder_abduction.strength_mean" valueReference="58" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="60.2" min="1.0" max="1000.0"/>
+    <Float64 name="shoulder_abduction.strength_sd" valueReference="59" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="14.0" min="0.0" max="500.0"/>
+    <Float64 name="shoulder_internal_rotation.fatigue_rate" valueReference="60" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_internal_rotation.recovery_rate" valueReference="61" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_internal_rotation.strength_z" valueReference="62" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="shoulder_internal_rotation.strength_mean" valueReference="63" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="59.4" min="1.0" max="1000.0"/>
+    <Float64 name="shoulder_internal_rotation.strength_sd" valueReference="64" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="13.728" min="0.0" max="500.0"/>
+    <Float64 name="shoulder_external_rotation.fatigue_rate" valueReference="65" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_external_rotation.recovery_rate" valueReference="66" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="shoulder_external_rotation.strength_z" valueReference="67" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="shoulder_external_rotation.strength_mean" valueReference="68" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="35.9" min="1.0" max="1000.0"/>
+    <Float64 name="shoulder_external_rotation.strength_sd" valueReference="69" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="8.297" min="0.0" max="500.0"/>
+    <Float64 name="elbow_flexion.fatigue_rate" valueReference="70" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0">
+      <Alias name="elbow.fatigue_rate"/>
+    </Float64>
+    <Float64 name="elbow_flexion.recovery_rate" valueReference="71" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0">
+      <Alias name="elbow.recovery_rate"/>
+    </Float64>
+    <Float64 name="elbow_flexion.strength_z" valueReference="72" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0">
+      <Alias name="elbow.strength_z"/>
+    </Float64>
+    <Float64 name="elbow_flexion.strength_mean" valueReference="73" description="mean strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="75.141" min="1.0" max="1000.0">
+      <Alias name="elbow.strength_mean"/>
+    </Float64>
+    <Float64 name="elbow_flexion.strength_sd" valueReference="74" description="SD of strength (fixed mode; Table 5)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="18.47" min="0.0" max="500.0">
+      <Alias name="elbow.strength_sd"/>
+    </Float64>
+    <Float64 name="elbow_extension.fatigue_rate" valueReference="75" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="elbow_extension.recovery_rate" valueReference="76" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="elbow_extension.strength_z" valueReference="77" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="elbow_extension.strength_mean" valueReference="78" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="53.2" min="1.0" max="1000.0"/>
+    <Float64 name="elbow_extension.strength_sd" valueReference="79" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="11.3" min="0.0" max="500.0"/>
+    <Float64 name="forearm_pronation.fatigue_rate" valueReference="80" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="forearm_pronation.recovery_rate" valueReference="81" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="forearm_pronation.strength_z" valueReference="82" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="forearm_pronation.strength_mean" valueReference="83" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="13.1" min="1.0" max="1000.0"/>
+    <Float64 name="forearm_pronation.strength_sd" valueReference="84" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="3.22" min="0.0" max="500.0"/>
+    <Float64 name="forearm_supination.fatigue_rate" valueReference="85" description="fatigue rate k (Eq. 2); the paper: 1 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.016666666666666666" min="0.0" max="1.0"/>
+    <Float64 name="forearm_supination.recovery_rate" valueReference="86" description="recovery rate R (Eq. 3); the paper: 2.4 per minute" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1/s,displayUnit=1/min" start="0.04" min="0.0" max="1.0"/>
+    <Float64 name="forearm_supination.strength_z" valueReference="87" description="population position z of this muscle group: strength = mean + z SD" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="0.0" min="-4.0" max="4.0"/>
+    <Float64 name="forearm_supination.strength_mean" valueReference="88" description="mean strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="16.2" min="1.0" max="1000.0"/>
+    <Float64 name="forearm_supination.strength_sd" valueReference="89" description="SD of strength (docs/sources.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=N.m" start="3.982" min="0.0" max="500.0"/>
+    <Float64 name="strength.shoulder_angle_offset" valueReference="90" description="posture mode: Chaffin&apos;s shoulder angle at q1 = 0 (assumption, docs/model.md)" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="upper_arm.mass" valueReference="91" description="segment_model = given: the upper_arm&apos;s mass" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="1.9599300000000002" min="0.01" max="50.0"/>
+    <Float64 name="upper_arm.length" valueReference="92" description="segment_model = given: the upper_arm&apos;s length, shoulder to elbow" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.3162" min="0.0" max="1.5"/>
+    <Float64 name="upper_arm.com" valueReference="93" description="segment_model = given: the upper_arm&apos;s centre of mass, distance from the shoulder" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.1581" min="0.0" max="1.5"/>
+    <Float64 name="upper_arm.inertia_transverse" valueReference="94" description="segment_model = given: the upper_arm&apos;s moment of inertia about its centre of mass, across the segment" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.017095345186401562" min="0.0" max="10.0"/>
+    <Float64 name="upper_arm.inertia_axial" valueReference="95" description="segment_model = given: the upper_arm&apos;s moment of inertia about its own axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.001530926434603125" min="0.0" max="10.0"/>
+    <Float64 name="forearm.mass" valueReference="96" description="segment_model = given: the forearm&apos;s mass" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg" start="1.61007" min="0.01" max="50.0"/>
+    <Float64 name="forearm.length" valueReference="97" description="segment_model = given: the forearm&apos;s length, elbow to wrist, the hand included" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.24819999999999998" min="0.0" max="1.5"/>
+    <Float64 name="forearm.com" valueReference="98" description="segment_model = given: the forearm&apos;s centre of mass, distance from the elbow" causality="parameter" variability="fixed" initial="exact" declaredType="unit=m" start="0.12409999999999999" min="0.0" max="1.5"/>
+    <Float64 name="forearm.inertia_transverse" valueReference="99" description="segment_model = given: the forearm&apos;s moment of inertia about its centre of mass, across the segment" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.008652904190098435" min="0.0" max="10.0"/>
+    <Float64 name="forearm.inertia_axial" valueReference="100" description="segment_model = given: the forearm&apos;s moment of inertia about its own axis" causality="parameter" variability="fixed" initial="exact" declaredType="unit=kg.m2" start="0.0007748869423968748" min="0.0" max="10.0"/>
+    <Float64 name="endurance_cap" valueReference="101" description="endurance reported when the joint never exhausts" causality="parameter" variability="fixed" initial="exact" declaredType="unit=s" start="86400.0" min="1.0" max="1000000000.0"/>
+    <Float64 name="discomfort.shoulder.lower" valueReference="102" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="-1.0471975511965976" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.shoulder.upper" valueReference="103" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="3.141592653589793" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.shoulder.neutral" valueReference="104" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.shoulder.weight" valueReference="105" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="1.0" min="0.0" max="1000000.0"/>
+    <Float64 name="discomfort.elbow.lower" valueReference="106" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="0.0" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.elbow.upper" valueReference="107" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="2.6179938779914944" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.elbow.neutral" valueReference="108" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=rad,displayUnit=deg" start="1.2217304763960306" min="-6.283185307179586" max="6.283185307179586"/>
+    <Float64 name="discomfort.elbow.weight" valueReference="109" description="discomfort (Eq. 12-15), flexion angle, flexion positive" causality="parameter" variability="fixed" initial="exact" declaredType="unit=1" start="1.0" min="0.0" max="1000000.0"/>
+    <Float64 name="tau1" valueReference="110" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="tau2" valueReference="111" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="tau3" valueReference="112" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="tau4" valueReference="113" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="tau5" valueReference="114" description="actuator torque of the built-in arm, robotics sign convention (inverse dynamics)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_flexion.load" valueReference="115" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="shoulder.load"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.strength_max" valueReference="116" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="shoulder.strength_max"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.strength" valueReference="117" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="shoulder.strength"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.U" valueReference="118" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s">
+      <Alias name="shoulder.U"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.fatigue_level" valueReference="119" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1">
+      <Alias name="shoulder.fatigue_level"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.load_ratio" valueReference="120" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1">
+      <Alias name="shoulder.load_ratio"/>
+    </Float64>
+    <Float64 name="shoulder_flexion.endurance" valueReference="121" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s">
+      <Alias name="shoulder.endurance"/>
+    </Float64>
+    <Float64 name="der(shoulder_flexion.strength)" valueReference="122" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="117"/>
+    <Float64 name="der(shoulder_flexion.U)" valueReference="123" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="118"/>
+    <Float64 name="shoulder_extension.load" valueReference="124" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_extension.strength_max" valueReference="125" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_extension.strength" valueReference="126" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_extension.U" valueReference="127" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="shoulder_extension.fatigue_level" valueReference="128" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_extension.load_ratio" valueReference="129" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_extension.endurance" valueReference="130" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(shoulder_extension.strength)" valueReference="131" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="126"/>
+    <Float64 name="der(shoulder_extension.U)" valueReference="132" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="127"/>
+    <Float64 name="shoulder_adduction.load" valueReference="133" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_adduction.strength_max" valueReference="134" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_adduction.strength" valueReference="135" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_adduction.U" valueReference="136" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="shoulder_adduction.fatigue_level" valueReference="137" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_adduction.load_ratio" valueReference="138" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_adduction.endurance" valueReference="139" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(shoulder_adduction.strength)" valueReference="140" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="135"/>
+    <Float64 name="der(shoulder_adduction.U)" valueReference="141" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="136"/>
+    <Float64 name="shoulder_abduction.load" valueReference="142" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_abduction.strength_max" valueReference="143" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_abduction.strength" valueReference="144" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_abduction.U" valueReference="145" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="shoulder_abduction.fatigue_level" valueReference="146" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_abduction.load_ratio" valueReference="147" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_abduction.endurance" valueReference="148" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(shoulder_abduction.strength)" valueReference="149" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="144"/>
+    <Float64 name="der(shoulder_abduction.U)" valueReference="150" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="145"/>
+    <Float64 name="shoulder_internal_rotation.load" valueReference="151" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_internal_rotation.strength_max" valueReference="152" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_internal_rotation.strength" valueReference="153" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_internal_rotation.U" valueReference="154" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="shoulder_internal_rotation.fatigue_level" valueReference="155" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_internal_rotation.load_ratio" valueReference="156" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_internal_rotation.endurance" valueReference="157" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(shoulder_internal_rotation.strength)" valueReference="158" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="153"/>
+    <Float64 name="der(shoulder_internal_rotation.U)" valueReference="159" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="154"/>
+    <Float64 name="shoulder_external_rotation.load" valueReference="160" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_external_rotation.strength_max" valueReference="161" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_external_rotation.strength" valueReference="162" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="shoulder_external_rotation.U" valueReference="163" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="shoulder_external_rotation.fatigue_level" valueReference="164" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_external_rotation.load_ratio" valueReference="165" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="shoulder_external_rotation.endurance" valueReference="166" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(shoulder_external_rotation.strength)" valueReference="167" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="162"/>
+    <Float64 name="der(shoulder_external_rotation.U)" valueReference="168" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="163"/>
+    <Float64 name="elbow_flexion.load" valueReference="169" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="elbow.load"/>
+    </Float64>
+    <Float64 name="elbow_flexion.strength_max" valueReference="170" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="elbow.strength_max"/>
+    </Float64>
+    <Float64 name="elbow_flexion.strength" valueReference="171" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m">
+      <Alias name="elbow.strength"/>
+    </Float64>
+    <Float64 name="elbow_flexion.U" valueReference="172" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s">
+      <Alias name="elbow.U"/>
+    </Float64>
+    <Float64 name="elbow_flexion.fatigue_level" valueReference="173" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1">
+      <Alias name="elbow.fatigue_level"/>
+    </Float64>
+    <Float64 name="elbow_flexion.load_ratio" valueReference="174" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1">
+      <Alias name="elbow.load_ratio"/>
+    </Float64>
+    <Float64 name="elbow_flexion.endurance" valueReference="175" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s">
+      <Alias name="elbow.endurance"/>
+    </Float64>
+    <Float64 name="der(elbow_flexion.strength)" valueReference="176" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="171"/>
+    <Float64 name="der(elbow_flexion.U)" valueReference="177" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="172"/>
+    <Float64 name="elbow_extension.load" valueReference="178" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="elbow_extension.strength_max" valueReference="179" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="elbow_extension.strength" valueReference="180" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="elbow_extension.U" valueReference="181" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="elbow_extension.fatigue_level" valueReference="182" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="elbow_extension.load_ratio" valueReference="183" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="elbow_extension.endurance" valueReference="184" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(elbow_extension.strength)" valueReference="185" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="180"/>
+    <Float64 name="der(elbow_extension.U)" valueReference="186" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="181"/>
+    <Float64 name="forearm_pronation.load" valueReference="187" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_pronation.strength_max" valueReference="188" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_pronation.strength" valueReference="189" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_pronation.U" valueReference="190" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="forearm_pronation.fatigue_level" valueReference="191" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="forearm_pronation.load_ratio" valueReference="192" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="forearm_pronation.endurance" valueReference="193" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(forearm_pronation.strength)" valueReference="194" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="189"/>
+    <Float64 name="der(forearm_pronation.U)" valueReference="195" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="190"/>
+    <Float64 name="forearm_supination.load" valueReference="196" description="load: the moment that pulls on this group (&gt;= 0)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_supination.strength_max" valueReference="197" description="maximum strength now (mean + z SD)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_supination.strength" valueReference="198" description="current strength (continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=N.m"/>
+    <Float64 name="forearm_supination.U" valueReference="199" description="fatigue index U (Eq. 1, continuous state)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="forearm_supination.fatigue_level" valueReference="200" description="ln(strength_max/strength), Table 6 &apos;U of 30 s&apos;" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="forearm_supination.load_ratio" valueReference="201" description="load / strength_max" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="forearm_supination.endurance" valueReference="202" description="time left at this load until strength = load (capped)" causality="output" variability="continuous" initial="calculated" declaredType="unit=s"/>
+    <Float64 name="der(forearm_supination.strength)" valueReference="203" description="rate of change of the strength" causality="local" variability="continuous" initial="calculated" declaredType="unit=N.m/s" derivative="198"/>
+    <Float64 name="der(forearm_supination.U)" valueReference="204" description="rate of change of U (Eq. 1)" causality="local" variability="continuous" initial="calculated" declaredType="unit=1" derivative="199"/>
+    <Float64 name="shoulder.discomfort" valueReference="205" description="discomfort (Eq. 12) of this joint&apos;s flexion" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="elbow.discomfort" valueReference="206" description="discomfort (Eq. 12) of this joint&apos;s flexion" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="stress_index" valueReference="207" description="stress index (Eq. 11)" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="discomfort" valueReference="208" description="discomfort of shoulder plus elbow flexion (Eq. 12)" causality="output" variability="continuous" initial="calculated" declaredType="unit=1"/>
+    <Float64 name="hand_x" valueReference="209" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
+    <Float64 name="hand_y" valueReference="210" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
+    <Float64 name="hand_z" valueReference="211" description="wrist position, base frame" causality="output" variability="continuous" initial="calculated" declaredType="unit=m"/>
     <Enumeration name="strength_mode" valueReference="1000000" description="strength model" causality="parameter" variability="fixed" initial="exact" declaredType="StrengthMode" start="2"/>
     <Enumeration name="recovery_mode" valueReference="1000001" description="recovery rule" causality="parameter" variability="fixed" initial="exact" declaredType="RecoveryMode" start="1"/>
     <Enumeration name="discomfort.penalty_form" valueReference="1000002" description="limit penalty form (docs/model.md)" causality="parameter" variability="fixed" initial="exact" declaredType="PenaltyForm" start="1"/>
@@ -197,77 +364,265 @@
     <Enumeration name="segment_model" valueReference="1000004" description="where the segments come from" causality="parameter" variability="fixed" initial="exact" declaredType="SegmentModel" start="1"/>
     <Boolean name="resting" valueReference="2000000" description="the arm rests: no fatigue, recovery by Eq. 3" causality="input" variability="discrete" start="false"/>
     <Boolean name="stop_at_exhaustion" valueReference="2000001" description="end a step at the exact exhaustion time with fmi2Discard" causality="parameter" variability="tunable" initial="exact" start="false"/>
-    <Boolean name="shoulder.exhausted" valueReference="2000002" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
-    <Boolean name="elbow.exhausted" valueReference="2000003" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="shoulder_flexion.exhausted" valueReference="2000002" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated">
+      <Alias name="shoulder.exhausted"/>
+    </Boolean>
+    <Boolean name="shoulder_extension.exhausted" valueReference="2000003" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="shoulder_adduction.exhausted" valueReference="2000004" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="shoulder_abduction.exhausted" valueReference="2000005" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="shoulder_internal_rotation.exhausted" valueReference="2000006" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="shoulder_external_rotation.exhausted" valueReference="2000007" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="elbow_flexion.exhausted" valueReference="2000008" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated">
+      <Alias name="elbow.exhausted"/>
+    </Boolean>
+    <Boolean name="elbow_extension.exhausted" valueReference="2000009" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="forearm_pronation.exhausted" valueReference="2000010" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
+    <Boolean name="forearm_supination.exhausted" valueReference="2000011" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated"/>
     <Float64 name="eventIndicator_1" valueReference="3000001" description="Event indicator 1 (a state event where it changes sign)" causality="local" variability="continuous"/>
     <Float64 name="eventIndicator_2" valueReference="3000002" description="Event indicator 2 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_3" valueReference="3000003" description="Event indicator 3 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_4" valueReference="3000004" description="Event indicator 4 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_5" valueReference="3000005" description="Event indicator 5 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_6" valueReference="3000006" description="Event indicator 6 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_7" valueReference="3000007" description="Event indicator 7 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_8" valueReference="3000008" description="Event indicator 8 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_9" valueReference="3000009" description="Event indicator 9 (a state event where it changes sign)" causality="local" variability="continuous"/>
+    <Float64 name="eventIndicator_10" valueReference="3000010" description="Event indicator 10 (a state event where it changes sign)" causality="local" variability="continuous"/>
   </ModelVariables>
   <ModelStructure>
-    <Output valueReference="67"/>
-    <Output valueReference="68"/>
-    <Output valueReference="69"/>
-    <Output valueReference="70"/>
-    <Output valueReference="71"/>
-    <Output valueReference="72"/>
-    <Output valueReference="73"/>
-    <Output valueReference="74"/>
-    <Output valueReference="75"/>
-    <Output valueReference="76"/>
-    <Output valueReference="77"/>
-    <Output valueReference="78"/>
-    <Output valueReference="79"/>
-    <Output valueReference="82"/>
-    <Output valueReference="83"/>
-    <Output valueReference="84"/>
-    <Output valueReference="85"/>
-    <Output valueReference="86"/>
-    <Output valueReference="87"/>
-    <Output valueReference="88"/>
-    <Output valueReference="89"/>
-    <Output valueReference="92"/>
-    <Output valueReference="93"/>
-    <Output valueReference="94"/>
-    <Output valueReference="95"/>
-    <Output valueReference="96"/>
+    <Output valueReference="110"/>
+    <Output valueReference="111"/>
+    <Output valueReference="112"/>
+    <Output valueReference="113"/>
+    <Output valueReference="114"/>
+    <Output valueReference="115"/>
+    <Output valueReference="116"/>
+    <Output valueReference="117"/>
+    <Output valueReference="118"/>
+    <Output valueReference="119"/>
+    <Output valueReference="120"/>
+    <Output valueReference="121"/>
+    <Output valueReference="124"/>
+    <Output valueReference="125"/>
+    <Output valueReference="126"/>
+    <Output valueReference="127"/>
+    <Output valueReference="128"/>
+    <Output valueReference="129"/>
+    <Output valueReference="130"/>
+    <Output valueReference="133"/>
+    <Output valueReference="134"/>
+    <Output valueReference="135"/>
+    <Output valueReference="136"/>
+    <Output valueReference="137"/>
+    <Output valueReference="138"/>
+    <Output valueReference="139"/>
+    <Output valueReference="142"/>
+    <Output valueReference="143"/>
+    <Output valueReference="144"/>
+    <Output valueReference="145"/>
+    <Output valueReference="146"/>
+    <Output valueReference="147"/>
+    <Output valueReference="148"/>
+    <Output valueReference="151"/>
+    <Output valueReference="152"/>
+    <Output valueReference="153"/>
+    <Output valueReference="154"/>
+    <Output valueReference="155"/>
+    <Output valueReference="156"/>
+    <Output valueReference="157"/>
+    <Output valueReference="160"/>
+    <Output valueReference="161"/>
+    <Output valueReference="162"/>
+    <Output valueReference="163"/>
+    <Output valueReference="164"/>
+    <Output valueReference="165"/>
+    <Output valueReference="166"/>
+    <Output valueReference="169"/>
+    <Output valueReference="170"/>
+    <Output valueReference="171"/>
+    <Output valueReference="172"/>
+    <Output valueReference="173"/>
+    <Output valueReference="174"/>
+    <Output valueReference="175"/>
+    <Output valueReference="178"/>
+    <Output valueReference="179"/>
+    <Output valueReference="180"/>
+    <Output valueReference="181"/>
+    <Output valueReference="182"/>
+    <Output valueReference="183"/>
+    <Output valueReference="184"/>
+    <Output valueReference="187"/>
+    <Output valueReference="188"/>
+    <Output valueReference="189"/>
+    <Output valueReference="190"/>
+    <Output valueReference="191"/>
+    <Output valueReference="192"/>
+    <Output valueReference="193"/>
+    <Output valueReference="196"/>
+    <Output valueReference="197"/>
+    <Output valueReference="198"/>
+    <Output valueReference="199"/>
+    <Output valueReference="200"/>
+    <Output valueReference="201"/>
+    <Output valueReference="202"/>
+    <Output valueReference="205"/>
+    <Output valueReference="206"/>
+    <Output valueReference="207"/>
+    <Output valueReference="208"/>
+    <Output valueReference="209"/>
+    <Output valueReference="210"/>
+    <Output valueReference="211"/>
     <Output valueReference="2000002"/>
     <Output valueReference="2000003"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 25 26 27 28 29 30 31 32 74 2000000"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 25 26 27 28 29 30 31 32 74 2000000"/>
-    <ContinuousStateDerivative valueReference="90" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 21 22 23 24 25 26 27 28 29 30 31 32 84 2000000"/>
-    <ContinuousStateDerivative valueReference="91" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 21 22 23 24 25 26 27 28 29 30 31 32 84 2000000"/>
-    <InitialUnknown valueReference="67"/>
-    <InitialUnknown valueReference="68"/>
-    <InitialUnknown valueReference="69"/>
-    <InitialUnknown valueReference="70"/>
-    <InitialUnknown valueReference="71"/>
-    <InitialUnknown valueReference="72"/>
-    <InitialUnknown valueReference="73"/>
-    <InitialUnknown valueReference="74"/>
-    <InitialUnknown valueReference="75"/>
-    <InitialUnknown valueReference="76"/>
-    <InitialUnknown valueReference="77"/>
-    <InitialUnknown valueReference="78"/>
-    <InitialUnknown valueReference="79"/>
-    <InitialUnknown valueReference="80"/>
-    <InitialUnknown valueReference="81"/>
-    <InitialUnknown valueReference="82"/>
-    <InitialUnknown valueReference="83"/>
-    <InitialUnknown valueReference="84"/>
-    <InitialUnknown valueReference="85"/>
-    <InitialUnknown valueReference="86"/>
-    <InitialUnknown valueReference="87"/>
-    <InitialUnknown valueReference="88"/>
-    <InitialUnknown valueReference="89"/>
-    <InitialUnknown valueReference="90"/>
-    <InitialUnknown valueReference="91"/>
-    <InitialUnknown valueReference="92"/>
-    <InitialUnknown valueReference="93"/>
-    <InitialUnknown valueReference="94"/>
-    <InitialUnknown valueReference="95"/>
-    <InitialUnknown valueReference="96"/>
+    <Output valueReference="2000004"/>
+    <Output valueReference="2000005"/>
+    <Output valueReference="2000006"/>
+    <Output valueReference="2000007"/>
+    <Output valueReference="2000008"/>
+    <Output valueReference="2000009"/>
+    <Output valueReference="2000010"/>
+    <Output valueReference="2000011"/>
+    <ContinuousStateDerivative valueReference="122" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 117 2000000"/>
+    <ContinuousStateDerivative valueReference="123" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 117 2000000"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 126 2000000"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 126 2000000"/>
+    <ContinuousStateDerivative valueReference="140" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 135 2000000"/>
+    <ContinuousStateDerivative valueReference="141" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 135 2000000"/>
+    <ContinuousStateDerivative valueReference="149" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 144 2000000"/>
+    <ContinuousStateDerivative valueReference="150" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 144 2000000"/>
+    <ContinuousStateDerivative valueReference="158" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 22 25 26 27 28 29 30 31 32 33 34 35 153 2000000"/>
+    <ContinuousStateDerivative valueReference="159" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 22 25 26 27 28 29 30 31 32 33 34 35 153 2000000"/>
+    <ContinuousStateDerivative valueReference="167" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 22 25 26 27 28 29 30 31 32 33 34 35 162 2000000"/>
+    <ContinuousStateDerivative valueReference="168" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 22 25 26 27 28 29 30 31 32 33 34 35 162 2000000"/>
+    <ContinuousStateDerivative valueReference="176" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 23 25 26 27 28 29 30 31 32 33 34 35 171 2000000"/>
+    <ContinuousStateDerivative valueReference="177" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 23 25 26 27 28 29 30 31 32 33 34 35 171 2000000"/>
+    <ContinuousStateDerivative valueReference="185" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 23 25 26 27 28 29 30 31 32 33 34 35 180 2000000"/>
+    <ContinuousStateDerivative valueReference="186" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 23 25 26 27 28 29 30 31 32 33 34 35 180 2000000"/>
+    <ContinuousStateDerivative valueReference="194" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 24 25 26 27 28 29 30 31 32 33 34 35 189 2000000"/>
+    <ContinuousStateDerivative valueReference="195" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 24 25 26 27 28 29 30 31 32 33 34 35 189 2000000"/>
+    <ContinuousStateDerivative valueReference="203" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 24 25 26 27 28 29 30 31 32 33 34 35 198 2000000"/>
+    <ContinuousStateDerivative valueReference="204" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 24 25 26 27 28 29 30 31 32 33 34 35 198 2000000"/>
+    <InitialUnknown valueReference="110"/>
+    <InitialUnknown valueReference="111"/>
+    <InitialUnknown valueReference="112"/>
+    <InitialUnknown valueReference="113"/>
+    <InitialUnknown valueReference="114"/>
+    <InitialUnknown valueReference="115"/>
+    <InitialUnknown valueReference="116"/>
+    <InitialUnknown valueReference="117"/>
+    <InitialUnknown valueReference="118"/>
+    <InitialUnknown valueReference="119"/>
+    <InitialUnknown valueReference="120"/>
+    <InitialUnknown valueReference="121"/>
+    <InitialUnknown valueReference="122"/>
+    <InitialUnknown valueReference="123"/>
+    <InitialUnknown valueReference="124"/>
+    <InitialUnknown valueReference="125"/>
+    <InitialUnknown valueReference="126"/>
+    <InitialUnknown valueReference="127"/>
+    <InitialUnknown valueReference="128"/>
+    <InitialUnknown valueReference="129"/>
+    <InitialUnknown valueReference="130"/>
+    <InitialUnknown valueReference="131"/>
+    <InitialUnknown valueReference="132"/>
+    <InitialUnknown valueReference="133"/>
+    <InitialUnknown valueReference="134"/>
+    <InitialUnknown valueReference="135"/>
+    <InitialUnknown valueReference="136"/>
+    <InitialUnknown valueReference="137"/>
+    <InitialUnknown valueReference="138"/>
+    <InitialUnknown valueReference="139"/>
+    <InitialUnknown valueReference="140"/>
+    <InitialUnknown valueReference="141"/>
+    <InitialUnknown valueReference="142"/>
+    <InitialUnknown valueReference="143"/>
+    <InitialUnknown valueReference="144"/>
+    <InitialUnknown valueReference="145"/>
+    <InitialUnknown valueReference="146"/>
+    <InitialUnknown valueReference="147"/>
+    <InitialUnknown valueReference="148"/>
+    <InitialUnknown valueReference="149"/>
+    <InitialUnknown valueReference="150"/>
+    <InitialUnknown valueReference="151"/>
+    <InitialUnknown valueReference="152"/>
+    <InitialUnknown valueReference="153"/>
+    <InitialUnknown valueReference="154"/>
+    <InitialUnknown valueReference="155"/>
+    <InitialUnknown valueReference="156"/>
+    <InitialUnknown valueReference="157"/>
+    <InitialUnknown valueReference="158"/>
+    <InitialUnknown valueReference="159"/>
+    <InitialUnknown valueReference="160"/>
+    <InitialUnknown valueReference="161"/>
+    <InitialUnknown valueReference="162"/>
+    <InitialUnknown valueReference="163"/>
+    <InitialUnknown valueReference="164"/>
+    <InitialUnknown valueReference="165"/>
+    <InitialUnknown valueReference="166"/>
+    <InitialUnknown valueReference="167"/>
+    <InitialUnknown valueReference="168"/>
+    <InitialUnknown valueReference="169"/>
+    <InitialUnknown valueReference="170"/>
+    <InitialUnknown valueReference="171"/>
+    <InitialUnknown valueReference="172"/>
+    <InitialUnknown valueReference="173"/>
+    <InitialUnknown valueReference="174"/>
+    <InitialUnknown valueReference="175"/>
+    <InitialUnknown valueReference="176"/>
+    <InitialUnknown valueReference="177"/>
+    <InitialUnknown valueReference="178"/>
+    <InitialUnknown valueReference="179"/>
+    <InitialUnknown valueReference="180"/>
+    <InitialUnknown valueReference="181"/>
+    <InitialUnknown valueReference="182"/>
+    <InitialUnknown valueReference="183"/>
+    <InitialUnknown valueReference="184"/>
+    <InitialUnknown valueReference="185"/>
+    <InitialUnknown valueReference="186"/>
+    <InitialUnknown valueReference="187"/>
+    <InitialUnknown valueReference="188"/>
+    <InitialUnknown valueReference="189"/>
+    <InitialUnknown valueReference="190"/>
+    <InitialUnknown valueReference="191"/>
+    <InitialUnknown valueReference="192"/>
+    <InitialUnknown valueReference="193"/>
+    <InitialUnknown valueReference="194"/>
+    <InitialUnknown valueReference="195"/>
+    <InitialUnknown valueReference="196"/>
+    <InitialUnknown valueReference="197"/>
+    <InitialUnknown valueReference="198"/>
+    <InitialUnknown valueReference="199"/>
+    <InitialUnknown valueReference="200"/>
+    <InitialUnknown valueReference="201"/>
+    <InitialUnknown valueReference="202"/>
+    <InitialUnknown valueReference="203"/>
+    <InitialUnknown valueReference="204"/>
+    <InitialUnknown valueReference="205"/>
+    <InitialUnknown valueReference="206"/>
+    <InitialUnknown valueReference="207"/>
+    <InitialUnknown valueReference="208"/>
+    <InitialUnknown valueReference="209"/>
+    <InitialUnknown valueReference="210"/>
+    <InitialUnknown valueReference="211"/>
     <InitialUnknown valueReference="2000002"/>
     <InitialUnknown valueReference="2000003"/>
+    <InitialUnknown valueReference="2000004"/>
+    <InitialUnknown valueReference="2000005"/>
+    <InitialUnknown valueReference="2000006"/>
+    <InitialUnknown valueReference="2000007"/>
+    <InitialUnknown valueReference="2000008"/>
+    <InitialUnknown valueReference="2000009"/>
+    <InitialUnknown valueReference="2000010"/>
+    <InitialUnknown valueReference="2000011"/>
     <EventIndicator valueReference="3000001"/>
     <EventIndicator valueReference="3000002"/>
+    <EventIndicator valueReference="3000003"/>
+    <EventIndicator valueReference="3000004"/>
+    <EventIndicator valueReference="3000005"/>
+    <EventIndicator valueReference="3000006"/>
+    <EventIndicator valueReference="3000007"/>
+    <EventIndicator valueReference="3000008"/>
+    <EventIndicator valueReference="3000009"/>
+    <EventIndicator valueReference="3000010"/>
   </ModelStructure>
 </fmiModelDescription>

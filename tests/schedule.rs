@@ -240,9 +240,9 @@ mod shift {
                             }
                             Some(e) => {
                                 assert!(rel(e.time, first) < 1e-9, "{case}: {} vs {first}", e.time);
-                                for j in [SHOULDER, ELBOW] {
+                                for (j, g) in [SHOULDER, ELBOW].into_iter().enumerate() {
                                     let gives_out = ends[j].is_some_and(|(t, _)| rel(t, first) < 1e-9);
-                                    assert_eq!(e.groups[j], gives_out, "{case}: joint {j}");
+                                    assert_eq!(e.groups[g], gives_out, "{case}: joint {j}");
                                     if gives_out {
                                         assert_eq!(out.holes_completed, ends[j].unwrap().1, "{case}");
                                         exhausted[j] += 1;

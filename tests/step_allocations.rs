@@ -77,7 +77,21 @@ fn logger() -> CallbackLogger {
 
 const DT: f64 = 0.1;
 const DEG: f64 = std::f64::consts::PI / 180.0;
-const INPUTS: [&str; 9] = ["q1", "q2", "q3", "q4", "q5", "load_mass", "thrust", "shoulder.torque", "elbow.torque"];
+const N_IN: usize = 12;
+const INPUTS: [&str; N_IN] = [
+    "q1",
+    "q2",
+    "q3",
+    "q4",
+    "q5",
+    "load_mass",
+    "thrust",
+    "moment.shoulder_flexion",
+    "moment.elbow_flexion",
+    "moment.shoulder_adduction",
+    "moment.shoulder_internal_rotation",
+    "moment.forearm_pronation",
+];
 const OUTPUTS: [&str; 10] = harness::IMPORTER_OUTPUTS;
 
 /// How the inputs change from one step to the next.
@@ -87,14 +101,17 @@ enum Drive {
     /// q1 through [-60, 0] deg in order, q4 through [-120, -30] deg in the
     /// order k -> 23 k mod 64 (as bench/drive.c).
     Moving,
-    /// load_source = external; both moments change every step.
+    /// load_source = external; both flexion moments change every step.
     External,
+    /// load_source = external; all five moments change every step, each
+    /// changing sign (every muscle group loaded in turn).
+    Groups,
 }
 
 struct Importer {
     c: Component,
-    in_vr: [u32; 9],
-    inputs: [f64; 9],
+    in_vr: [u32; N_IN],
+    inputs: [f64; N_IN],
     resting_vr: u32,
     out_vr: [u32; 10],
     out: [f64; 10],
@@ -113,7 +130,7 @@ impl Importer {
         let imp = Importer {
             c,
             in_vr: INPUTS.map(|n| harness::real_vr(&xml, n)),
-            inputs: [-30.0 * DEG, 0.0, 0.0, -90.0 * DEG, 0.0, 3.5, 24.525, 0.0, 0.0],
+            inputs: [-30.0 * DEG, 0.0, 0.0, -90.0 * DEG, 0.0, 3.5, 24.525, 0.0, 0.0, 0.0, 0.0, 0.0],
             resting_vr: harness::boolean_vr(&xml, "resting"),
             out_vr: OUTPUTS.map(|n| harness::real_vr(&xml, n)),
             out: [0.0; 10],
@@ -122,12 +139,12 @@ impl Importer {
         };
         let (load_source, _) = harness::variable(&xml, "load_source");
         unsafe {
-            if let Drive::External = drive {
+            if let Drive::External | Drive::Groups = drive {
                 assert_eq!(fmu::fmi2SetInteger(c, &load_source, 1, &fmu::variables::LOAD_EXTERNAL), Status::Ok);
             }
             assert_eq!(fmu::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
             assert_eq!(fmu::fmi2EnterInitializationMode(c), Status::Ok);
-            assert_eq!(fmu::fmi2SetReal(c, imp.in_vr.as_ptr(), 9, imp.inputs.as_ptr()), Status::Ok);
+            assert_eq!(fmu::fmi2SetReal(c, imp.in_vr.as_ptr(), N_IN, imp.inputs.as_ptr()), Status::Ok);
             assert_eq!(fmu::fmi2ExitInitializationMode(c), Status::Ok);
         }
         imp
@@ -150,10 +167,16 @@ impl Importer {
                 self.inputs[7] = 20.0 + 8.0 * phase;
                 self.inputs[8] = 6.0 + 4.0 * (1.0 - phase);
             }
+            Drive::Groups => {
+                let phase = std::f64::consts::TAU * (i % 64) as f64 / 64.0;
+                for (k, amplitude) in [30.0, 14.0, 12.0, 9.0, 3.0].into_iter().enumerate() {
+                    self.inputs[7 + k] = amplitude * (phase + 0.5 + k as f64).sin();
+                }
+            }
         }
         let resting: c_int = (i % 600 >= 300) as c_int; // t mod 60 s >= 30 s
         unsafe {
-            assert_eq!(fmu::fmi2SetReal(self.c, self.in_vr.as_ptr(), 9, self.inputs.as_ptr()), Status::Ok);
+            assert_eq!(fmu::fmi2SetReal(self.c, self.in_vr.as_ptr(), N_IN, self.inputs.as_ptr()), Status::Ok);
             assert_eq!(fmu::fmi2SetBoolean(self.c, &self.resting_vr, 1, &resting), Status::Ok);
             assert_eq!(fmu::fmi2DoStep(self.c, i as f64 * DT, DT, 1), Status::Ok, "step {i}");
             assert_eq!(fmu::fmi2GetReal(self.c, self.out_vr.as_ptr(), 10, self.out.as_mut_ptr()), Status::Ok);
@@ -202,6 +225,11 @@ fn moving_posture_steps_do_not_allocate() {
 #[test]
 fn streamed_moments_steps_do_not_allocate() {
     assert_steps_do_not_allocate(Drive::External);
+}
+
+#[test]
+fn five_streamed_moments_steps_do_not_allocate() {
+    assert_steps_do_not_allocate(Drive::Groups);
 }
 
 /// The counter sees this thread's allocations (else the tests above prove nothing).

@@ -27,6 +27,22 @@ pub const SIN_ALPHA: [f64; N_JOINTS] = [-1.0, -1.0, -1.0, -1.0, 1.0];
 /// `θ_ini,j` of Table 3: `θ_j = q_j + θ_ini,j`.
 pub const THETA_INI: [f64; N_JOINTS] = [-FRAC_PI_2, -FRAC_PI_2, -FRAC_PI_2, 0.0, 0.0];
 
+/// `(sin θ_j, cos θ_j)` of joint `j + 1` at `q_j`, θ_j = q_j + θ_ini,j. The
+/// quarter-turn offsets are applied exactly — sin(q − π/2) = −cos q,
+/// cos(q − π/2) = sin q — so that a joint at q = 0 has cos θ = 0 exactly and
+/// a posture in the sagittal plane has no moment out of it from rounding
+/// (cos(−π/2) in floating point is 6·10⁻¹⁷, not 0).
+#[inline]
+fn theta_sin_cos(j: usize, q: f64) -> (f64, f64) {
+    let (s, c) = math::sin_cos(q);
+    if THETA_INI[j] == -FRAC_PI_2 {
+        (-c, s)
+    } else {
+        debug_assert_eq!(THETA_INI[j], 0.0);
+        (s, c)
+    }
+}
+
 /// `(sin θ_j, cos θ_j)` of the five joint angles `θ_j = q_j + θ_ini,j`: the
 /// only transcendental functions of a posture, evaluated once per posture and
 /// shared by the link transforms ([`ArmChain::links`]), the hand position
@@ -44,7 +60,7 @@ impl JointTrig {
     pub fn new(q: &[f64; N_JOINTS]) -> JointTrig {
         let (mut sin, mut cos) = ([0.0; N_JOINTS], [0.0; N_JOINTS]);
         for j in 0..N_JOINTS {
-            (sin[j], cos[j]) = math::sin_cos(q[j] + THETA_INI[j]);
+            (sin[j], cos[j]) = theta_sin_cos(j, q[j]);
         }
         JointTrig { q: *q, sin, cos }
     }
@@ -57,7 +73,7 @@ impl JointTrig {
         for j in 0..N_JOINTS {
             if q[j].to_bits() != self.q[j].to_bits() {
                 self.q[j] = q[j];
-                (self.sin[j], self.cos[j]) = math::sin_cos(q[j] + THETA_INI[j]);
+                (self.sin[j], self.cos[j]) = theta_sin_cos(j, q[j]);
             }
         }
     }
@@ -97,11 +113,6 @@ pub struct LinkTransform {
 }
 
 impl LinkTransform {
-    /// Eq. (6), corrected: the modified-DH transform of one row at joint angle `q`.
-    pub fn dh(row: &DhRow, q: f64) -> LinkTransform {
-        Self::dh_with(math::sin_cos(row.alpha), row, math::sin_cos(q + row.theta_ini))
-    }
-
     /// Eq. (6) with `(sin α, cos α)` and `(sin θ, cos θ)` given.
     fn dh_with((sa, ca): (f64, f64), row: &DhRow, (st, ct): (f64, f64)) -> LinkTransform {
         LinkTransform {

@@ -31,20 +31,43 @@ impl Loading {
     /// The loading of `moments` (about the five degrees of freedom, OpenSim's
     /// signs) against `strengths`. A moment or a ratio that is not finite (a
     /// load beyond what the model represents) is an error.
+    #[inline]
     pub fn new(moments: &[f64; N_DOFS], strengths: [f64; N_GROUPS]) -> Result<Loading> {
+        // Degree of freedom k pulls on group 2k when positive, on 2k + 1 when
+        // negative (Group::ALL's order); the other group's load is 0.
         let mut l = Loading { strengths, ..Loading::default() };
-        for g in Group::ALL {
-            let k = g as usize;
-            let load = g.load(moments);
-            let ratio = load / strengths[k];
-            if !ratio.is_finite() {
-                return Err(not_finite(g, load, ratio));
-            }
-            (l.loads[k], l.load_ratios[k]) = (load, ratio);
-            l.loaded |= ((load > 0.0) as u16) << k;
+        for (k, &m) in moments.iter().enumerate() {
+            let (pos, neg) = (2 * k, 2 * k + 1);
+            (l.loads[pos], l.loads[neg]) = (m.max(0.0), (-m).max(0.0));
+            (l.load_ratios[pos], l.load_ratios[neg]) = (l.loads[pos] / strengths[pos], l.loads[neg] / strengths[neg]);
+            l.loaded |= (((m > 0.0) as u16) << pos) | (((m < 0.0) as u16) << neg);
         }
         l.stress_index = stress_index(&l.load_ratios);
+        // max(0, NaN) is 0: the moments are checked themselves; every ratio
+        // is finite iff the sum of their squares is.
+        if !(moments.iter().all(|m| m.is_finite()) && l.stress_index.is_finite()) {
+            return Err(Loading::not_finite(moments, &l));
+        }
         Ok(l)
+    }
+
+    /// The error of [`Loading::new`]: the first moment, or else load ratio,
+    /// that is not finite.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(moments: &[f64; N_DOFS], l: &Loading) -> Error {
+        for g in Group::ALL {
+            let load = g.load(moments);
+            let m = moments[g.dof() as usize];
+            if !m.is_finite() {
+                return not_finite(g, m, f64::NAN);
+            }
+            let ratio = l.load_ratios[g as usize];
+            if !ratio.is_finite() || !(ratio * ratio).is_finite() {
+                return not_finite(g, load, ratio);
+            }
+        }
+        not_finite(Group::ALL[0], f64::NAN, l.stress_index)
     }
 
     /// Γmax of group `g`.

@@ -336,8 +336,8 @@ impl ArmModel {
         // The common step: a valid size (false for 0, negative, NaN, +∞) and
         // no stop to look for.
         if !stop_at_exhaustion && dt > 0.0 && dt <= f64::MAX {
-            let loading = *self.refreshed()?;
-            self.advance(&loading, dt, None)?;
+            self.refreshed()?;
+            self.advance(dt, None)?;
             return Ok(StepOutcome::Completed);
         }
         self.step_in_full(dt, stop_at_exhaustion)
@@ -348,7 +348,8 @@ impl ArmModel {
         if !(dt > 0.0 && dt <= f64::MAX) {
             return Err(Error::InvalidParameter { name: "step size", value: dt, expected: "a finite number > 0" });
         }
-        let loading = *self.refreshed()?;
+        self.refreshed()?;
+        let Some(loading) = self.computed.loading() else { unreachable!("refreshed") };
         let resting = self.inputs.resting;
         let (mut h, mut outcome) = (dt, StepOutcome::Completed);
         if stop_at_exhaustion && !resting {
@@ -369,48 +370,37 @@ impl ArmModel {
                 StepOutcome::Exhausted { group, .. } => Some(group),
                 StepOutcome::Completed => None,
             };
-            self.advance(&loading, h, exhausted)?;
+            self.advance(h, exhausted)?;
         }
         Ok(outcome)
     }
 
     /// Every group that can change — loaded while working, or not fully
-    /// recovered — by `h` under `loading` (the group `exhausted`, if any,
-    /// landing exactly on its load, free of rounding in the exponential). If
-    /// a group's state would leave the model's domain, nothing changes.
+    /// recovered — by `h` under the kept loading (refreshed before; the group
+    /// `exhausted`, if any, landing exactly on its load, free of rounding in
+    /// the exponential). If a group's state would leave the model's domain,
+    /// nothing changes.
     #[inline(always)]
-    fn advance(&mut self, loading: &Loading, h: f64, exhausted: Option<usize>) -> Result<()> {
-        let resting = self.inputs.resting;
-        let moving = self.unrecovered | if resting { 0 } else { loading.loaded };
-        // First what each group would become (the maps kept for the second
-        // pass), then the move.
+    fn advance(&mut self, h: f64, exhausted: Option<usize>) -> Result<()> {
+        let ArmModel { params, inputs, state, unrecovered, computed, steps, .. } = self;
+        let Some(loading) = computed.loading() else { unreachable!("the loading is refreshed before a step") };
+        let resting = inputs.resting;
+        let moving = *unrecovered | if resting { 0 } else { loading.loaded };
+        // The state as it was, put back if a group's step is refused.
+        let (before, mask) = (*state, *unrecovered);
         for g in set_bits(moving) {
-            let next = self.next_state(g, loading, resting, h, exhausted);
+            let next = next_state(steps, params, loading, &state[g], g, resting, h, exhausted);
             // A step keeps the capacity ≤ 1 and U growing; what it can do is
             // underflow the capacity or overflow U (false for NaN too).
             if !(next.capacity > 0.0 && next.fatigue_index <= f64::MAX) {
+                (*state, *unrecovered) = (before, mask);
                 return Err(refusal(g, &next));
             }
-        }
-        for g in set_bits(moving) {
-            let next = self.next_state(g, loading, resting, h, exhausted);
-            self.state[g] = next;
+            state[g] = next;
             let bit = 1 << g;
-            self.unrecovered = if next.capacity < 1.0 { self.unrecovered | bit } else { self.unrecovered & !bit };
+            *unrecovered = if next.capacity < 1.0 { *unrecovered | bit } else { *unrecovered & !bit };
         }
         Ok(())
-    }
-
-    /// Group `g`'s state after a step of `h` (see [`ArmModel::advance`]).
-    #[inline(always)]
-    fn next_state(&mut self, g: usize, loading: &Loading, resting: bool, h: f64, exhausted: Option<usize>) -> JointState {
-        let (rates, mode) = (&self.params.rates[g], self.params.recovery_mode);
-        let next = self.steps.map(g, rates, mode, loading.load_ratios[g], resting, h).apply(&self.state[g]);
-        if exhausted == Some(g) {
-            JointState { capacity: loading.load_ratios[g], ..next }
-        } else {
-            next
-        }
     }
 
     /// All outputs of group `g`.
@@ -434,6 +424,29 @@ impl ArmModel {
     fn with_group_computed<T>(&self, g: usize, read: impl FnOnce(&GroupView) -> T) -> Result<T> {
         let loading = self.evaluate_loading(&self.tau())?;
         Ok(read(&GroupView::new(self, &loading, g)))
+    }
+}
+
+/// Group `g`'s state after a step of `h` from `state` (see
+/// [`ArmModel::advance`]).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn next_state(
+    steps: &mut StepCache,
+    params: &ArmParameters,
+    loading: &Loading,
+    state: &JointState,
+    g: usize,
+    resting: bool,
+    h: f64,
+    exhausted: Option<usize>,
+) -> JointState {
+    let ratio = loading.load_ratios[g];
+    let next = steps.map(g, &params.rates[g], params.recovery_mode, ratio, resting, h).apply(state);
+    if exhausted == Some(g) {
+        JointState { capacity: ratio, ..next }
+    } else {
+        next
     }
 }
 

@@ -119,12 +119,11 @@ macro_rules! setting {
 
 /// The names of earlier versions, kept as aliases (the same value
 /// reference): the paper's shoulder and elbow are the two flexion groups,
-/// their external torques the flexion moments.
-const ALIASES: [(&str, &str); 6] = [
+/// their external torques the flexion moments. (A state derivative has no
+/// alias: the fmi layer allows none, as FMI 3.0 does not.)
+const ALIASES: [(&str, &str); 4] = [
     ("shoulder_flexion.", "shoulder."),
     ("elbow_flexion.", "elbow."),
-    ("der(shoulder_flexion.", "der(shoulder."),
-    ("der(elbow_flexion.", "der(elbow."),
     ("moment.shoulder_flexion", "shoulder.torque"),
     ("moment.elbow_flexion", "elbow.torque"),
 ];

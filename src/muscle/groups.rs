@@ -96,7 +96,8 @@ pub enum Group {
 pub const N_GROUPS: usize = 10;
 
 impl Group {
-    /// Every group, each degree of freedom's positive one first.
+    /// Every group, each degree of freedom's positive one first: degree of
+    /// freedom k's groups are 2k (positive moment) and 2k + 1 (negative).
     pub const ALL: [Group; N_GROUPS] = {
         use Group::*;
         [
@@ -207,7 +208,11 @@ mod tests {
                 }
             }
         }
-        assert_eq!(Group::ALL.map(|g| g.dof().name()).iter().step_by(2).count(), N_DOFS);
+        // Degree of freedom k's groups are 2k (positive) and 2k + 1 (negative).
+        for (k, dof) in Dof::ALL.into_iter().enumerate() {
+            assert!(Group::ALL[2 * k].dof() == dof && Group::ALL[2 * k].pulls_positive());
+            assert!(Group::ALL[2 * k + 1].dof() == dof && !Group::ALL[2 * k + 1].pulls_positive());
+        }
         assert!(Group::ALL.iter().all(|g| Group::from_name(g.name()) == Some(*g)));
     }
 

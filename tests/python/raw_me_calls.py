@@ -27,7 +27,8 @@ from raw_calls import make_callbacks, prototypes
 
 OK, WARNING, DISCARD, ERROR = 0, 1, 2, 3
 STATES = ("instantiated", "initializationMode", "eventMode", "continuousTimeMode", "terminated")
-NX, NI = 4, 2
+NX, NI = 20, 10  # Gamma_cem and U of ten muscle groups; one event indicator per group
+ELBOW_FLEXION = 6  # the group index of elbow flexion (shoulder flexion is 0)
 
 
 class EventInfo(ctypes.Structure):
@@ -43,6 +44,19 @@ class EventInfo(ctypes.Structure):
 
 def doubles(*values):
     return (c_double * max(len(values), 1))(*values)
+
+
+def zeros(n):
+    return doubles(*[0.0] * n)
+
+
+def states(shoulder_strength, shoulder_u, elbow_strength, elbow_u):
+    """A state vector: the flexion groups' as given, every other group at Gamma_cem = 10 N.m (below each
+    group's default strength), U = 0."""
+    x = [10.0, 0.0] * (NX // 2)
+    x[0:2] = shoulder_strength, shoulder_u
+    x[2 * ELBOW_FLEXION:2 * ELBOW_FLEXION + 2] = elbow_strength, elbow_u
+    return doubles(*x)
 
 
 class Instance:
@@ -126,23 +140,23 @@ CALLS = {
     "fmi2SetTime": (("eventMode", "continuousTimeMode"), lambda i: i.lib.fmi2SetTime(i.c, 1.5)),
     "fmi2SetContinuousStates": (
         ("continuousTimeMode",),
-        lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(50.0, 1.0, 60.0, 0.5), NX),
+        lambda i: i.lib.fmi2SetContinuousStates(i.c, states(50.0, 1.0, 60.0, 0.5), NX),
     ),
     "fmi2GetEventIndicators": (
         ("initializationMode", "eventMode", "continuousTimeMode", "terminated"),
-        lambda i: i.lib.fmi2GetEventIndicators(i.c, doubles(0, 0), NI),
+        lambda i: i.lib.fmi2GetEventIndicators(i.c, zeros(NI), NI),
     ),
     "fmi2GetContinuousStates": (
         ("initializationMode", "eventMode", "continuousTimeMode", "terminated"),
-        lambda i: i.lib.fmi2GetContinuousStates(i.c, doubles(0, 0, 0, 0), NX),
+        lambda i: i.lib.fmi2GetContinuousStates(i.c, zeros(NX), NX),
     ),
     "fmi2GetDerivatives": (
         ("eventMode", "continuousTimeMode", "terminated"),
-        lambda i: i.lib.fmi2GetDerivatives(i.c, doubles(0, 0, 0, 0), NX),
+        lambda i: i.lib.fmi2GetDerivatives(i.c, zeros(NX), NX),
     ),
     "fmi2GetNominalsOfContinuousStates": (
         ("instantiated", "eventMode", "continuousTimeMode", "terminated"),
-        lambda i: i.lib.fmi2GetNominalsOfContinuousStates(i.c, doubles(0, 0, 0, 0), NX),
+        lambda i: i.lib.fmi2GetNominalsOfContinuousStates(i.c, zeros(NX), NX),
     ),
     # co-simulation functions: in no state of a model-exchange instance
     "fmi2DoStep": ((), lambda i: i.lib.fmi2DoStep(i.c, 0.0, 1.0, 1)),
@@ -172,19 +186,19 @@ def _set_unchanged(i, name):
 BAD = {
     "set_time_nan": ("continuousTimeMode", lambda i: i.lib.fmi2SetTime(i.c, float("nan")), ERROR),
     "set_time_inf": ("eventMode", lambda i: i.lib.fmi2SetTime(i.c, float("inf")), ERROR),
-    "set_states_nan": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(50, float("nan"), 60, 0), NX), ERROR),
-    "set_states_inf": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(float("inf"), 0, 60, 0), NX), ERROR),
-    "set_states_nx3": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(50, 0, 60, 0), 3), ERROR),
-    "set_states_nx5": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(50, 0, 60, 0, 1), 5), ERROR),
+    "set_states_nan": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, states(50, float("nan"), 60, 0), NX), ERROR),
+    "set_states_inf": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, states(float("inf"), 0, 60, 0), NX), ERROR),
+    "set_states_nx3": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, states(50, 0, 60, 0), NX - 1), ERROR),
+    "set_states_nx5": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, zeros(NX + 1), NX + 1), ERROR),
     "set_states_null": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, None, NX), ERROR),
-    "set_states_zero_strength": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(0, 0, 60, 0), NX), DISCARD),
-    "set_states_negative_U": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, doubles(50, -1, 60, 0), NX), DISCARD),
-    "get_states_nx5": ("continuousTimeMode", lambda i: i.lib.fmi2GetContinuousStates(i.c, doubles(0, 0, 0, 0, 0), 5), ERROR),
+    "set_states_zero_strength": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, states(0, 0, 60, 0), NX), DISCARD),
+    "set_states_negative_U": ("continuousTimeMode", lambda i: i.lib.fmi2SetContinuousStates(i.c, states(50, -1, 60, 0), NX), DISCARD),
+    "get_states_nx5": ("continuousTimeMode", lambda i: i.lib.fmi2GetContinuousStates(i.c, zeros(NX + 1), NX + 1), ERROR),
     "get_states_null": ("eventMode", lambda i: i.lib.fmi2GetContinuousStates(i.c, None, NX), ERROR),
-    "get_derivatives_nx3": ("continuousTimeMode", lambda i: i.lib.fmi2GetDerivatives(i.c, doubles(0, 0, 0), 3), ERROR),
+    "get_derivatives_nx3": ("continuousTimeMode", lambda i: i.lib.fmi2GetDerivatives(i.c, zeros(NX - 1), NX - 1), ERROR),
     "get_derivatives_null": ("continuousTimeMode", lambda i: i.lib.fmi2GetDerivatives(i.c, None, NX), ERROR),
-    "get_event_indicators_ni1": ("continuousTimeMode", lambda i: i.lib.fmi2GetEventIndicators(i.c, doubles(0), 1), ERROR),
-    "get_event_indicators_ni3": ("continuousTimeMode", lambda i: i.lib.fmi2GetEventIndicators(i.c, doubles(0, 0, 0), 3), ERROR),
+    "get_event_indicators_ni1": ("continuousTimeMode", lambda i: i.lib.fmi2GetEventIndicators(i.c, zeros(NI - 1), NI - 1), ERROR),
+    "get_event_indicators_ni3": ("continuousTimeMode", lambda i: i.lib.fmi2GetEventIndicators(i.c, zeros(NI + 1), NI + 1), ERROR),
     "get_event_indicators_null": ("continuousTimeMode", lambda i: i.lib.fmi2GetEventIndicators(i.c, None, NI), ERROR),
     "get_nominals_null": ("continuousTimeMode", lambda i: i.lib.fmi2GetNominalsOfContinuousStates(i.c, None, NX), ERROR),
     "new_discrete_states_null": ("eventMode", lambda i: i.lib.fmi2NewDiscreteStates(i.c, None), ERROR),
