@@ -30,7 +30,7 @@ impl<M: Model> Instance<M> {
                 self.w.state = State::StepFailed;
                 self.w.last_status = Status::Discard;
                 self.log.discard(format_args!(
-                    "fmi2DoStep: the model stopped at t = {reached} (step from {current_time} to {end}); the simulation is terminated"
+                    "fmi2DoStep: the model stopped at t = {reached:?} (step from {current_time:?} to {end:?}); the simulation is terminated"
                 ));
                 Status::Discard
             }
@@ -52,13 +52,13 @@ impl<M: Model> Instance<M> {
         // two comparisons: false for 0, negative, NaN and +∞
         if !(step > 0.0 && step <= f64::MAX) {
             return Err(self
-                .fail(format_args!("{}: communicationStepSize = {step} must be positive and finite", self.fname(OP))));
+                .fail(format_args!("{}: communicationStepSize = {step:?} must be positive and finite", self.fname(OP))));
         }
         let now = self.w.time;
         // `now` is finite, so NaN and ±∞ fail this comparison too
         if !((current_time - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
             return Err(self.fail(format_args!(
-                "{}: currentCommunicationPoint = {current_time} is not the instance's time {now}",
+                "{}: currentCommunicationPoint = {current_time:?} is not the instance's time {now:?}",
                 self.fname(OP)
             )));
         }
@@ -89,7 +89,7 @@ impl<M: Model> Instance<M> {
             StepOutcome::Error(msg) => {
                 self.w.state = State::Error;
                 self.w.last_status = Status::Error;
-                Err(self.fail(format_args!("{}: step from t = {current_time} by {step} failed: {msg}", self.fname(OP))))
+                Err(self.fail(format_args!("{}: step from t = {current_time:?} by {step:?} failed: {msg}", self.fname(OP))))
             }
         }
     }

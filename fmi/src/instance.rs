@@ -369,7 +369,7 @@ impl<M: Model> Instance<M> {
             }
             Err(msg) => {
                 // `before` is the model's own snapshot of a moment ago
-                if let Err(e) = self.model.restore(&before) {
+                if let Err(e) = self.model.roll_back(&before) {
                     self.w.state = State::Error;
                     return self.fail(format_args!("{}: {msg}; restoring failed: {e}", self.fname(Op::ExitInitializationMode)));
                 }

@@ -187,6 +187,14 @@ pub trait Model: Send + Sized + 'static {
     /// corrupt despite its checksum); the wrapper returns `fmi2Error` with the
     /// reason and the model must be unchanged.
     fn restore(&mut self, snapshot: &Self::Snapshot) -> Result<(), String>;
+    /// Back to this instance's own snapshot of a moment ago: the wrapper's
+    /// roll-back after a refused `fmi2ExitInitializationMode`, to a state of
+    /// initialization mode, whose combination of parameters may be one that
+    /// [`Model::restore`] refuses (it is checked when initialization ends). By
+    /// default `restore`; a model that can tell it is unchanged overrides it.
+    fn roll_back(&mut self, before: &Self::Snapshot) -> Result<(), String> {
+        self.restore(before)
+    }
 
     // ---------- Model Exchange: continuous states and events ----------
 

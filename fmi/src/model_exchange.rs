@@ -164,7 +164,7 @@ impl<M: Model> Instance<M> {
     #[inline(never)]
     fn not_finite(&self, op: Op, what: &str, value: f64) -> Status {
         self.log.discard(format_args!(
-            "{}: {what} = {value} at t = {}: the model is outside its domain (retry with a smaller step)",
+            "{}: {what} = {value:?} at t = {:?}: the model is outside its domain (retry with a smaller step)",
             self.fname(op),
             self.w.time
         ));
@@ -178,7 +178,7 @@ impl<M: Model> Instance<M> {
         }
         if !time.is_finite() {
             return self.fail(format_args!(
-                "{}: time = {time} is not finite; the time was not changed",
+                "{}: time = {time:?} is not finite; the time was not changed",
                 self.fname(Op::SetTime)
             ));
         }
@@ -282,17 +282,17 @@ impl<M: Model> Instance<M> {
         let t = self.w.time;
         let f = self.fname(Op::NewDiscreteStates);
         if states_changed {
-            self.log.event(format_args!("{f}: t = {t}: the continuous states changed"));
+            self.log.event(format_args!("{f}: t = {t:?}: the continuous states changed"));
         } else if inputs_changed || update.derivatives_changed {
             let why = if inputs_changed { "inputs or tunable parameters changed" } else { "the model switched" };
             self.log.event(format_args!(
-                "{f}: t = {t}: {why} in event mode; valuesOfContinuousStatesChanged = true so that the \
+                "{f}: t = {t:?}: {why} in event mode; valuesOfContinuousStatesChanged = true so that the \
                  integrator restarts (the states are unchanged)"
             ));
         }
         if let Some(reason) = &update.terminate {
             self.w.terminated = true;
-            self.log.event(format_args!("{f}: t = {t}: the simulation should end: {reason}"));
+            self.log.event(format_args!("{f}: t = {t:?}: the simulation should end: {reason}"));
         }
         let next = update.next_event_time.filter(|t| t.is_finite());
         let flag = |b: bool| if b { TRUE } else { FALSE };

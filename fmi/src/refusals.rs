@@ -134,14 +134,20 @@ impl<M: Model> Instance<M> {
     #[inline(never)]
     pub(crate) fn out_of_range<V>(&self, op: Op, info: &VarInfo<V>, value: f64) -> Status {
         if !value.is_finite() {
-            return self.refuse_var(op, info, format_args!("{value} is not a finite number"));
+            return self.refuse_var(op, info, format_args!("{value:?} is not a finite number"));
         }
-        let (min, max) = match &self.desc.variables[info.index as usize].kind {
-            Kind::Real(r) => (r.min, r.max),
-            _ => (Some(info.lo), Some(info.hi)),
+        // A Real as its shortest round-trip digits (`1e200`, not 201 digits),
+        // an integer as an integer.
+        let (min, max, show): (_, _, fn(f64) -> String) = match &self.desc.variables[info.index as usize].kind {
+            Kind::Real(r) => (r.min, r.max, |x| format!("{x:?}")),
+            _ => (Some(info.lo), Some(info.hi), |x| format!("{}", x as i64)),
         };
-        let show = |b: Option<f64>| b.map_or("unbounded".to_string(), |b| b.to_string());
-        self.refuse_var(op, info, format_args!("{value} is outside [min, max] = [{}, {}]", show(min), show(max)))
+        let bound = |b: Option<f64>| b.map_or("unbounded".to_string(), show);
+        self.refuse_var(
+            op,
+            info,
+            format_args!("{} is outside [min, max] = [{}, {}]", show(value), bound(min), bound(max)),
+        )
     }
 
     /// An FMI 3.0 integer function for the other kind of variable

@@ -439,7 +439,7 @@ impl<M: Model> Instance<M> {
         }
         match self.model.check_real(var, v) {
             Ok(()) => Ok(Checked::Set(var)),
-            Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v} refused: {msg}"))),
+            Err(msg) => Err(self.refuse_var(OP, info, format_args!("{v:?} refused: {msg}"))),
         }
     }
 

@@ -110,7 +110,7 @@ impl Settings {
 }
 
 /// Everything an FMU state holds.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Snapshot {
     settings: Settings,
     inputs: ArmInputs,
@@ -292,11 +292,15 @@ impl Model for ArmFmu {
         var.set_boolean(self, value)
     }
 
+    /// Settings that made no model when set are tried again with the inputs
+    /// as they are now (an importer may have corrected a posture instead).
     fn exit_initialization(&mut self, _start_time: f64, _log: &Log) -> Result<(), String> {
-        match &self.invalid {
-            Some(reason) => Err(format!("the parameters make no model: {reason}")),
-            None => self.model.loading().map(|_| ()).map_err(|e| e.to_string()),
+        if self.invalid.is_some() {
+            let model = model_from(&self.settings, self.model.inputs(), self.model.state())
+                .map_err(|e| format!("the parameters make no model: {e}"))?;
+            (self.model, self.invalid) = (model, None);
         }
+        self.model.loading().map(|_| ()).map_err(|e| e.to_string())
     }
 
     #[inline]
@@ -329,6 +333,18 @@ impl Model for ArmFmu {
         (candidate.model, candidate.invalid) = (model, None);
         *self = candidate;
         Ok(())
+    }
+
+    /// A refused `exit_initialization` has changed no setting, input or
+    /// state, so the instance is as it was (with settings initialization mode
+    /// still allows, which `restore` would refuse); anything else is restored
+    /// with its checks.
+    fn roll_back(&mut self, before: &Snapshot) -> Result<(), String> {
+        if self.snapshot() == *before {
+            Ok(())
+        } else {
+            self.restore(before)
+        }
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), String> {

@@ -72,7 +72,7 @@ impl<M: Model> Instance<M> {
     fn stopped(&self, current_time: f64, reached: f64, end: f64) -> DoStepResult {
         let early_return = self.early_return_allowed && reached < end;
         self.log.event(format_args!(
-            "fmi3DoStep: the model ended the simulation at t = {reached} (step from {current_time} to {end}): \
+            "fmi3DoStep: the model ended the simulation at t = {reached:?} (step from {current_time:?} to {end:?}): \
              terminateSimulation{}",
             if early_return { ", earlyReturn" } else { "" }
         ));

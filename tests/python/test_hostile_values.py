@@ -1,0 +1,381 @@
+"""Hostile values through the FMU's FMI 2.0 calls: every case reported as a
+wrong answer with fmi2OK, reproduced literally. Each is now an fmi2Error with a
+logged message that names the value and what was expected, and the instance
+is as it was (every variable bit for bit, the time not moved); or, where the
+value is one the model can represent, a finite answer that equals the closed
+form of Eq. 1-3.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import math
+import struct
+from ctypes import byref, c_void_p
+from pathlib import Path
+
+import pytest
+from fmpy.fmi1 import FMICallException
+
+import raw_calls
+from armfmu import paper_case, same_bits
+
+fmi2OK, fmi2Error = 0, 3
+K, R = 1.0 / 60.0, 2.4 / 60.0  # the paper's rates per second (Table 1)
+SHOULDER_MEAN = 75.62  # Table 5, N·m
+
+
+def rust(x: float) -> str:
+    """A double as the FMU's messages write it: its shortest round-trip digits
+    (Rust's `{:?}`: 1e200, 501.0, 1e-300), never hundreds of digits."""
+    return repr(float(x)).replace("e+", "e")
+
+
+def outside(model, name: str, value: float) -> str:
+    """fmi2SetReal's message for a value outside the declared range."""
+    v = model.variables[name]
+    return (f"fmi2SetReal: variable '{name}' (valueReference {v.valueReference}): {rust(value)} is outside "
+            f"[min, max] = [{rust(v.min)}, {rust(v.max)}]; nothing was set")
+
+
+def status_of(call, *args):
+    try:
+        call(*args)
+    except FMICallException as e:
+        return e.status
+    return fmi2OK
+
+
+def refused(inst, call, *args, message: str):
+    """The call returns fmi2Error, logs one error that contains `message`, and
+    changes no variable."""
+    before = inst.snapshot()
+    n = len(inst.messages)
+    assert status_of(call, *args) == fmi2Error
+    errors = [m for _, _, m in inst.errors_logged(n)]
+    assert len(errors) == 1 and message in errors[0], errors
+    assert same_bits(before, inst.snapshot()) == []
+    return errors[0]
+
+
+def in_initialization(make_instance, values=None, **kw):
+    inst = make_instance(**kw)
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.set(values if values is not None else paper_case(2.5, 0))
+    inst.slave.enterInitializationMode()
+    return inst
+
+
+@pytest.fixture
+def stepping(make_instance):
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0))
+    assert inst.step(5.0) == fmi2OK
+    return inst
+
+
+# --------------------------------------------------------------------------
+# a finite input or parameter that overflowed inside the model
+# --------------------------------------------------------------------------
+
+INPUTS = [("qd2", 1e200), ("load_mass", 1e308), ("q1", 1e308)]
+
+
+@pytest.mark.parametrize("interface", ["cs", "me"])
+@pytest.mark.parametrize("name,value", INPUTS, ids=[n for n, _ in INPUTS])
+def test_an_input_that_overflowed_is_refused(make_instance, model, interface, name, value):
+    """qd2 = 1e200 and load_mass = 1e308 made tau1 NaN, read as no load; in posture
+    mode q1 = 1e308 read NaN from fmi2GetReal and fmi2GetContinuousStates."""
+    me = interface == "me"
+    inst = make_instance(model_exchange=me)
+    inst.initialize(paper_case(3.5, 0, strength_mode=1))
+    refused(inst, inst.slave.setReal, [model.vr(name)], [value], message=outside(model, name, value))
+    if me:
+        # the states and derivatives are finite, and the loaded shoulder tires
+        x, dx = (ctypes.c_double * 4)(), (ctypes.c_double * 4)()
+        inst.slave.getContinuousStates(x, 4)
+        inst.slave.getDerivatives(dx, 4)
+        assert all(math.isfinite(a) for a in [*x, *dx]) and dx[0] < 0, (list(x), list(dx))
+    else:
+        assert inst.step(600.0) == fmi2OK
+        # the 3.5 kg mean worker gives out at Table 6's 174.683 s: after 600 s his
+        # shoulder is far below its strength, not at full strength
+        assert inst.get("shoulder.strength") < 0.5 * inst.get("shoulder.strength_max")
+
+
+@pytest.mark.parametrize("name,value", [("gravity", 1e308), ("tool_offset", 1e308), ("body_mass", 501.0),
+                                        ("shoulder.fatigue_rate", 1e308), ("shoulder.strength_mean", 1e-300),
+                                        ("elbow.strength_mean", 1e-300)])
+def test_a_parameter_that_overflowed_is_refused(make_instance, model, name, value):
+    """gravity or tool_offset = 1e308 made the torques NaN; fatigue_rate = 1e308 and
+    strength_mean = 1e-300 made U infinite. The value is shown as given (1e-300,
+    not 300 digits) with the declared range."""
+    inst = in_initialization(make_instance)
+    refused(inst, inst.slave.setReal, [model.vr(name)], [value], message=outside(model, name, value))
+    inst.slave.exitInitializationMode()
+    assert inst.step(1.0) == fmi2OK
+
+
+@pytest.mark.parametrize("qd2", [0.0, 200.0], ids=["still", "fastest"])
+def test_the_largest_values_in_range_give_a_finite_load(make_instance, model, qd2):
+    """The body, gravity, tool offset and tool mass at the top of their ranges,
+    the shoulder still or at its fastest (qd2 = 200 rad/s): the torques are
+    finite, the load is the flexion torque (not zero) and the joint tires by
+    the closed forms x = e^{-k f t}, U = (e^{2 k f t} - 1)/(2 k)."""
+    values = paper_case(0.0, 0, qd2=qd2)
+    for name in ("body_mass", "gravity", "tool_offset", "load_mass"):
+        values[name] = float(model.variables[name].max)
+    inst = make_instance()
+    inst.initialize(values)
+    taus = [inst.get(f"tau{i}") for i in range(1, 6)]
+    load = inst.get("shoulder.load")
+    assert all(math.isfinite(t) for t in taus), taus
+    assert taus[0] < 0 and load == -taus[0]
+    f = load / inst.get("shoulder.strength_max")
+    h = 1e-3
+    assert inst.step(h) == fmi2OK
+    x = inst.get("shoulder.strength") / inst.get("shoulder.strength_max")
+    assert x == pytest.approx(math.exp(-K * f * h), rel=1e-12)
+    assert inst.get("shoulder.U") == pytest.approx(math.expm1(2 * K * f * h) / (2 * K), rel=1e-12)
+    assert inst.get("shoulder.exhausted") is True
+
+
+# --------------------------------------------------------------------------
+# overflowing steps
+# --------------------------------------------------------------------------
+
+def test_a_step_of_1e308_s_is_refused(stepping):
+    """fmi2DoStep(0, 1e308) then (1e308, 1e308) gave fmi2OK, time infinite, U
+    infinite and strength 0. Loaded, the first step would take the capacity
+    below the smallest double; the second ends beyond the largest time."""
+    t = stepping.time
+    refused(stepping, stepping.slave.doStep, t, 1e308,
+            message=f"fmi2DoStep: step from t = {rust(t)} by 1e308 refused: the shoulder capacity Γcem/Γmax = 0.0 is "
+                    "outside [2.2250738585072014e-308, 1.0]; nothing was changed")
+    stepping.set({"resting": True})  # a resting step moves no state: only the time can overflow
+    assert stepping.step(1e308) == fmi2OK
+    refused(stepping, stepping.slave.doStep, stepping.time, 1e308,
+            message=f"fmi2DoStep: the step from {rust(stepping.time)} by 1e308 ends beyond the largest time "
+                    "representable")
+    assert math.isfinite(stepping.slave.getRealStatus(2))
+
+
+def test_an_external_moment_of_1e12_is_refused_and_the_largest_one_leaves_u_finite(make_instance, model):
+    """An external moment of 1e12 N·m for 1 s left U infinite for good (600 s of
+    rest later the strength was back, U not). 1e12 is beyond the declared range;
+    the largest moment in range, for 1 s, gives the closed forms of Eq. 1-3:
+    x = e^{-k f}, U = (e^{2 k f} - 1)/(2 k); 600 s of rest, x = 1 - (1 - x1) e^{-600 R}
+    and U unchanged (dU/dt = 0 at rest)."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, load_source=2))
+    v = model.variables["shoulder.torque"]
+    refused(inst, inst.slave.setReal, [v.valueReference], [1e12], message=outside(model, "shoulder.torque", 1e12))
+    top = float(v.max)
+    inst.set({"shoulder.torque": top})
+    assert inst.step(1.0) == fmi2OK
+    f = top / SHOULDER_MEAN
+    x1, u1 = math.exp(-K * f), math.expm1(2 * K * f) / (2 * K)
+    assert inst.get("shoulder.strength") == pytest.approx(SHOULDER_MEAN * x1, rel=1e-12)
+    assert inst.get("shoulder.U") == pytest.approx(u1, rel=1e-12)
+    inst.set({"resting": True})
+    assert inst.step(600.0) == fmi2OK
+    x = 1 - (1 - x1) * math.exp(-600 * R)
+    assert inst.get("shoulder.strength") == pytest.approx(SHOULDER_MEAN * x, rel=1e-12)
+    assert inst.get("shoulder.U") == pytest.approx(u1, rel=1e-12)
+
+
+def test_a_step_that_would_overflow_u_is_refused(make_instance):
+    """Within the step's range, a loaded step long enough for U to pass the
+    largest double (2 k f t > ln(2 k DBL_MAX) = 706.4) is refused and changes nothing."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0))
+    f = inst.get("shoulder.load") / inst.get("shoulder.strength_max")
+    t_max = math.log(2 * K * 1.7976931348623157e308) / (2 * K * f)
+    refused(inst, inst.slave.doStep, 0.0, 2 * t_max, message="U")
+    assert inst.step(0.5 * t_max) == fmi2OK
+    assert math.isfinite(inst.get("shoulder.U"))
+
+
+# --------------------------------------------------------------------------
+# errors where they arise: a posture without strength, in the setter
+# --------------------------------------------------------------------------
+
+def _posture_refusal(message: str, value: float) -> float:
+    """The regression strength a refusal of q4 = value names (negative)."""
+    head = f"fmi2SetReal: variable 'q4' (valueReference 3): {rust(value)} refused: invalid regression strength = "
+    tail = ": expected a finite number > 0; nothing was set"
+    assert message.startswith(head) and message.endswith(tail), message
+    return float(message[len(head):-len(tail)])
+
+
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_a_posture_without_strength_is_refused_by_the_setter(make_instance, model, interface):
+    """In posture mode a q4 within its range whose regression strength is not
+    positive (a full turn, 6.28 rad) was accepted by fmi2SetReal and failed in
+    the next fmi2DoStep: now the setter refuses it, and the model steps on."""
+    inst = make_instance(model_exchange=interface == "me")
+    inst.initialize(paper_case(2.5, 0, strength_mode=1))
+    vr = model.vr("q4")
+    before = inst.snapshot()
+    n = len(inst.messages)
+    assert status_of(inst.slave.setReal, [vr], [6.28]) == fmi2Error
+    [message] = [m for _, _, m in inst.errors_logged(n)]
+    assert _posture_refusal(message, 6.28) < 0
+    assert same_bits(before, inst.snapshot()) == []
+    if interface == "cs":
+        assert inst.step(1.0) == fmi2OK
+
+
+def test_a_posture_set_before_posture_mode_is_refused_when_initialization_ends(make_instance, model):
+    """The same q4 set while the strength is fixed (where it is harmless), then
+    posture mode chosen: a combination, refused by fmi2ExitInitializationMode
+    with a message, the instance left in initialization mode to be corrected."""
+    inst = make_instance()
+    inst.slave.setupExperiment(startTime=0.0)
+    inst.set(paper_case(2.5, 0, q4=6.28))
+    inst.slave.enterInitializationMode()
+    inst.set({"strength_mode": 1})
+    n = len(inst.messages)
+    assert status_of(inst.slave.exitInitializationMode) == fmi2Error
+    [message] = [m for _, _, m in inst.errors_logged(n)]
+    head = "fmi2ExitInitializationMode: the parameters make no model: invalid regression strength = "
+    tail = ": expected a finite number > 0; still in initializationMode"
+    assert message.startswith(head) and message.endswith(tail), message
+    assert float(message[len(head):-len(tail)]) < 0
+    inst.set({"q4": -math.pi / 2})
+    inst.slave.exitInitializationMode()
+    assert inst.step(1.0) == fmi2OK
+
+
+# --------------------------------------------------------------------------
+# FMU states restored exactly or refused
+# --------------------------------------------------------------------------
+
+def test_a_state_saved_in_initialization_mode_is_restored_exactly(make_instance, model):
+    """Saved in initialization mode with body_mass 501 (now refused at once), set
+    to 90 and restored: OK with no message, and body_mass still read 90."""
+    vr = model.vr("body_mass")
+    inst = in_initialization(make_instance)
+    refused(inst, inst.slave.setReal, [vr], [501.0], message=outside(model, "body_mass", 501.0))
+    inst.slave.setReal([vr], [500.0])
+    state = inst.slave.getFMUstate()
+    inst.slave.setReal([vr], [90.0])
+    n = len(inst.messages)
+    assert status_of(inst.slave.setFMUstate, state) == fmi2OK
+    assert inst.errors_logged(n) == []
+    assert inst.get("body_mass") == 500.0
+    inst.slave.freeFMUstate(state)
+    inst.slave.exitInitializationMode()
+    assert inst.step(1.0) == fmi2OK
+
+
+def test_a_state_whose_parameters_make_no_model_is_refused(make_instance, model):
+    """Saved in initialization mode with a combination that makes no model (z = -4
+    with an SD of 20: Γmax < 0), corrected, then restored: fmi2Error with a
+    message, and the corrected instance as it was (it then initializes)."""
+    inst = in_initialization(make_instance, paper_case(2.5, -4))
+    sd = model.vr("shoulder.strength_sd")
+    inst.slave.setReal([sd], [20.0])
+    state = inst.slave.getFMUstate()
+    inst.slave.setReal([sd], [10.0])
+    refused(inst, inst.slave.setFMUstate, state,
+            message=NO_MODEL + f"invalid strength mean + z·SD = {rust(SHOULDER_MEAN - 4 * 20.0)}: expected a positive strength "
+                               "(mean + z·SD > 0); nothing was changed")
+    assert inst.get("shoulder.strength_sd") == 10.0
+    inst.slave.freeFMUstate(state)
+    inst.slave.exitInitializationMode()
+    assert inst.step(1.0) == fmi2OK
+
+
+def _with_valid_checksum(blob: bytes) -> bytes:
+    """The serialized state with its FNV-1a 64 checksum recomputed (the format
+    of docs/fmu.md: the last 8 bytes are the checksum of every byte before)."""
+    h = 0xCBF29CE484222325
+    for b in blob[:-8]:
+        h = ((h ^ b) * 0x100000001B3) & 0xFFFFFFFFFFFFFFFF
+    return blob[:-8] + struct.pack("<Q", h)
+
+
+def _replace_double(blob: bytes, old: float, new: float) -> bytes:
+    old_b, new_b = struct.pack("<d", old), struct.pack("<d", new)
+    assert blob.count(old_b) == 1, f"{old!r} is not once in the state"
+    return _with_valid_checksum(blob.replace(old_b, new_b))
+
+
+BODY_MASS = 71.3125  # a body mass whose bits occur once in the state
+
+
+@pytest.fixture
+def saved(make_instance):
+    """An instance 5 s into the 3.5 kg case (body mass 71.3125 kg) and its
+    serialized state."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0, body_mass=BODY_MASS))
+    assert inst.step(5.0) == fmi2OK
+    state = inst.slave.getFMUstate()
+    blob = bytes(inst.slave.serializeFMUstate(state))
+    inst.slave.freeFMUstate(state)
+    assert _with_valid_checksum(blob) == blob  # the checksum as documented
+    return inst, blob
+
+
+RESTORE = "fmi2SetFMUstate: the FMU state cannot be restored: "
+NO_MODEL = RESTORE + "its parameters, inputs and state make no model: "
+CAPACITY = "the shoulder capacity Γcem/Γmax = {} is outside [2.2250738585072014e-308, 1.0]; nothing was changed"
+CORRUPT = {
+    "capacity NaN": ("capacity", math.nan, NO_MODEL + CAPACITY.format("NaN")),
+    "capacity -1": ("capacity", -1.0, NO_MODEL + CAPACITY.format("-1.0")),
+    "capacity 2": ("capacity", 2.0, NO_MODEL + CAPACITY.format("2.0")),
+    "capacity 0": ("capacity", 0.0, NO_MODEL + CAPACITY.format("0.0")),
+    "body_mass -5": ("body_mass", -5.0, RESTORE + "body_mass = -5.0 is outside [1.0, 500.0]; nothing was changed"),
+    "body_mass 1e308": ("body_mass", 1e308, RESTORE + "body_mass = 1e308 is outside [1.0, 500.0]; nothing was changed"),
+}
+
+
+@pytest.mark.parametrize("case", list(CORRUPT), ids=list(CORRUPT))
+def test_a_corrupt_state_with_a_valid_checksum_is_refused(saved, case):
+    """Such states deserialized and set with fmi2OK: time jumped, the model stayed
+    as it was. Now fmi2SetFMUstate refuses them with a message, the instance's
+    variables and time as they were."""
+    inst, blob = saved
+    what, value, message = CORRUPT[case]
+    # the shoulder's JointState is (capacity, U): the capacity is the double before U
+    u = inst.get("shoulder.U")
+    if what == "capacity":
+        at = blob.index(struct.pack("<d", u)) - 8
+        old = struct.unpack("<d", blob[at:at + 8])[0]
+        assert 0 < old < 1 and old == pytest.approx(inst.get("shoulder.strength") / inst.get("shoulder.strength_max"))
+    else:
+        old = BODY_MASS
+    assert inst.step(10.0) == fmi2OK  # the instance moves on from the saved state
+    bad = _replace_double(blob, old, value)
+    state = inst.slave.deSerializeFMUstate(bad)
+    refused(inst, inst.slave.setFMUstate, state, message=message)
+    inst.slave.freeFMUstate(state)
+    assert inst.step(1.0) == fmi2OK  # at the instance's own time, not the saved one
+
+
+# --------------------------------------------------------------------------
+# smaller: a parameter reads back its bits; no silent fall-back to built-ins
+# --------------------------------------------------------------------------
+
+def test_the_shoulder_angle_offset_reads_back_its_bits(make_instance, model):
+    """Kept in degrees, 0.1 rad read back 0.10000000000000002."""
+    inst = in_initialization(make_instance)
+    inst.slave.setReal([model.vr("strength.shoulder_angle_offset")], [0.1])
+    assert inst.get("strength.shoulder_angle_offset").hex() == (0.1).hex()
+    inst.slave.exitInitializationMode()
+    assert inst.get("strength.shoulder_angle_offset").hex() == (0.1).hex()
+
+
+def test_a_resource_directory_that_does_not_exist_is_refused(model, tmp_path):
+    """It fell back silently to the built-in coefficients: now fmi2Instantiate
+    returns NULL and logs why."""
+    lib = raw_calls.prototypes(ctypes.CDLL(model.library_path))
+    messages = []
+    cb = raw_calls.make_callbacks(lambda env, name, status, cat, msg: messages.append((status, msg.decode())))
+    missing = (tmp_path / "no such directory").as_uri().encode()
+    c = lib.fmi2Instantiate(b"x", 1, model.guid.encode(), missing, ctypes.cast(byref(cb), c_void_p), 0, 1)
+    assert not c
+    errors = [m for s, m in messages if s >= fmi2Error]
+    assert len(errors) == 1 and "strength_coefficients.json" in errors[0], messages
