@@ -286,6 +286,32 @@ def test_a_command_refuses_a_directory_where_its_file_goes(command_case, tmp_pat
     assert time.monotonic() - t0 < 30  # refused before the work (each study takes longer under load, not this)
 
 
+def unwritable_parent(tmp_path: Path) -> Path:
+    """A directory in which no directory can be made: /sys for root (whom file
+    modes do not stop), else a directory of mode 0500."""
+    if os.geteuid() == 0:
+        return Path("/sys")
+    parent = tmp_path / "read-only"
+    parent.mkdir()
+    parent.chmod(0o500)
+    return parent
+
+
+def test_a_command_refuses_an_unwritable_out_before_the_work(command_case, tmp_path, capsys):
+    """An --out where nothing can be written was found only after the whole
+    study ran: now before it (exit code 2, one line), the writer never reached
+    and nothing left behind."""
+    name, args, inject, _ = command_case
+    parent = unwritable_parent(tmp_path)
+    inject(OSError(5, "the work ran and reached a writer"))
+    before = sorted(os.listdir(parent))
+    code, err = run(args, parent / "armfatigue-out", capsys)
+    assert code == 2 and err.count("\n") == 1, err
+    assert err.startswith(f"armfatigue {name}: error: --out {parent / 'armfatigue-out'}: cannot write in {parent}: "), err
+    assert "reached a writer" not in err
+    assert sorted(os.listdir(parent)) == before
+
+
 def test_a_command_replaces_its_last_result(command_case, tmp_path, capsys):
     name, args, _, report = command_case
     out = tmp_path / "out"
