@@ -529,10 +529,13 @@ fn do_step_argument_checks() {
         assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, t + 0.1, 0.1, 0));
         assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, t - 1e-6, 0.1, 0));
         assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, f64::NAN, 0.1, 0));
+        // the documented tolerance, 1e-9 · max(1, |t|) (docs/fmu.md), at |t| < 1: just beyond it
+        assert!(t < 1.0);
+        assert_refused(&f, "currentCommunicationPoint", || fmi2DoStep(f.c, t + 1.5e-9, 0.1, 0));
         assert_eq!(state(&f), State::StepComplete);
-        // within the documented tolerance (1e-9 relative, max(1, |t|))
-        assert_eq!(fmi2DoStep(f.c, t + 1e-12, 0.25, 0), Status::Ok);
-        assert_eq!(time(&f), t + 1e-12 + 0.25);
+        // and just within it
+        assert_eq!(fmi2DoStep(f.c, t + 0.5e-9, 0.25, 0), Status::Ok);
+        assert_eq!(time(&f), t + 0.5e-9 + 0.25);
     }
 }
 
