@@ -379,3 +379,45 @@ def test_a_resource_directory_that_does_not_exist_is_refused(model, tmp_path):
     assert not c
     errors = [m for s, m in messages if s >= fmi2Error]
     assert len(errors) == 1 and "strength_coefficients.json" in errors[0], messages
+
+
+# --------------------------------------------------------------------------
+# every Real parameter and input at the ends of its range
+# --------------------------------------------------------------------------
+
+ENDS = [v for v in __import__("armfmu").declared_variables()
+        if v.type == "Real" and v.causality in ("parameter", "input")]
+
+
+@pytest.mark.parametrize("name", [v.name for v in ENDS])
+def test_every_end_of_a_range_gives_finite_outputs_or_an_error(model, make_instance, name):
+    """At its min, its max (and the smallest doubles above a min of 0), in
+    posture mode with the arm's loads and in fixed mode with external moments:
+    initialization refuses the value with a message, or steps of 1 s, 600 s and
+    10^5 s each give every Real output finite, or are refused with a message
+    and change nothing. Never a NaN or an infinity with fmi2OK."""
+    v = model.variables[name]
+    lo, hi = float(v.min), float(v.max)
+    values = [lo, hi] + ([5e-324, 1e-300] if lo == 0.0 else [])
+    outputs = [o for o in model.md.modelVariables if o.type == "Real" and o.causality in ("output", "local")]
+    for mode, source in ((1, 1), (2, 2)):
+        for x in values:
+            inst = make_instance()
+            inst.slave.setupExperiment(startTime=0.0)
+            inst.set(paper_case(3.5, 0, strength_mode=mode, load_source=source))
+            inst.slave.enterInitializationMode()
+            n = len(inst.messages)
+            if status_of(inst.slave.setReal, [v.valueReference], [x]) != fmi2OK or \
+                    status_of(inst.slave.exitInitializationMode) != fmi2OK:
+                assert inst.errors_logged(n), f"{name} = {x!r} refused without a message"
+                continue
+            for h in (1.0, 600.0, 1e5):
+                before, n = inst.snapshot(), len(inst.messages)
+                status = inst.step(h)
+                if status != fmi2OK:
+                    assert status == fmi2Error and inst.errors_logged(n), (name, x, h, status)
+                    assert same_bits(before, inst.snapshot()) == []
+                    break
+                got = inst.slave.getReal([o.valueReference for o in outputs])
+                bad = [o.name for o, y in zip(outputs, got) if not math.isfinite(y)]
+                assert bad == [], f"{name} = {x!r}, mode {mode}, source {source}, after {h} s: {bad} not finite"
