@@ -7,7 +7,7 @@ use std::ffi::c_int;
 use super::arm_types::{check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
 use super::joint::AfJointState;
 use super::ranges::{AF_MAX_SHIFT_HOLES, ANGLE, DURATION, POSITIVE_DURATION};
-use super::{computed_finite, guard, input, input_array, invalid, null, output, show, AfStatus, Failure, Outcome};
+use super::{computed_finite, guard, input, input_array, invalid, null, output, show, AfStatus, Failure};
 use crate::arm::dynamics::ExternalLoads;
 use crate::arm::kinematics::JointTrig;
 use crate::arm::torques;
@@ -267,12 +267,12 @@ pub unsafe extern "C" fn af_arm_step(
         let arm = &mut arm.as_mut().ok_or_else(|| null("arm"))?.0;
         POSITIVE_DURATION.check("dt", dt)?;
         let elapsed = atomically(arm, |arm| {
-            let elapsed = match arm.step(dt, stop_at_exhaustion != 0)? {
+            // A step after which a state is not representable is refused by
+            // the model (ArmModel::step), the joint and the quantity named.
+            Ok(match arm.step(dt, stop_at_exhaustion != 0)? {
                 StepOutcome::Completed => dt,
                 StepOutcome::Exhausted { elapsed, .. } => elapsed,
-            };
-            representable(arm.state(), &format!("dt = {} s", show(dt)))?;
-            Ok(elapsed)
+            })
         })?;
         if !elapsed_out.is_null() {
             elapsed_out.write(elapsed);
@@ -383,21 +383,3 @@ pub unsafe extern "C" fn af_arm_outputs(arm: *const AfArm, out: *mut AfArmOutput
     })
 }
 
-/// Checks both joints' states after `what` (the failure names the joint).
-fn representable(state: [crate::muscle::fatigue::JointState; 2], what: &str) -> Outcome {
-    for (name, s) in [("shoulder", state[SHOULDER]), ("elbow", state[ELBOW])] {
-        if s.check().is_err() {
-            let (quantity, value) = if s.fatigue_index.is_finite() {
-                ("capacity Γcem/Γmax", s.capacity)
-            } else {
-                ("fatigue index U", s.fatigue_index)
-            };
-            return Err(invalid(format!(
-                "invalid {what}: the {name}'s {quantity} would be {} (the joint is exhausted long before: take a \
-                 shorter step or stop at exhaustion)",
-                show(value)
-            )));
-        }
-    }
-    Ok(())
-}

@@ -769,8 +769,7 @@ static void test_hostile_values(void)
     REFUSED_PARAMETER(endurance_cap, 1e9, "invalid endurance_cap = 1e9: expected 0 < endurance_cap <= 1e7 s");
     REFUSED_PARAMETER(body_mass, 1e308, "invalid body_mass = 1e308: expected 0 < body_mass <= 500 kg");
     /* A strength in range whose load ratio overflows: Gamma / 1e-300 squared. */
-    REFUSED_PARAMETER(shoulder_mean, 1e-300,
-                      "invalid stress index = inf: expected a finite number (the inputs and parameters overflow the model)");
+    REFUSED_PARAMETER(shoulder_mean, 1e-300, "stress_index would be inf: the model overflows (no finite result)");
 
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in);
@@ -827,8 +826,7 @@ static void test_hostile_values(void)
     x = SENTINEL;
     REFUSED(af_arm_step(arm, 1e308, 0, &x), "af_arm_step", "invalid dt = 1e308: expected 0 < dt <= 1e7 s");
     REFUSED(af_arm_step(arm, 8e4, 0, &x), "af_arm_step",
-            "invalid dt = 80000 s: the shoulder's fatigue index U would be inf (the joint is exhausted long "
-            "before: take a shorter step or stop at exhaustion)");
+            "the shoulder fatigue index U = inf is outside [0.0, 1.7976931348623157e308]");
     CHECK(x == SENTINEL);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(same_outputs(&out, &before));
