@@ -26,7 +26,7 @@
 use crate::description::{BaseType, Causality, Kind, ModelDescription, Variability};
 use crate::instance::Instance;
 use crate::lookup::Lookup;
-use crate::model::Model;
+use crate::model::{Model, Value};
 use crate::state_machine::{Interface, Op, State};
 use crate::types::{EventInfo, Status, FALSE, TRUE};
 use std::os::raw::c_int;
@@ -49,13 +49,27 @@ pub(crate) struct Continuous<V> {
     /// The states at the start of the event mode, or at the last `fmi2NewDiscreteStates`.
     baseline: Vec<f64>,
     /// The values settable in event mode (inputs, tunable parameters), as they
-    /// were when event mode began or at the last `fmi2NewDiscreteStates`.
-    settable: Vec<(V, BaseType, u64)>,
+    /// were when event mode began or at the last `fmi2NewDiscreteStates`, with
+    /// their positions in `ModelDescription::variables`.
+    settable: Vec<(V, BaseType, u32, u64)>,
+    /// The same values as they were when the last event mode began (the
+    /// left limits of the changes made in it).
+    event_start: Vec<u64>,
+    /// The time at which the last event mode was left (NaN before that, and
+    /// after an FMU state was restored).
+    event_time: f64,
 }
 
 impl<V> Default for Continuous<V> {
     fn default() -> Self {
-        Continuous { states: Vec::new(), nominals: Vec::new(), baseline: Vec::new(), settable: Vec::new() }
+        Continuous {
+            states: Vec::new(),
+            nominals: Vec::new(),
+            baseline: Vec::new(),
+            settable: Vec::new(),
+            event_start: Vec::new(),
+            event_time: f64::NAN,
+        }
     }
 }
 
@@ -74,7 +88,7 @@ impl<V: Copy> Continuous<V> {
             }
         }
         c.baseline = vec![f64::NAN; c.states.len()];
-        for v in &desc.variables {
+        for (index, v) in desc.variables.iter().enumerate() {
             let watched = v.causality == Causality::Input
                 || (v.causality == Causality::Parameter && v.variability == Variability::Tunable);
             let table = match v.base_type() {
@@ -83,9 +97,10 @@ impl<V: Copy> Continuous<V> {
                 BaseType::Boolean => &vars.boolean,
             };
             if let Some(info) = table.get(v.value_reference).filter(|_| watched) {
-                c.settable.push((info.var, v.base_type(), u64::MAX));
+                c.settable.push((info.var, v.base_type(), index as u32, u64::MAX));
             }
         }
+        c.event_start = vec![u64::MAX; c.settable.len()];
         c
     }
 }
@@ -102,6 +117,27 @@ impl<M: Model> Instance<M> {
         self.w.state = State::EventMode;
         self.remember_states();
         self.remember_settable();
+        let c = &mut self.continuous;
+        for (start, &(_, _, _, now)) in c.event_start.iter_mut().zip(&c.settable) {
+            *start = now;
+        }
+    }
+
+    /// Whether `value`, given in continuous-time mode for the variable at
+    /// `index` of the description, is the value it had when the last event
+    /// mode began, and the time is still that event's: the left limit of a
+    /// change the importer made in event mode (fmpy's CVode root function
+    /// interpolates its input signal from the left at the event time). From
+    /// the event on the value set in event mode holds.
+    pub(crate) fn stale_at_event(&self, index: u32, value: Value) -> bool {
+        let c = &self.continuous;
+        let bits = match value {
+            Value::Real(v) => v.to_bits(),
+            Value::Integer(v) => v as u32 as u64,
+            Value::Boolean(v) => u64::from(v),
+        };
+        self.w.time.to_bits() == c.event_time.to_bits()
+            && c.settable.iter().zip(&c.event_start).any(|(&(_, _, i, _), &start)| i == index && start == bits)
     }
 
     /// After `fmi2SetFMUstate`: the restored states are the new reference.
@@ -109,13 +145,14 @@ impl<M: Model> Instance<M> {
         if self.interface == Interface::ModelExchange {
             self.remember_states();
             self.remember_settable();
+            self.continuous.event_time = f64::NAN;
         }
     }
 
     /// The settable values into their reference; `true` if any differs from the one before.
     fn remember_settable(&mut self) -> bool {
         let mut changed = false;
-        for (var, base_type, before) in self.continuous.settable.iter_mut() {
+        for (var, base_type, _, before) in self.continuous.settable.iter_mut() {
             let now = match base_type {
                 BaseType::Real => self.model.get_real(var).map(f64::to_bits),
                 BaseType::Integer => self.model.get_integer(var).map(|v| v as u32 as u64),
@@ -313,6 +350,7 @@ impl<M: Model> Instance<M> {
             return s;
         }
         self.w.state = State::ContinuousTimeMode;
+        self.continuous.event_time = self.w.time;
         Status::Ok
     }
 

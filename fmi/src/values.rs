@@ -309,9 +309,9 @@ impl<M: Model> Instance<M> {
     /// The first checks of every `fmi2Set*` element: a known value reference,
     /// settable in this state (state `bit`, see `set_bit`). The variable's
     /// table entry and the model's handle, borrowed from `table`; `None` for a
-    /// discrete input set in continuous-time mode to the value it has, which
-    /// `unchanged` tells (see `continuous_time_input`); `harmless` asks the
-    /// model whether a change of one in that mode moves no state.
+    /// discrete input set in continuous-time mode to a value that leaves it as
+    /// it is, which `unchanged` tells and `continuous_time_input` decides;
+    /// `value` is the one given.
     #[inline(always)]
     fn settable<'v>(
         &self,
@@ -320,8 +320,8 @@ impl<M: Model> Instance<M> {
         base_type: BaseType,
         bit: u8,
         vr: u32,
+        value: Value,
         unchanged: impl FnOnce(&M::Var) -> bool,
-        harmless: impl FnOnce(&M::Var) -> bool,
     ) -> Result<Option<(&'v VarInfo<M::Var>, &'v M::Var)>, Status> {
         let Some(info) = table.get(vr) else {
             return Err(self.not_in_table(op, base_type, vr));
@@ -329,7 +329,7 @@ impl<M: Model> Instance<M> {
         if info.settable & bit != 0 {
             return Ok(Some((info, &info.var)));
         }
-        match self.continuous_time_input(op, info, bit, || unchanged(&info.var), || harmless(&info.var)) {
+        match self.continuous_time_input(op, info, bit, value, || unchanged(&info.var)) {
             Some(true) => Ok(Some((info, &info.var))),
             Some(false) => Ok(None),
             None => Err(self.not_settable(op, info.index, info.settable)),
@@ -353,11 +353,14 @@ impl<M: Model> Instance<M> {
     /// set in continuous-time mode. The standard does not allow the call, but
     /// importers make it: fmpy's CVode re-applies every input inside its root
     /// function, the FMI Compliance Checker sets every input each step.
-    /// `Some(false)`: the value given is the one the input has, nothing to
-    /// set; `Some(true)`: the model says the change moves no continuous state
-    /// ([`Model::continuous_time_change_harmless`]), so it is set at once.
-    /// Both are logged in the category `logEvents` only. `None`: refused
-    /// (`fmi2Error`), a change that would move a state.
+    /// `Some(false)`, nothing to set: the value given is the one the input has
+    /// (`unchanged`), or the call comes at the time of the last event with the
+    /// value the input had before that event ([`Instance::stale_at_event`]:
+    /// the importer's left limit of the change it made in event mode, which
+    /// holds from the event on). `Some(true)`: the model says the change moves
+    /// no continuous state ([`Model::continuous_time_change_harmless`]), so it
+    /// is set at once. All three are logged in the category `logEvents` only.
+    /// `None`: refused (`fmi2Error`), a change that would move a state.
     #[cold]
     #[inline(never)]
     fn continuous_time_input(
@@ -365,8 +368,8 @@ impl<M: Model> Instance<M> {
         op: Op,
         info: &VarInfo<M::Var>,
         bit: u8,
+        value: Value,
         unchanged: impl FnOnce() -> bool,
-        harmless: impl FnOnce() -> bool,
     ) -> Option<bool> {
         let v = &self.desc.variables[info.index as usize];
         let discrete_input = bit == set_bit(State::ContinuousTimeMode)
@@ -384,7 +387,15 @@ impl<M: Model> Instance<M> {
             ));
             return Some(false);
         }
-        if harmless() {
+        if self.stale_at_event(info.index, value) {
+            self.log.event(format_args!(
+                "{name}: discrete input '{}' (valueReference {vr}) set in {state} at t = {}, the time of the \
+                 last event, to the value it had before that event: the value set in event mode holds",
+                v.name, self.w.time
+            ));
+            return Some(false);
+        }
+        if self.model.continuous_time_change_harmless(&info.var, value) {
             self.log.event(format_args!(
                 "{name}: discrete input '{}' (valueReference {vr}) changed in {state}: the model moves no \
                  continuous state for it, so it is set now",
@@ -426,8 +437,7 @@ impl<M: Model> Instance<M> {
     ) -> Result<Checked<'v, M::Var>, Status> {
         const OP: Op = Op::SetReal;
         let unchanged = move |var: &M::Var| self.model.get_real(var) == Some(v);
-        let harmless = move |var: &M::Var| self.model.continuous_time_change_harmless(var, Value::Real(v));
-        let Some((info, var)) = self.settable(table, OP, BaseType::Real, bit, vr, unchanged, harmless)? else {
+        let Some((info, var)) = self.settable(table, OP, BaseType::Real, bit, vr, Value::Real(v), unchanged)? else {
             return Ok(Checked::PassOver);
         };
         if self.model.holds_real(var, v) {
@@ -466,8 +476,8 @@ impl<M: Model> Instance<M> {
             }
         }
         let unchanged = move |var: &M::Var| self.model.get_integer(var) == Some(v);
-        let harmless = move |var: &M::Var| self.model.continuous_time_change_harmless(var, Value::Integer(v));
-        let Some((info, var)) = self.settable(table, op, BaseType::Integer, bit, vr, unchanged, harmless)? else {
+        let Some((info, var)) = self.settable(table, op, BaseType::Integer, bit, vr, Value::Integer(v), unchanged)?
+        else {
             return Ok(Checked::PassOver);
         };
         if self.model.holds_integer(var, v) {
@@ -498,9 +508,9 @@ impl<M: Model> Instance<M> {
         const OP: Op = Op::SetBoolean;
         let v = v.truth();
         let unchanged = move |var: &M::Var| self.model.get_boolean(var) == Some(v);
-        let harmless = move |var: &M::Var| self.model.continuous_time_change_harmless(var, Value::Boolean(v));
         let vr = vr.wrapping_sub(OFF);
-        let Some((info, var)) = self.settable(table, OP, BaseType::Boolean, bit, vr, unchanged, harmless)? else {
+        let Some((info, var)) = self.settable(table, OP, BaseType::Boolean, bit, vr, Value::Boolean(v), unchanged)?
+        else {
             return Ok(Checked::PassOver);
         };
         if self.model.holds_boolean(var, v) {

@@ -550,3 +550,46 @@ fn states_and_derivatives_are_the_cosimulation_variables() {
     assert_eq!(indicators(&f), [0.6 - 0.1, 10.0 - 0.6]);
     assert_eq!(get_r(&f, vr::Y), 0.6); // outputs follow the states the importer set
 }
+
+/// The left limit of an event-mode change, set in continuousTimeMode at the
+/// event's time (fmpy's CVode root function interpolates its input signal from
+/// the left there): passed over, logged under logEvents, the event-mode value
+/// holds; the same value once the time has moved on is a change (applied,
+/// `enable` being harmless); after an FMU state is restored nothing is taken
+/// for stale.
+#[test]
+fn the_value_before_an_event_at_its_time_is_passed_over() {
+    let f = reach(S::Cont);
+    assert_eq!(unsafe { fmi2SetDebugLogging(f.c, 1, 0, null()) }, Status::Ok);
+    unsafe {
+        assert_eq!(fmi2SetTime(f.c, 2.5), Status::Ok);
+        assert_eq!(fmi2EnterEventMode(f.c), Status::Ok);
+    }
+    assert_eq!(set_b(&f, vr::ENABLE, false), Status::Ok); // `enable` starts true
+    assert_eq!(new_discrete_states(&f).values_of_continuous_states_changed, 1);
+    unsafe { assert_eq!(fmi2EnterContinuousTimeMode(f.c), Status::Ok) };
+    let before = f.bytes();
+    f.clear();
+    assert_eq!(set_b(&f, vr::ENABLE, true), Status::Ok, "{}", f.last_error());
+    assert!(!get_b(&f, vr::ENABLE), "the event-mode value holds at the event's time");
+    assert_eq!(f.bytes(), before);
+    let events = event_messages(&f);
+    assert!(events.len() == 1 && events[0].contains("the value it had before that event"), "{events:?}");
+    assert!(f.records().iter().all(|r| r.status == Status::Ok), "{:?}", f.records());
+    // a restored state has no event behind it: the same call is a change (applied)
+    let blob = f.bytes();
+    assert_eq!(restore(&f, &blob), Status::Ok, "{}", f.last_error());
+    assert_eq!(set_b(&f, vr::ENABLE, true), Status::Ok, "{}", f.last_error());
+    assert!(get_b(&f, vr::ENABLE), "no event since the restore: a change, applied");
+    // nor is it stale once the time has moved on past the event
+    assert_eq!(restore(&f, &blob), Status::Ok, "{}", f.last_error());
+    unsafe {
+        assert_eq!(fmi2EnterEventMode(f.c), Status::Ok);
+        assert_eq!(set_b(&f, vr::ENABLE, true), Status::Ok);
+        new_discrete_states(&f);
+        assert_eq!(fmi2EnterContinuousTimeMode(f.c), Status::Ok);
+        assert_eq!(fmi2SetTime(f.c, 2.5 + 1e-9), Status::Ok);
+    }
+    assert_eq!(set_b(&f, vr::ENABLE, false), Status::Ok, "{}", f.last_error());
+    assert!(!get_b(&f, vr::ENABLE), "after the event's time the value is a change");
+}
