@@ -329,10 +329,9 @@ impl<M: Model> Instance<M> {
         if info.settable & bit != 0 {
             return Ok(Some((info, &info.var)));
         }
-        match self.continuous_time_input(op, info, bit, value, || unchanged(&info.var)) {
-            Some(true) => Ok(Some((info, &info.var))),
-            Some(false) => Ok(None),
-            None => Err(self.not_settable(op, info.index, info.settable)),
+        match self.continuous_time_input(op, info, bit, value, || unchanged(&info.var))? {
+            true => Ok(Some((info, &info.var))),
+            false => Ok(None),
         }
     }
 
@@ -353,14 +352,16 @@ impl<M: Model> Instance<M> {
     /// set in continuous-time mode. The standard does not allow the call, but
     /// importers make it: fmpy's CVode re-applies every input inside its root
     /// function, the FMI Compliance Checker sets every input each step.
-    /// `Some(false)`, nothing to set: the value given is the one the input has
+    /// `Ok(false)`, nothing to set: the value given is the one the input has
     /// (`unchanged`), or the call comes at the time of the last event with the
     /// value the input had before that event ([`Instance::stale_at_event`]:
     /// the importer's left limit of the change it made in event mode, which
-    /// holds from the event on). `Some(true)`: the model says the change moves
+    /// holds from the event on). `Ok(true)`: the model says the change moves
     /// no continuous state ([`Model::continuous_time_change_harmless`]), so it
     /// is set at once. All three are logged in the category `logEvents` only.
-    /// `None`: refused (`fmi2Error`), a change that would move a state.
+    /// Otherwise refused (`fmi2Error`, nothing changed): a change that would
+    /// move a state (the message says to make it an event), or a variable
+    /// that is not a discrete input.
     #[cold]
     #[inline(never)]
     fn continuous_time_input(
@@ -370,13 +371,13 @@ impl<M: Model> Instance<M> {
         bit: u8,
         value: Value,
         unchanged: impl FnOnce() -> bool,
-    ) -> Option<bool> {
+    ) -> Result<bool, Status> {
         let v = &self.desc.variables[info.index as usize];
         let discrete_input = bit == set_bit(State::ContinuousTimeMode)
             && info.settable & set_bit(State::EventMode) != 0
             && v.causality == Causality::Input;
         if !discrete_input {
-            return None;
+            return Err(self.not_settable(op, info.index, info.settable));
         }
         let (name, state) = (self.fname(op), self.state_name());
         let vr = crate::fmi3::value_reference(self.standard, v.base_type(), v.value_reference);
@@ -385,7 +386,7 @@ impl<M: Model> Instance<M> {
                 "{name}: discrete input '{}' (valueReference {vr}) set in {state} to the value it has: nothing to set",
                 v.name
             ));
-            return Some(false);
+            return Ok(false);
         }
         if self.stale_at_event(info.index, value) {
             self.log.event(format_args!(
@@ -393,7 +394,7 @@ impl<M: Model> Instance<M> {
                  last event, to the value it had before that event: the value set in event mode holds",
                 v.name, self.w.time
             ));
-            return Some(false);
+            return Ok(false);
         }
         if self.model.continuous_time_change_harmless(&info.var, value) {
             self.log.event(format_args!(
@@ -401,9 +402,17 @@ impl<M: Model> Instance<M> {
                  continuous state for it, so it is set now",
                 v.name
             ));
-            return Some(true);
+            return Ok(true);
         }
-        None
+        Err(self.refuse_index(
+            op,
+            info.index as usize,
+            format_args!(
+                "discrete input changed in {state}: the change moves a continuous state, so it is an \
+                 event; set it in eventMode ({} first)",
+                self.fname(Op::EnterEventMode)
+            ),
+        ))
     }
 
     /// Whether every element is settable in this state (`bit`) and held by the

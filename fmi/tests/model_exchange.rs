@@ -285,7 +285,7 @@ fn variable_rules_in_event_and_continuous_time_mode() {
     let f = reach(S::Event);
     assert_eq!(set_i(&f, vr::KICK, 1), Status::Ok); // a discrete input in event mode
     let f = reach(S::Cont);
-    assert_refused(&f, "not in state continuousTimeMode", || set_i(&f, vr::KICK, 1));
+    assert_refused(&f, "moves a continuous state, so it is an event; set it in eventMode", || set_i(&f, vr::KICK, 1));
     assert_refused(&f, "only in instantiated, initializationMode and eventMode", || set_r(&f, vr::K, 2.0));
 }
 
@@ -324,7 +324,7 @@ fn discrete_inputs_in_continuous_time_mode() {
     assert_eq!(events.len(), 2, "{events:?}");
     assert!(events[0].contains("'enable'") && events[0].contains("nothing to set"), "{events:?}");
     // a state-moving change is refused, as before
-    assert_refused(&f, "not in state continuousTimeMode", || set_i(&f, vr::KICK, 1));
+    assert_refused(&f, "moves a continuous state, so it is an event; set it in eventMode", || set_i(&f, vr::KICK, 1));
     let k = get_r(&f, vr::K);
     assert_refused(&f, "only in instantiated, initializationMode and eventMode", || set_r(&f, vr::K, k));
     // a harmless change is applied now: der(x) = -a*x without u
