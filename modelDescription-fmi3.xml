@@ -231,8 +231,8 @@
     <Output valueReference="96"/>
     <Output valueReference="2000002"/>
     <Output valueReference="2000003"/>
-    <ContinuousStateDerivative valueReference="80" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 25 26 27 28 29 30 31 32 74 2000000"/>
-    <ContinuousStateDerivative valueReference="81" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 25 26 27 28 29 30 31 32 74 2000000"/>
+    <ContinuousStateDerivative valueReference="80" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 26 27 28 29 30 31 32 74 2000000"/>
+    <ContinuousStateDerivative valueReference="81" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 22 23 24 26 27 28 29 30 31 32 74 2000000"/>
     <ContinuousStateDerivative valueReference="90" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 21 22 23 24 25 26 27 28 29 30 31 32 84 2000000"/>
     <ContinuousStateDerivative valueReference="91" dependencies="0 1 2 3 5 6 7 9 10 11 13 15 17 18 19 21 22 23 24 25 26 27 28 29 30 31 32 84 2000000"/>
     <InitialUnknown valueReference="67"/>

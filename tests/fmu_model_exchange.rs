@@ -125,6 +125,10 @@ fn general_case_at(k: usize) -> Vec<(&'static str, f64)> {
     }
     v.extend([("load_mass", 3.0), ("thrust", 20.0), ("force_x", 4.0), ("force_y", -3.0), ("force_z", 2.5)]);
     v.extend([("shoulder.torque", 17.0), ("elbow.torque", 6.0)]);
+    // the torso tilted and moving: no input is idle by the base's symmetry
+    v.extend([("base.pitch", 0.2), ("base.roll", -0.15), ("base.ax", 0.3), ("base.ay", -0.2), ("base.az", 0.25)]);
+    v.extend([("base.wx", 0.1), ("base.wy", -0.12), ("base.wz", 0.08)]);
+    v.extend([("base.dwx", -0.3), ("base.dwy", 0.2), ("base.dwz", 0.15)]);
     v.extend([("strength_mode", 1.0), ("resting", 0.0)]);
     v
 }
@@ -175,7 +179,7 @@ fn knowns_that_move(case: &[(&'static str, f64)]) -> Vec<Vec<&'static str>> {
         } else if known == "resting" {
             f.set_input(known, 1.0);
         } else {
-            let v = case.iter().find(|(n, _)| *n == known).map(|&(_, v)| v).unwrap();
+            let v = case.iter().find(|(n, _)| *n == known).map(|&(_, v)| v).unwrap_or_else(|| declared_start(known));
             f.set_input(known, v + 0.05);
         }
         // the states as before (a discrete input in event mode rescales Γcem)
@@ -191,6 +195,14 @@ fn knowns_that_move(case: &[(&'static str, f64)]) -> Vec<Vec<&'static str>> {
         }
     }
     out
+}
+
+/// The `start` of a Real variable (an input the case leaves at its default).
+fn declared_start(name: &str) -> f64 {
+    match &description().variable_by_name(name).unwrap().kind {
+        fmi2::Kind::Real(r) => r.start.unwrap_or_else(|| panic!("{name} has no start")),
+        _ => panic!("{name} is not Real"),
+    }
 }
 
 #[test]
@@ -230,4 +242,39 @@ fn states_outside_the_domain_are_discarded() {
     // above Γmax (an integrator's overshoot near full recovery): Γmax
     assert_eq!(f.set_states(&[x[0] * (1.0 + 1e-9), 0.0, x[2], 0.0]), Status::Ok);
     assert_eq!(f.states()[0], x[0]);
+}
+
+/// Each event that switches the right-hand side reports
+/// `valuesOfContinuousStatesChanged` (a solver that restarts only on that
+/// flag restarts, the states read back unchanged): `resting` switched in event
+/// mode (Eq. 2 to Eq. 3 and back), and a joint's exhaustion (Γcem reaching its
+/// load); an event that changes nothing reports false.
+#[test]
+fn a_switch_of_the_right_hand_side_restarts_the_integrator() {
+    let mut case = general_case();
+    case.retain(|(n, _)| !n.starts_with("qd") && !n.starts_with("force"));
+    let f = Me::new(&case);
+    let x = f.states().map(|x| x * 0.8);
+    assert_eq!(f.set_states(&x), Status::Ok);
+    let event = |f: &Me, change: &dyn Fn(&Me)| {
+        assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Status::Ok);
+        change(f);
+        f.event_iteration().values_of_continuous_states_changed
+    };
+    assert_eq!(event(&f, &|_| {}), 0, "nothing changed");
+    let working = f.derivatives();
+    assert_eq!(event(&f, &|f| assert_eq!(f.set("resting", 1.0), Status::Ok)), 1, "work to rest");
+    assert_eq!(f.states(), x, "resting moves no state");
+    let resting = f.derivatives();
+    assert!(working[0] < 0.0 && resting[0] > 0.0, "Eq. 2 then Eq. 3: {working:?} {resting:?}");
+    assert_eq!(event(&f, &|_| {}), 0, "nothing changed");
+    assert_eq!(event(&f, &|f| assert_eq!(f.set("resting", 0.0), Status::Ok)), 1, "rest to work");
+    // exhaustion: the shoulder's Γcem just below its load
+    let load = f.get("shoulder.load");
+    assert!(load > 0.0);
+    let exhausted = [load * (1.0 - 1e-6), x[1], x[2], x[3]];
+    assert_eq!(f.set_states(&exhausted), Status::Ok);
+    assert_eq!(event(&f, &|_| {}), 1, "the shoulder gave out");
+    assert_eq!(event(&f, &|_| {}), 0, "still exhausted: nothing changed");
+    assert_eq!(f.states(), exhausted);
 }

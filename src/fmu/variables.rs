@@ -82,12 +82,13 @@ pub mod range {
 /// joint's external torque, and structural zeros of the chain. q5 turns the
 /// forearm about its own axis, an axis of symmetry of the forearm that also
 /// carries the tool and the thrust; the shoulder's flexion axis (joint 1) is
-/// the base y axis, along which `force_y` acts; the elbow's axis is
+/// the base y axis, along which `force_y` and the base's acceleration
+/// `base.ay` (in the base frame) act; the elbow's axis is
 /// perpendicular to the forearm (the thrust's line passes through the elbow)
 /// and to joint 3's axis, so that the forearm's inertia about it is the same in
 /// every posture (no `qd4` term) and couples with neither `qdd3` nor `qdd5`.
 pub const NO_EFFECT: [&[&str]; 2] =
-    [&["q5", "force_y", "elbow.torque"], &["q5", "qd4", "qdd3", "qdd5", "thrust", "shoulder.torque"]];
+    [&["q5", "force_y", "base.ay", "elbow.torque"], &["q5", "qd4", "qdd3", "qdd5", "thrust", "shoulder.torque"]];
 
 /// The declarations of an [`ArmFmu`].
 pub type Decl = Declarations<Access<ArmFmu>>;
