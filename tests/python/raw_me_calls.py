@@ -49,15 +49,20 @@ class Instance:
     """A model-exchange (or, with fmu_type=1, co-simulation) instance of the
     paper's case, with a logger that records every message."""
 
-    def __init__(self, model: Model, lib, fmu_type: int = 0):
-        self.model, self.lib, self.messages = model, lib, []
-        self.callbacks = make_callbacks(lambda env, name, status, category, message: self.messages.append(status))
+    def __init__(self, model: Model, lib, fmu_type: int = 0, **overrides):
+        self.model, self.lib, self.messages, self.texts = model, lib, [], []
+
+        def log(env, name, status, category, message):
+            self.messages.append(status)
+            self.texts.append(message.decode() if isinstance(message, bytes) else str(message))
+
+        self.callbacks = make_callbacks(log)
         resources = Path(model.unzipdir, "resources").as_uri().encode()
         self.c = lib.fmi2Instantiate(
             b"raw-me", fmu_type, model.guid.encode(), resources, ctypes.cast(byref(self.callbacks), c_void_p), 0, 1
         )
         assert self.c, "fmi2Instantiate returned NULL"
-        values = paper_case(3.5, 0)
+        values = paper_case(3.5, 0, **overrides)
         for name, value in values.items():
             v = model.variables[name]
             vr = (c_uint * 1)(v.valueReference)
@@ -189,15 +194,16 @@ BAD = {
     "get_nominals_null": ("continuousTimeMode", lambda i: i.lib.fmi2GetNominalsOfContinuousStates(i.c, None, NX), ERROR),
     "new_discrete_states_null": ("eventMode", lambda i: i.lib.fmi2NewDiscreteStates(i.c, None), ERROR),
     "completed_integrator_step_null": ("continuousTimeMode", lambda i: i.lib.fmi2CompletedIntegratorStep(i.c, 1, None, _flag()), ERROR),
-    # q1 and q4 (they set the strength) and resting are discrete: event mode only
-    "set_q1_in_continuous_time_mode": ("continuousTimeMode", lambda i: _set(i, "q1", -0.2), ERROR),
-    "set_q4_in_continuous_time_mode": ("continuousTimeMode", lambda i: _set(i, "q4", -1.0), ERROR),
+    # q1, q4 and resting are discrete; changed in continuous-time mode they are
+    # applied at once when the change moves no state: resting always, q1 and q4
+    # in fixed strength mode (the paper's case); ...
+    "set_q1_in_continuous_time_mode": ("continuousTimeMode", lambda i: _set(i, "q1", -0.2), OK),
+    "set_q4_in_continuous_time_mode": ("continuousTimeMode", lambda i: _set(i, "q4", -1.0), OK),
     "set_resting_in_continuous_time_mode": (
         "continuousTimeMode",
         lambda i: i.lib.fmi2SetBoolean(i.c, i.vr("resting"), 1, (c_int * 1)(1)),
-        ERROR,
+        OK,
     ),
-    # ... unless set to the value they have (fmpy's CVode root function does it): passed over, warned
     # a discrete input set to the value it has: passed over with fmi2OK (logEvents)
     "set_q1_unchanged_in_continuous_time_mode": ("continuousTimeMode", lambda i: _set_unchanged(i, "q1"), OK),
     "set_resting_unchanged_in_continuous_time_mode": (
@@ -210,12 +216,25 @@ BAD = {
 }
 
 
-def run_case(model, lib, state, call, fmu_type=0):
-    inst = Instance(model, lib, fmu_type).reach(state)
+# ... in posture mode a change of q1 or q4 rescales Γcem with Γmax: an event,
+# refused in continuous-time mode with a message that says so
+POSTURE_MODE = {
+    "set_q1_in_continuous_time_mode_posture_mode": (
+        "continuousTimeMode", lambda i: _set(i, "q1", -0.2), ERROR, "moves a continuous state, so it is an event"),
+    "set_q4_in_continuous_time_mode_posture_mode": (
+        "continuousTimeMode", lambda i: _set(i, "q4", -1.0), ERROR, "set it in eventMode (fmi2EnterEventMode first)"),
+    "set_resting_in_continuous_time_mode_posture_mode": (
+        "continuousTimeMode", lambda i: i.lib.fmi2SetBoolean(i.c, i.vr("resting"), 1, (c_int * 1)(1)), OK, ""),
+}
+
+
+def run_case(model, lib, state, call, fmu_type=0, **overrides):
+    inst = Instance(model, lib, fmu_type, **overrides).reach(state)
     before, n = inst.serialized(), len(inst.messages)
     status = call(inst)
     logged = [s for s in inst.messages[n:]]
-    result = {"status": status, "logged": bool(logged) and max(logged) >= status, "unchanged": inst.serialized() == before}
+    result = {"status": status, "logged": bool(logged) and max(logged) >= status, "unchanged": inst.serialized() == before,
+              "messages": inst.texts[n:]}
     inst.free()
     return result
 
@@ -230,6 +249,9 @@ def main(fmu_path: str) -> list:
             out.append({"case": f"{name} in {state}", "expected": expected, **run_case(model, lib, state, call)})
     for name, (state, call, expected) in BAD.items():
         out.append({"case": name, "expected": expected, **run_case(model, lib, state, call)})
+    for name, (state, call, expected, text) in POSTURE_MODE.items():
+        r = run_case(model, lib, state, call, strength_mode=1)
+        out.append({"case": name, "expected": expected, "text": text, **r})
     # FMU states of the other interface
     blobs = []
     for fmu_type, state in ((1, "initializationMode"), (0, "continuousTimeMode")):
@@ -246,7 +268,7 @@ def main(fmu_path: str) -> list:
     return out
 
 
-CASES = [f"{n} in {s}" for n in CALLS for s in STATES] + list(BAD) + [
+CASES = [f"{n} in {s}" for n in CALLS for s in STATES] + list(BAD) + list(POSTURE_MODE) + [
     "co-simulation state into a model-exchange instance",
     "model-exchange state into a co-simulation instance",
     "model-exchange state into a model-exchange instance",

@@ -2,29 +2,32 @@
 and the result must be co-simulation's (which integrates Eq. 1-3 exactly):
 
 * CVode (relative tolerance 1e-10) over 30 s work / 30 s rest agrees with
-  co-simulation at every 30 s within 1e-6 relative;
+  co-simulation at every 30 s within 1e-6 relative, the FMU logs nothing of
+  status Warning or worse and nothing is raised in fmpy's ctypes callbacks;
 * fmpy's explicit Euler converges to it with order 1;
-* with stop_at_exhaustion the run ends at Table 6's endurance time;
-* a posture change in posture mode (Γmax jumps, Γcem = x·Γmax with it) gives
-  the same states in both interfaces;
+* with stop_at_exhaustion the run ends at co-simulation's stop time (the end
+  of the step that returns fmi2Discard) within 1e-7 relative;
+* a posture stream (q1 and q4 sampled, each sample an event, as fmpy makes
+  the changes of a discrete input) gives co-simulation's states in fixed
+  strength mode (nothing jumps) and in posture mode (Γcem jumps with Γmax);
 * misuse through ctypes (raw_me_calls.py) is refused and changes nothing.
 
 fmpy 0.3.32's CVode root function re-applies every input signal, discrete ones
 included, in continuous-time mode (fmpy/sundials/__init__.py: `g` calls
-`input.apply(t)`), which FMI 2.0 forbids. It sets them to the values they have
-(the value from before an event, at the event time); the FMU passes such a call
-over with fmi2OK (a message in the category logEvents) and refuses any other
-value in that mode unless the model says the change moves no state. Once after each
-input event fmpy's root function sets the value from before the event, at the
-event time: the FMU refuses it (the event-mode value holds) and fmpy reports an
-exception ignored in its root function (pytest: PytestUnraisableExceptionWarning,
-filtered where expected). The tests run plain `simulate_fmu`.
+`input.apply(t)`), which FMI 2.0 forbids: with the values they have, and once
+after each input event with the value from before it (the signal interpolated
+from the left at the event time). The FMU passes both over with fmi2OK (a
+message in the category logEvents, docs/fmu.md); the tests run plain
+`simulate_fmu` and watch its log and stderr.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import sys
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
@@ -67,14 +70,16 @@ def input_signal(model, values, plan):
     return np.array(rows, dtype=dtype)
 
 
-def simulate_me(model, values, plan, solver="CVode", **options):
+def simulate_me(model, values, plan, solver="CVode", watch=None, **options):
     """fmpy's simulate_fmu in Model Exchange, the inputs as a signal (`values`
     changed by `plan`). fmpy makes the changes of the discrete inputs (q1, q4,
     resting) time events and sets them in event mode; its CVode root function
-    also sets them in continuous-time mode, to the value they have, which the
-    FMU passes over with fmi2OK (docs/fmu.md)."""
+    also sets them in continuous-time mode (see the module docstring). With
+    `watch` (the fixture) the FMU logs every category into it."""
     signal = input_signal(model, values, plan)
     start = {k: v for k, v in values.items() if k not in signal.dtype.names}
+    if watch is not None:
+        options.update(logger=watch.logger, debug_logging=True)
     return simulate_fmu(
         model.unzipdir, fmi_type="ModelExchange", solver=solver, start_values=start,
         stop_time=sum(d for d, _ in plan), input=signal, output=list(STATES), model_description=model.md,
@@ -89,18 +94,45 @@ def at(result, t, before_event=False):
     return {s: float(result[s][i[0] if before_event else i[-1]]) for s in STATES}
 
 
-WORK_REST = [(WORK, {"resting": False}), (REST, {"resting": True})] * 2
-
-# fmpy's CVode root function sets the pre-event value of a discrete input once
-# after each input event; the FMU refuses it (see the module docstring)
-stale_inputs_refused = pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
+WARNING = 1
 
 
-@stale_inputs_refused
-def test_cvode_agrees_with_cosimulation_over_work_and_rest(make_instance, model):
+@pytest.fixture
+def watch(monkeypatch, capfd):
+    """What a run shows its user: the FMU's messages (every category on), what
+    is raised inside fmpy's ctypes callbacks (sys.unraisablehook, where ctypes
+    reports them) and stderr. `watch.clean()` asserts that there is no message
+    of status Warning or worse, nothing raised, no "Exception ignored" on
+    stderr, and that the logger was heard from (logEvents messages)."""
+    w = SimpleNamespace(messages=[], raised=[])
+
+    def logger(env, instance, status, category, message):
+        w.messages.append((status, category.decode(), message.decode()))
+
+    def clean():
+        bad = [m for m in w.messages if m[0] >= WARNING]
+        assert not bad, bad[:5]
+        assert not w.raised, w.raised[:5]
+        err = capfd.readouterr().err
+        assert "Exception ignored" not in err and "Traceback" not in err, err[-2000:]
+        assert any(c == "logEvents" for _, c, _ in w.messages), "no message reached the logger"
+
+    def events(text):
+        return [m for _, c, m in w.messages if c == "logEvents" and text in m]
+
+    w.logger, w.clean, w.events = logger, clean, events
+    monkeypatch.setattr(sys, "unraisablehook", lambda u: w.raised.append(repr(u.exc_value)))
+    return w
+
+
+WORK_REST = [(WORK, {"resting": False}), (REST, {"resting": True})] * 5
+
+
+def test_cvode_agrees_with_cosimulation_over_work_and_rest(make_instance, model, watch):
     values = paper_case(3.5, 0)
     expected = cosim_states(make_instance, values, WORK_REST)
-    result = simulate_me(model, values, WORK_REST, relative_tolerance=1e-10, output_interval=1.0)
+    result = simulate_me(model, values, WORK_REST, watch=watch, relative_tolerance=1e-10, output_interval=1.0)
+    watch.clean()
     for k, cs in enumerate(expected):
         me = at(result, 30.0 * (k + 1))
         for s in STATES:
@@ -109,6 +141,11 @@ def test_cvode_agrees_with_cosimulation_over_work_and_rest(make_instance, model)
     gmax = ref.strength_max("shoulder", 0)
     g30 = ref.fatigue_strength(gmax, ref.TORQUE[3.5]["shoulder"], gmax, 30.0)
     assert expected[0]["shoulder.strength"] == pytest.approx(g30, rel=1e-4)
+    # each of the 9 switches: an event that restarts CVode, and fmpy's stale
+    # left limit set at its time passed over (not applied: the event's value holds)
+    assert len(watch.events("valuesOfContinuousStatesChanged = true")) == 9
+    assert len(watch.events("the value it had before that event")) >= 9
+    assert not watch.events("changed in continuousTimeMode")
 
 
 def test_euler_converges_with_order_one(make_instance, model):
@@ -128,27 +165,49 @@ def test_euler_converges_with_order_one(make_instance, model):
         assert abs(extrapolated / exact[s] - 1.0) < errors[-1] / 10, s
 
 
-def test_stop_at_exhaustion_ends_at_table6_endurance(model):
-    values = paper_case(3.5, 0, stop_at_exhaustion=True)
-    result = simulate_fmu(
-        model.unzipdir, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10, start_values=values,
-        stop_time=300.0, output_interval=1.0, output=list(STATES), model_description=model.md,
-    )
-    t_end = float(result["time"][-1])
-    assert t_end == pytest.approx(ref.ENDURANCE[(3.5, "shoulder")][2], rel=5e-4)
-    # the event indicator's zero: Γcem = Γ (Table 5's load)
-    assert float(result["shoulder.strength"][-1]) == pytest.approx(ref.TORQUE[3.5]["shoulder"], abs=0.002)
+@pytest.mark.parametrize(
+    "z,plan",
+    [(0, [(300.0, {"resting": False})]), (-2, WORK_REST[:4])],
+    ids=["mean-worker-continuous-work", "weak-worker-work-rest"],
+)
+def test_exhaustion_event_at_cosimulation_stop_time(make_instance, model, watch, z, plan):
+    """stop_at_exhaustion: Model Exchange ends at the exhaustion event, co-
+    simulation's step returns fmi2Discard and fmi2LastSuccessfulTime is the
+    exhaustion time it integrated exactly (Eq. 2 and Eq. 3 in closed form).
+    The weak worker (z = -2, Table 6: 37.6 s) outlasts the first 30 s of work
+    and gives out in the second bout, after two input events."""
+    values = paper_case(3.5, z, stop_at_exhaustion=True)
+    cs = make_instance("cs")
+    cs.initialize(values)
+    status, bouts = 0, 0
+    for duration, inputs in plan:
+        cs.set(inputs)
+        bouts += 1
+        status = cs.step(duration)
+        if status != 0:
+            break
+    assert status == 2, "co-simulation: the shoulder gives out within the plan (fmi2Discard)"
+    t_cs = cs.last_successful_time()
+    assert z == 0 or bouts == 3, f"the weak worker gives out in the second bout (phase {bouts})"
+    result = simulate_me(model, values, plan, watch=watch, relative_tolerance=1e-10, output_interval=1.0)
+    watch.clean()
+    t_me = float(result["time"][-1])
+    assert t_me == pytest.approx(t_cs, rel=1e-7)
+    assert len(watch.events("the simulation should end")) == 1
+    # the event indicator's zero: Γcem = Γ (the load co-simulation reports)
+    load = cs.get("shoulder.load")
+    assert float(result["shoulder.strength"][-1]) == pytest.approx(load, rel=1e-8)
 
 
-@stale_inputs_refused
-def test_posture_change_agrees_with_cosimulation(make_instance, model):
+def test_posture_change_agrees_with_cosimulation(make_instance, model, watch):
     """Posture mode: Γmax follows q1 and q4. Co-simulation carries x = Γcem/Γmax
     across the change; Model Exchange must jump Γcem the same way."""
     values = paper_case(3.5, 0, strength_mode=1)
     a, b = ref.Q_DRILL, {"q1": math.radians(-50.0), "q4": math.radians(-70.0)}
     plan = [(40.0, {**a, "resting": False}), (30.0, {**b, "resting": False}), (30.0, {**b, "resting": True})]
     expected = cosim_states(make_instance, values, plan)
-    result = simulate_me(model, values, plan, relative_tolerance=1e-10, output_interval=1.0)
+    result = simulate_me(model, values, plan, watch=watch, relative_tolerance=1e-10, output_interval=1.0)
+    watch.clean()
     for t, cs in zip((40.0, 70.0, 100.0), expected):
         me = at(result, t, before_event=True)  # co-simulation: the end of the phase
         for s in STATES:
@@ -161,6 +220,56 @@ def test_posture_change_agrees_with_cosimulation(make_instance, model):
     after = at(result, 40.0)
     assert after["shoulder.strength"] == pytest.approx(inst.get("shoulder.strength"), rel=1e-6)
     assert abs(after["shoulder.strength"] / expected[0]["shoulder.strength"] - 1.0) > 0.01, "Γmax moved with the posture"
+
+
+SAMPLE = 0.5  # s: the posture stream's sampling interval
+
+
+def posture_plan(duration=60.0):
+    """A posture stream: q1 and q4 sampled every SAMPLE seconds (held between
+    samples, as a co-simulation importer holds its inputs over a step), 30 s
+    of work then rest."""
+    plan = []
+    for i in range(int(round(duration / SAMPLE))):
+        t = i * SAMPLE
+        q1 = math.radians(-30.0 + 10.0 * math.sin(2 * math.pi * t / 20.0))
+        q4 = math.radians(-90.0 + 20.0 * math.sin(2 * math.pi * t / 15.0))
+        plan.append((SAMPLE, {"q1": q1, "q4": q4, "resting": t >= 30.0}))
+    return plan
+
+
+@pytest.mark.parametrize("mode", [2, 1], ids=["fixed-strength", "posture-strength"])
+def test_a_posture_stream_reaches_model_exchange(make_instance, model, watch, mode):
+    """q1 and q4 are discrete inputs: fmpy makes each sample of their signal
+    an event and sets them in event mode; nothing is refused, nothing warned.
+    Fixed strength mode: Γmax does not depend on the posture, nothing jumps, the
+    posture moves the loads only. Posture mode: every sample moves Γmax and
+    Γcem with it (x = Γcem/Γmax kept, reported as a state jump). Both agree with
+    co-simulation stepping from sample to sample to 1e-6."""
+    values = paper_case(3.5, 0, strength_mode=mode)
+    plan = posture_plan()
+    cs = make_instance("cs")
+    cs.initialize(values)
+    expected, gmax = [], set()
+    for duration, inputs in plan:
+        cs.set(inputs)
+        gmax.add(cs.get("shoulder.strength_max"))
+        cs.advance(duration, duration)
+        expected.append({s: cs.get(s) for s in STATES})
+    result = simulate_me(model, values, plan, watch=watch, relative_tolerance=1e-10, output_interval=SAMPLE)
+    watch.clean()
+    for k in range(9, len(plan), 10):  # every 5 s
+        t = SAMPLE * (k + 1)
+        me = at(result, t, before_event=True)
+        for s in STATES:
+            assert me[s] == pytest.approx(expected[k][s], rel=1e-6), f"{s} at {t} s"
+    jumps = watch.events("the continuous states changed")
+    if mode == 2:
+        assert len(gmax) == 1, "fixed mode: Γmax does not follow the posture"
+        assert not jumps
+    else:
+        assert len(gmax) > 50, "posture mode: Γmax follows the posture"
+        assert len(jumps) >= len(plan) - 2, len(jumps)
 
 
 def test_validate_and_declarations(model):
@@ -198,3 +307,8 @@ def test_raw_model_exchange_call(raw_results, case):
     if r["expected"] != 0:
         assert r["logged"], r
         assert r["unchanged"], r
+        if r.get("text"):
+            assert any(r["text"] in m for m in r["messages"]), r
+    elif case.startswith("set_") and "unchanged" not in case:
+        # a change accepted (in event mode, or harmless in continuous-time mode) is applied
+        assert not r["unchanged"], r
