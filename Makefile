@@ -156,7 +156,8 @@ test: venv fmu test-c test-aarch64 test-rust test-python
 test-rust:
 	$(CARGO) test --workspace --release
 
-test-c: build
+# (test_me_importer.c compiles against the FMI 2.0 headers fmpy ships: the venv)
+test-c: build venv
 	CARGO='$(CARGO)' tests/c/run.sh
 
 # aarch64 under qemu-user equals x86_64 bit for bit (the C example, an importer-style driver)

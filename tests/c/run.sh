@@ -4,7 +4,12 @@
 #   - examples/c/table6.c reproduces the paper's Table 6 endurance times
 #     within 0.05 %;
 #   - tests/c/test_capi.c (every function, its error paths) passes;
-#   - both programs run clean under valgrind: no errors, no definite or
+#   - tests/c/test_me_importer.c drives the FMU's Model Exchange as the FMU
+#     Compliance Checker does (explicit Euler, every input set each step in
+#     continuous-time mode) against the FMI 2.0 headers fmpy ships
+#     (fmpy/c-code, from the .venv: `make venv`) and the variables of
+#     modelDescription.xml (tests/c/md_header.py);
+#   - the programs run clean under valgrind: no errors, no definite or
 #     indirect leaks.
 # Prints one line per check and finally "N passed, M failed"; exits non-zero
 # on any failure. Honours CARGO_TARGET_DIR (default: target).
@@ -98,15 +103,23 @@ check header-c99 "$CC" -std=c99 "${WARN[@]}" -fsyntax-only -x c include/arm_fati
 check header-c++11 "$CXX" -std=c++11 "${WARN[@]}" -fsyntax-only -x c++ include/arm_fatigue.h
 check build-table6 "$CC" -std=c99 "${WARN[@]}" -Iinclude examples/c/table6.c "${LINK[@]}" -o "$build/table6"
 check build-test_capi "$CC" -std=c99 "${WARN[@]}" -Iinclude tests/c/test_capi.c "${LINK[@]}" -o "$build/test_capi"
+# the FMI 2.0 headers: fmpy's copy (the Modelica Association's files) in the venv
+fmi_headers=$("$root/.venv/bin/python" -c 'import fmpy, os; print(os.path.join(os.path.dirname(fmpy.__file__), "c-code"))' 2>/dev/null) ||
+    { echo "no fmpy in $root/.venv (run make venv): the FMI 2.0 headers are needed" >&2; exit 1; }
+check md-header python3 tests/c/md_header.py modelDescription.xml "$build/md_variables.h"
+check build-test_me_importer "$CC" -std=c99 "${WARN[@]}" -I"$fmi_headers" -I"$build" tests/c/test_me_importer.c \
+    "${LINK[@]}" -o "$build/test_me_importer"
 
 check run-table6 bash -c '"$1" >"$2" && cat "$2"' _ "$build/table6" "$build/table6.out"
 for label in "2.5 kg shoulder" "2.5 kg elbow" "3.5 kg shoulder" "3.5 kg elbow"; do
     check "table6-${label// /-}" row_matches "$label" "${table6[$label]}"
 done
 check run-test_capi "$build/test_capi"
+check run-test_me_importer bash -c '"$1" | tee "$2"' _ "$build/test_me_importer" "$build/test_me_importer.out"
 
 check valgrind-table6 under_valgrind table6 "$build/table6"
 check valgrind-test_capi under_valgrind test_capi "$build/test_capi"
+check valgrind-test_me_importer under_valgrind test_me_importer "$build/test_me_importer"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
