@@ -205,13 +205,20 @@ fn declared_start(name: &str) -> f64 {
     }
 }
 
-#[test]
-fn a_posture_change_in_event_mode_rescales_the_strength() {
+/// The general case without velocities and forces, every state scaled by
+/// `fraction` (Γcem = fraction·Γmax): the instance and its states.
+fn fatigued_static(fraction: f64) -> (Me, [f64; 4]) {
     let mut case = general_case();
     case.retain(|(n, _)| !n.starts_with("qd") && !n.starts_with("force"));
     let f = Me::new(&case);
-    let x = f.states().map(|x| x * 0.7);
+    let x = f.states().map(|x| x * fraction);
     assert_eq!(f.set_states(&x), Status::Ok);
+    (f, x)
+}
+
+#[test]
+fn a_posture_change_in_event_mode_rescales_the_strength() {
+    let (f, x) = fatigued_static(0.7);
     let (gmax0, strength0) = (f.get("shoulder.strength_max"), f.get("shoulder.strength"));
     assert!((strength0 / gmax0 - 0.7).abs() < 1e-15);
     // q1 is discrete: refused in continuous-time mode, nothing changed
@@ -251,11 +258,7 @@ fn states_outside_the_domain_are_discarded() {
 /// load); an event that changes nothing reports false.
 #[test]
 fn a_switch_of_the_right_hand_side_restarts_the_integrator() {
-    let mut case = general_case();
-    case.retain(|(n, _)| !n.starts_with("qd") && !n.starts_with("force"));
-    let f = Me::new(&case);
-    let x = f.states().map(|x| x * 0.8);
-    assert_eq!(f.set_states(&x), Status::Ok);
+    let (f, x) = fatigued_static(0.8);
     let event = |f: &Me, change: &dyn Fn(&Me)| {
         assert_eq!(unsafe { fmi2EnterEventMode(f.c) }, Status::Ok);
         change(f);
