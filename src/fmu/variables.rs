@@ -85,14 +85,15 @@ pub mod range {
 /// moments: structural zeros of the chain, known for the two flexions. q5
 /// turns the forearm about its own axis, an axis of symmetry of the forearm
 /// that also carries the tool and the thrust; the shoulder's flexion axis
-/// (joint 1) is the base y axis, along which `force_y` acts; the elbow's axis
+/// (joint 1) is the base y axis, along which `force_y` and the base's
+/// acceleration `base.ay` (in the base frame) act; the elbow's axis
 /// is perpendicular to the forearm (the thrust's line passes through the
 /// elbow) and to joint 3's axis, so that the forearm's inertia about it is the
 /// same in every posture (no `qd4` term) and couples with neither `qdd3` nor
 /// `qdd5`. For the other degrees of freedom none is claimed.
 pub fn no_effect(dof: Dof) -> &'static [&'static str] {
     match dof {
-        Dof::ShoulderFlexion => &["q5", "force_y"],
+        Dof::ShoulderFlexion => &["q5", "force_y", "base.ay"],
         Dof::ElbowFlexion => &["q5", "qd4", "qdd3", "qdd5", "thrust"],
         Dof::ShoulderAdduction | Dof::ShoulderRotation | Dof::ForearmPronation => &[],
     }
