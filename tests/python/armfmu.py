@@ -1,4 +1,6 @@
-"""A thin driver of the ArmFatigue FMU over fmpy's low-level FMI 2.0 API.
+"""A thin driver of the ArmFatigue FMU over fmpy's low-level FMI 2.0 API, and
+of the FMI 3.0 FMU over fmpy's FMI 3.0 API (Model3, Instance3: the same
+interface, so that a test runs either).
 
 Used by the pytest suite and by the scripts it runs in subprocesses, so it
 depends on fmpy and the standard library only.
@@ -33,6 +35,7 @@ except Exception:  # pragma: no cover - fmpy ships it for linux64
 
 REPO = Path(__file__).resolve().parents[2]
 FMU_PATH = REPO / "target" / "fmu" / "ArmFatigue.fmu"
+FMU3_PATH = REPO / "target" / "fmu" / "ArmFatigue-fmi3.fmu"
 
 INT_TYPES = ("Integer", "Enumeration")
 
@@ -187,8 +190,11 @@ class Instance:
         for i in range(n):
             t = t0 + i * h
             t_next = t0 + duration if i == n - 1 else t0 + (i + 1) * h
-            self.slave.doStep(t, t_next - t)
+            self._do_step(t, t_next - t)
             self.time = t_next
+
+    def _do_step(self, t: float, h: float) -> None:
+        self.slave.doStep(t, h)
 
     def last_successful_time(self) -> float:
         return self.slave.getRealStatus(fmi2LastSuccessfulTime)
@@ -201,6 +207,112 @@ class Instance:
             except Exception:
                 pass
             self.slave.freeInstance()
+
+
+# --------------------------------------------------------------------------
+# FMI 3.0
+# --------------------------------------------------------------------------
+
+fmi3OK, fmi3Warning, fmi3Discard, fmi3Error = 0, 1, 2, 3
+
+
+class Model3(Model):
+    """The extracted FMI 3.0 FMU (binaries/x86_64-linux) and its model description."""
+
+    def __init__(self, fmu_path: Path | str = FMU3_PATH, unzipdir: Path | str | None = None):
+        super().__init__(fmu_path, unzipdir)
+        self.library_path = str(Path(self.unzipdir) / "binaries" / "x86_64-linux" / (self.model_identifier + ".so"))
+
+    def instance(self, name: str = "arm", logging_on: bool = True, model_exchange: bool = False,
+                 early_return_allowed: bool = True) -> "Instance3":
+        return Instance3(self, name=name, logging_on=logging_on, model_exchange=model_exchange,
+                         early_return_allowed=early_return_allowed)
+
+
+# FMI 3.0 element -> fmpy's getter/setter suffix (an enumeration is read and written as Int64)
+FMI3_ACCESS = {"Float64": "Float64", "Int32": "Int32", "Enumeration": "Int64", "Boolean": "Boolean"}
+
+
+class Instance3(Instance):
+    """One FMI 3.0 instance (fmpy's FMU3Slave, or with `model_exchange` FMU3Model),
+    with a logger callback that records every message. `step` returns fmi3OK for
+    a step the model ended early, as fmi3DoStep does; its output arguments are
+    in `last_step` (eventHandlingNeeded, terminateSimulation, earlyReturn,
+    lastSuccessfulTime)."""
+
+    def __init__(self, model: Model3, name: str = "arm", logging_on: bool = True, model_exchange: bool = False,
+                 early_return_allowed: bool = True):
+        from fmpy.fmi3 import FMU3Model, FMU3Slave
+
+        self.model = model
+        self.messages: list[tuple[int, str, str]] = []
+        kind, identifier = ((FMU3Model, model.md.modelExchange.modelIdentifier) if model_exchange
+                            else (FMU3Slave, model.model_identifier))
+        self.slave = kind(guid=model.guid, modelIdentifier=identifier, unzipDirectory=model.unzipdir,
+                          instanceName=name)
+        if model_exchange:
+            self.slave.instantiate(loggingOn=logging_on, logMessage=self._log3)
+        else:
+            self.slave.instantiate(loggingOn=logging_on, earlyReturnAllowed=early_return_allowed,
+                                   logMessage=self._log3)
+        self.time = 0.0
+        self.last_step = None
+        self.freed = False
+
+    def _log3(self, env, status, category, message):
+        self._log(env, None, status, category, message)
+
+    def _access(self, v, kind: str):
+        return getattr(self.slave, kind + FMI3_ACCESS[v.type])
+
+    def set(self, values: dict) -> None:
+        for name, value in values.items():
+            v = self.model.variables[name]
+            cast = {"Float64": float, "Boolean": bool}.get(v.type, int)
+            self._access(v, "set")([v.valueReference], [cast(value)])
+
+    def get(self, name: str):
+        v = self.model.variables[name]
+        x = self._access(v, "get")([v.valueReference])[0]
+        return bool(x) if v.type == "Boolean" else x
+
+    def snapshot(self) -> dict:
+        """Every variable's value (Float64, Int32, Enumeration, Boolean)."""
+        out = {}
+        for t in FMI3_ACCESS:
+            vs = self.model.of_type(t)
+            if vs:
+                values = self._access(vs[0], "get")([v.valueReference for v in vs])
+                out.update({v.name: (bool(x) if t == "Boolean" else x) for v, x in zip(vs, values)})
+        return out
+
+    def initialize(self, values: dict | None = None, start_time: float = 0.0, init_values: dict | None = None):
+        if values:
+            self.set(values)
+        self.slave.enterInitializationMode(startTime=start_time)
+        if init_values:
+            self.set(init_values)
+        self.slave.exitInitializationMode()
+        self.time = start_time
+        return self
+
+    def step(self, h: float) -> int:
+        """One fmi3DoStep from the current time; the time advances to
+        lastSuccessfulTime. Returns the status (raises nothing)."""
+        try:
+            self.last_step = self.slave.doStep(self.time, h)
+        except FMICallException as e:
+            return e.status
+        self.time = self.last_step[3]
+        return fmi3OK
+
+    def last_successful_time(self) -> float:
+        return self.last_step[3]
+
+    def _do_step(self, t: float, h: float) -> None:
+        self.last_step = self.slave.doStep(t, h)
+        if self.last_step[1]:
+            raise AssertionError(f"fmi3DoStep({t}, {h}): terminateSimulation at {self.last_step[3]}")
 
 
 # --------------------------------------------------------------------------
