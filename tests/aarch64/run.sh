@@ -7,7 +7,11 @@
 # code on both.
 #   - examples/c/table6.c (the C API: Table 6 of the paper);
 #   - bench/drive.c (an FMI 2.0 importer: the drilling cycle, every output with
-#     17 significant digits, in the constant, moving and external-moment modes).
+#     17 significant digits, in the constant, moving and external-moment modes),
+#     and the same built with -DDRIVE_FMI3 (the FMI 3.0 importer, through the
+#     fmi3* functions of the same library, which both FMUs carry): aarch64 equals
+#     x86_64, and on x86_64 the FMI 3.0 driver prints what the FMI 2.0 one
+#     prints (its value references checked against modelDescription-fmi3.xml).
 # Prints one line per check and "N passed, M failed"; exits non-zero on a failure.
 # Needs target/release/libarmfatigue.so and
 # target/aarch64-unknown-linux-gnu/release/libarmfatigue.so (make build build-aarch64).
@@ -75,11 +79,17 @@ check build-table6-x86_64 cc "${FLAGS[@]}" examples/c/table6.c -Iinclude -L"$x86
 check build-table6-aarch64 aarch64-linux-gnu-gcc "${FLAGS[@]}" examples/c/table6.c -Iinclude \
     -L"$arm" -larmfatigue -Wl,-rpath,"$arm" -lm -o "$build/table6-aarch64"
 check build-drive build_both drive bench/drive.c -I"$FMI_HEADERS" -ldl -lm
+check build-drive3 build_both drive3 bench/drive.c -DDRIVE_FMI3 -I"$FMI_HEADERS" -ldl -lm
 check table6 same_output table6 env LD_LIBRARY_PATH="$x86" "$build/table6-x86_64" -- "$build/table6-aarch64"
 for mode in 0 1 external; do
     check "drive-$mode" same_output "drive-$mode" \
         env DRIVE_MOVING=$mode "$build/drive-x86_64" "$x86/libarmfatigue.so" "$STEPS" -- \
         DRIVE_MOVING=$mode "$build/drive-aarch64" "$arm/libarmfatigue.so" "$STEPS"
+    check "drive3-$mode" same_output "drive3-$mode" \
+        env DRIVE_MOVING=$mode "$build/drive3-x86_64" "$x86/libarmfatigue.so" "$STEPS" modelDescription-fmi3.xml -- \
+        DRIVE_MOVING=$mode "$build/drive3-aarch64" "$arm/libarmfatigue.so" "$STEPS"
+    # FMI 3.0 and FMI 2.0 give the same outputs, bit for bit (the wall-time line dropped)
+    check "drive3-equals-drive-$mode" diff "$build/drive-$mode.x86_64.out" "$build/drive3-$mode.x86_64.out"
 done
 
 echo "$passed passed, $failed failed"

@@ -122,6 +122,23 @@ def test_fmpy_validates_the_fmi3_fmu(model, model3):
     assert cs.get("mightReturnEarlyFromDoStep") == "true" and cs.get("hasEventMode") == "false"
 
 
+def test_both_fmus_carry_the_same_binaries(fmu_path):
+    """One library serves both standards: the FMI 3.0 FMU's x86_64-linux,
+    x86_64-windows and aarch64-linux binaries are the FMI 2.0 FMU's linux64,
+    win64 and aarch64-linux ones, byte for byte (test_package ties those to the
+    built libraries; tests/aarch64/run.sh runs both sets of functions)."""
+    import zipfile
+
+    with zipfile.ZipFile(fmu_path) as z2, zipfile.ZipFile(FMU3_PATH) as z3:
+        for p2, p3 in (("linux64/ArmFatigue.so", "x86_64-linux/ArmFatigue.so"),
+                       ("win64/ArmFatigue.dll", "x86_64-windows/ArmFatigue.dll"),
+                       ("aarch64-linux/ArmFatigue.so", "aarch64-linux/ArmFatigue.so")):
+            assert z3.read("binaries/" + p3) == z2.read("binaries/" + p2), p3
+        assert sorted(n for n in z3.namelist() if n.startswith("binaries/") and not n.endswith("/")) == [
+            "binaries/aarch64-linux/ArmFatigue.so", "binaries/x86_64-linux/ArmFatigue.so",
+            "binaries/x86_64-windows/ArmFatigue.dll"]
+
+
 # --------------------------------------------------------------------------
 # co-simulation: bit for bit against FMI 2.0
 # --------------------------------------------------------------------------
