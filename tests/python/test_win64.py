@@ -9,6 +9,9 @@
   documented contract) and, since the model takes its transcendental functions
   from the libm crate on both platforms instead of glibc and msvcrt
   (src/math.rs), bit for bit.
+- The FMI 3.0 FMU's DLL (binaries/x86_64-windows) through the same importer
+  built with -DIMPORTER_FMI3 (the fmi3* functions): the same plans, bit for bit
+  against its x86_64-linux library, and against the FMI 2.0 runs.
 - examples/c/table6.c and tests/c/test_capi.c, built with MinGW against
   include/arm_fatigue.h and linked to the packaged DLL, run under wine.
 
@@ -41,7 +44,7 @@ import numpy as np
 import pytest
 
 import reference as ref
-from armfmu import REPO, paper_case
+from armfmu import FMU3_PATH, REPO, Model3, paper_case
 from test_package import ALL_FUNCTIONS
 
 MINGW_CC = "x86_64-w64-mingw32-gcc"
@@ -120,9 +123,10 @@ class Build:
     """The test programs: win64 ones in `win` (beside a copy of the packaged
     DLL and the stand-in), native ones in `native`."""
 
-    def __init__(self, root: Path, dll: Path):
+    def __init__(self, root: Path, dll: Path, defines: tuple[str, ...] = ()):
         import fmpy
 
+        self.defines = list(defines)
         self.win = root / "win64"
         self.native = root / "linux64"
         self.win.mkdir()
@@ -137,7 +141,7 @@ class Build:
         out = self.win / "importer.exe" if win else self.native / "importer"
         if not out.exists():
             cc, libs = (MINGW_CC, []) if win else (NATIVE_CC, ["-ldl"])
-            run([cc, *CFLAGS, "-I", self.fmi_headers, "-o", out, REPO / "tests/win/importer.c", *libs])
+            run([cc, *CFLAGS, *self.defines, "-I", self.fmi_headers, "-o", out, REPO / "tests/win/importer.c", *libs])
         return out
 
     def capi_program(self, source: str, win: bool, library: Path | None = None) -> Path:
@@ -215,7 +219,7 @@ def set_lines(model, values: dict) -> list[str]:
     by_type: dict[str, list[str]] = {"real": [], "integer": [], "boolean": []}
     for name, value in values.items():
         v = model.variables[name]
-        if v.type == "Real":
+        if v.type in ("Real", "Float64"):
             by_type["real"].append(f"{v.valueReference}:{bits(float(value))}")
         elif v.type in ("Integer", "Enumeration"):
             by_type["integer"].append(f"{v.valueReference}:{int(value)}")
@@ -251,18 +255,39 @@ class Runs:
         path = self.build.native / f"{name}.plan"
         path.write_text("\n".join(plan) + "\n")
         so = Path(self.model.library_path)
-        uri = (resources or self.resources).as_uri()
-        out = run([self.build.importer(win=False), so, self.model.guid, uri, path]).stdout
+        out = run([self.build.importer(win=False), so, self.model.guid, self.native_location(resources or self.resources),
+                   path]).stdout
         return [line.split() for line in out.splitlines()]
 
     def windows(self, name: str, plan: list[str], resources: Path | None = None) -> list[list[str]]:
         path = self.build.win / f"{name}.plan"
         path.write_text("\n".join(plan) + "\n")
-        # the unix root is drive Z: in a wine prefix: file:///Z:/tmp/...
-        uri = "file:///Z:" + (resources or self.resources).as_uri()[len("file://"):]
         exe = self.build.importer(win=True)
-        out = self.wine.run(exe, f".\\{self.build.dll_name}", self.model.guid, uri, path.name).stdout
+        location = self.windows_location(resources or self.resources)
+        out = self.wine.run(exe, f".\\{self.build.dll_name}", self.model.guid, location, path.name).stdout
         return [line.split() for line in out.splitlines()]
+
+    @staticmethod
+    def native_location(resources: Path) -> str:
+        return resources.as_uri()
+
+    @staticmethod
+    def windows_location(resources: Path) -> str:
+        # the unix root is drive Z: in a wine prefix: file:///Z:/tmp/...
+        return "file:///Z:" + resources.as_uri()[len("file://"):]
+
+
+class Runs3(Runs):
+    """The same for the FMI 3.0 FMU: its resourcePath is a directory path with a
+    trailing separator, not a URI."""
+
+    @staticmethod
+    def native_location(resources: Path) -> str:
+        return str(resources) + "/"
+
+    @staticmethod
+    def windows_location(resources: Path) -> str:
+        return "Z:" + str(resources).replace("/", "\\") + "\\"
 
 
 @pytest.fixture(scope="module")
@@ -361,7 +386,8 @@ VECTORS = (["tau1", "tau2", "tau3", "tau4", "tau5"], ["hand_x", "hand_y", "hand_
 
 
 def moving_reals(model) -> list[str]:
-    return [v.name for v in model.md.modelVariables if v.type == "Real" and v.causality in ("output", "local")]
+    return [v.name for v in model.md.modelVariables
+            if v.type in ("Real", "Float64") and v.causality in ("output", "local")]
 
 
 def moving_plan(model) -> list[str]:
@@ -463,6 +489,73 @@ def test_resources_are_read_through_a_windows_uri(runs, model, tmp_path):
     assert runs.native("bad", plan, resources=bad) == [["instantiate", "null"]]
     assert runs.windows("bad", plan, resources=bad) == [["instantiate", "null"]]
     assert runs.windows("good", plan) == [["instantiate", "ok"]]
+
+
+# --------------------------------------------------------------------------
+# the FMI 3.0 FMU's DLL under wine, against its x86_64-linux library
+# --------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def model3(tmp_path_factory) -> Model3:
+    from fmpy import extract
+
+    assert FMU3_PATH.is_file(), f"{FMU3_PATH} not found: build it with `make fmu` (make test does this first)"
+    unzipdir = tmp_path_factory.mktemp("fmu3")
+    extract(str(FMU3_PATH), str(unzipdir))
+    return Model3(FMU3_PATH, unzipdir)
+
+
+@pytest.fixture(scope="module")
+def runs3(tools, model3, wine, tmp_path_factory) -> Runs3:
+    dll = Path(model3.unzipdir) / "binaries" / "x86_64-windows" / f"{model3.model_identifier}.dll"
+    assert dll.is_file(), "binaries/x86_64-windows missing from the FMI 3.0 FMU"
+    build = Build(tmp_path_factory.mktemp("win64-fmi3-build"), dll, defines=("-DIMPORTER_FMI3",))
+    return Runs3(model3, build, wine)
+
+
+def columns(rows: np.ndarray, names: list[str], wanted: list[str]) -> np.ndarray:
+    return rows[:, [names.index(n) for n in wanted]]
+
+
+def test_fmi3_moving_posture_matches_linux_and_fmi2(runs3, runs, model, model3):
+    plan = moving_plan(model3)
+    linux = runs3.native("moving3", plan)
+    windows = runs3.windows("moving3", plan)
+    steps = CYCLES * (WORK + REST)
+    assert windows[0] == ["instantiate", "ok"]
+    assert [line for line in windows if line[0] == "do_step"] == [["do_step", "0", "0", "0", "0"]] * steps
+    assert all(line[1] == "0" for line in windows[1:-1]), "an FMI call did not return fmi3OK"
+    compare(linux, windows)
+    names3 = moving_reals(model3)
+    lin, win = real_rows(linux), real_rows(windows)
+    n, equal, worst = compare_reals(lin, win, names3, VECTORS)
+    assert equal == n, f"only {equal} of {n} Float64s bit-equal (largest relative difference {worst:.3g})"
+    # and the FMI 2.0 FMU's run of the same plan, variable by variable
+    names2 = moving_reals(model)
+    assert set(names3) - set(names2) == {"eventIndicator_1", "eventIndicator_2"}
+    fmi2 = real_rows(runs.native("moving", moving_plan(model)))
+    assert columns(win, names3, names2).tobytes() == fmi2.tobytes()
+
+
+def test_fmi3_table6_through_the_dll(runs3, runs, model, model3):
+    """fmi3DoStep ends each 2000 s step at the shoulder's exhaustion with fmi3OK,
+    terminateSimulation and earlyReturn; its lastSuccessfulTime is the FMI 2.0
+    FMU's fmi2LastSuccessfulTime after fmi2Discard, bit for bit."""
+    plan = table6_plan(model3)
+    windows = runs3.windows("table6_3", plan)
+    linux = runs3.native("table6_3", plan)
+    compare(linux, windows)
+    for command in ("get_real", "last_successful_time"):
+        n, equal, _ = compare_reals(real_rows(linux, command), real_rows(windows, command))
+        assert equal == n, f"{command}: only {equal} of {n} Float64s bit-equal"
+    assert [line for line in windows if line[0] == "do_step"] == [["do_step", "0", "0", "1", "1"]] * 10
+    assert [line[1:] for line in windows if line[0] == "get_boolean"] == [["0", "1", "0"]] * 10
+    fmi2 = runs.native("table6", table6_plan(model))
+    for command in ("get_real", "last_successful_time"):
+        assert real_rows(windows, command).tobytes() == real_rows(fmi2, command).tobytes(), command
+    stops = real_rows(windows, "last_successful_time")[:, 0]
+    printed = [ref.ENDURANCE[(m, "shoulder")][iz] for m in (2.5, 3.5) for iz in range(len(ref.Z_VALUES))]
+    np.testing.assert_allclose(stops, printed, rtol=5e-4)
 
 
 # --------------------------------------------------------------------------

@@ -32,6 +32,17 @@
  *
  * Exit status: 0 when the plan ran (whatever the FMU returned), 2 on a usage,
  * loading or plan error.
+ *
+ * Compiled with -DIMPORTER_FMI3 it is the same importer through the FMI 3.0
+ * functions, for the FMI 3.0 FMU: GUID is the instantiationToken, RESOURCE_URI
+ * the resource directory's path (FMI 3.0's resourcePath, with its trailing
+ * separator); instantiate is fmi3InstantiateCoSimulation (no event mode, early
+ * return allowed), setup_experiment keeps START for enter_init
+ * (fmi3EnterInitializationMode), set_real / get_real are fmi3Set/GetFloat64,
+ * set_integer is fmi3SetInt64 (the enumerations), set_boolean / get_boolean
+ * fmi3Set/GetBoolean; do_step prints fmi3DoStep's status and its
+ * eventHandlingNeeded, terminateSimulation and earlyReturn (0 or 1), and
+ * last_successful_time the lastSuccessfulTime of the last fmi3DoStep.
  */
 #ifndef _WIN32
 #define _POSIX_C_SOURCE 200809L
@@ -50,7 +61,22 @@
 #include <dlfcn.h>
 #endif
 
+#ifdef IMPORTER_FMI3
+#include <stdbool.h>
+#include "fmi3FunctionTypes.h"
+/* the FMI 2.0 names of the types, for the code both share */
+typedef fmi3ValueReference fmi2ValueReference;
+typedef fmi3Float64 fmi2Real;
+typedef fmi3Int64 fmi2Integer;
+typedef fmi3Boolean fmi2Boolean;
+typedef fmi3Status fmi2Status;
+typedef fmi3Instance fmi2Component;
+#define fmi2OK fmi3OK
+#define fmi2True true
+#define fmi2False false
+#else
 #include "fmi2FunctionTypes.h"
+#endif
 
 #define MAX_VALUES 256
 #define MAX_LINE 16384
@@ -124,6 +150,46 @@ static void close_library(void)
 }
 #endif
 
+#ifdef IMPORTER_FMI3
+static struct {
+    fmi3InstantiateCoSimulationTYPE *instantiate;
+    fmi3FreeInstanceTYPE *free_instance;
+    fmi3EnterInitializationModeTYPE *enter_init;
+    fmi3ExitInitializationModeTYPE *exit_init;
+    fmi3TerminateTYPE *terminate;
+    fmi3SetFloat64TYPE *set_real;
+    fmi3SetInt64TYPE *set_integer;
+    fmi3SetBooleanTYPE *set_boolean;
+    fmi3GetFloat64TYPE *get_real;
+    fmi3GetBooleanTYPE *get_boolean;
+    fmi3DoStepTYPE *do_step;
+} fmi;
+
+#define LOAD(field, name) fmi.field = (name##TYPE *)symbol(#name)
+
+static void load_functions(void)
+{
+    LOAD(instantiate, fmi3InstantiateCoSimulation);
+    LOAD(free_instance, fmi3FreeInstance);
+    LOAD(enter_init, fmi3EnterInitializationMode);
+    LOAD(exit_init, fmi3ExitInitializationMode);
+    LOAD(terminate, fmi3Terminate);
+    LOAD(set_real, fmi3SetFloat64);
+    LOAD(set_integer, fmi3SetInt64);
+    LOAD(set_boolean, fmi3SetBoolean);
+    LOAD(get_real, fmi3GetFloat64);
+    LOAD(get_boolean, fmi3GetBoolean);
+    LOAD(do_step, fmi3DoStep);
+}
+
+/* ---- the importer's callbacks ------------------------------------------------ */
+
+static void logger(fmi3InstanceEnvironment env, fmi3Status status, fmi3String category, fmi3String message)
+{
+    (void)env;
+    fprintf(stderr, "[%d %s] %s\n", (int)status, category ? category : "?", message ? message : "");
+}
+#else
 static struct {
     fmi2InstantiateTYPE *instantiate;
     fmi2FreeInstanceTYPE *free_instance;
@@ -177,6 +243,7 @@ static void *allocate(size_t n, size_t size)
 {
     return calloc(n, size);
 }
+#endif
 
 /* ---- parsing ------------------------------------------------------------------ */
 
@@ -235,7 +302,11 @@ static const char *split_pair(char *token, fmi2ValueReference *vr)
 
 static fmi2Component component;
 static const char *guid, *resource_uri;
+#ifdef IMPORTER_FMI3
+static double start_time, last_successful_time;
+#else
 static fmi2CallbackFunctions callbacks = {logger, allocate, free, NULL, NULL};
+#endif
 
 static void need_instance(const char *command)
 {
@@ -257,7 +328,11 @@ static void run_command(const char *command)
         const char *name = next_token();
         if (!name || component)
             die("instantiate needs a name and no live instance");
+#ifdef IMPORTER_FMI3
+        component = fmi.instantiate(name, guid, resource_uri, false, false, false, true, NULL, 0, NULL, logger, NULL);
+#else
         component = fmi.instantiate(name, fmi2CoSimulation, guid, resource_uri, &callbacks, fmi2False, fmi2False);
+#endif
         printf("instantiate %s\n", component ? "ok" : "null");
         return;
     }
@@ -270,7 +345,12 @@ static void run_command(const char *command)
     }
     if (strcmp(command, "last_successful_time") == 0) {
         fmi2Real t = 0.0;
+#ifdef IMPORTER_FMI3
+        status = fmi3OK;
+        t = last_successful_time;
+#else
         status = fmi.get_real_status(component, fmi2LastSuccessfulTime, &t);
+#endif
         printf("%s %d", command, (int)status);
         print_real(t);
         printf("\n");
@@ -280,9 +360,18 @@ static void run_command(const char *command)
         token = next_token();
         if (!token)
             die("setup_experiment needs START_BITS");
+#ifdef IMPORTER_FMI3
+        start_time = real_from_bits(token);
+        status = fmi3OK;
+#else
         status = fmi.setup_experiment(component, fmi2False, 0.0, real_from_bits(token), fmi2False, 0.0);
+#endif
     } else if (strcmp(command, "enter_init") == 0) {
+#ifdef IMPORTER_FMI3
+        status = fmi.enter_init(component, false, 0.0, start_time, false, 0.0);
+#else
         status = fmi.enter_init(component);
+#endif
     } else if (strcmp(command, "exit_init") == 0) {
         status = fmi.exit_init(component);
     } else if (strcmp(command, "terminate") == 0) {
@@ -291,7 +380,19 @@ static void run_command(const char *command)
         char *t = next_token(), *h = next_token();
         if (!t || !h)
             die("do_step needs T_BITS H_BITS");
+#ifdef IMPORTER_FMI3
+        {
+            bool event = false, terminate = false, early = false;
+            status = fmi.do_step(component, real_from_bits(t), real_from_bits(h), true, &event, &terminate, &early,
+                                 &last_successful_time);
+            if (next_token())
+                die("%s: too many arguments", command);
+            printf("%s %d %d %d %d\n", command, (int)status, event ? 1 : 0, terminate ? 1 : 0, early ? 1 : 0);
+            return;
+        }
+#else
         status = fmi.do_step(component, real_from_bits(t), real_from_bits(h), fmi2True);
+#endif
     } else if (strncmp(command, "set_", 4) == 0 || strncmp(command, "get_", 4) == 0) {
         const int set = command[0] == 's';
         const char *type = command + 4;
@@ -311,16 +412,21 @@ static void run_command(const char *command)
                 booleans[n] = parse_long(value) ? fmi2True : fmi2False;
             n++;
         }
+#ifdef IMPORTER_FMI3
+#define N_VALUES , n /* FMI 3.0's nValues: one value per value reference */
+#else
+#define N_VALUES
+#endif
         if (strcmp(command, "set_real") == 0)
-            status = fmi.set_real(component, vr, n, reals);
+            status = fmi.set_real(component, vr, n, reals N_VALUES);
         else if (strcmp(command, "set_integer") == 0)
-            status = fmi.set_integer(component, vr, n, integers);
+            status = fmi.set_integer(component, vr, n, integers N_VALUES);
         else if (strcmp(command, "set_boolean") == 0)
-            status = fmi.set_boolean(component, vr, n, booleans);
+            status = fmi.set_boolean(component, vr, n, booleans N_VALUES);
         else if (strcmp(command, "get_real") == 0)
-            status = fmi.get_real(component, vr, n, reals);
+            status = fmi.get_real(component, vr, n, reals N_VALUES);
         else if (strcmp(command, "get_boolean") == 0)
-            status = fmi.get_boolean(component, vr, n, booleans);
+            status = fmi.get_boolean(component, vr, n, booleans N_VALUES);
         else
             die("unknown command '%s'", command);
         printf("%s %d", command, (int)status);
