@@ -250,6 +250,68 @@ def test_table6_through_simulate_fmu(model, model3):
 
 
 # --------------------------------------------------------------------------
+# FMU state: get, set, serialize (as test_state does for FMI 2.0)
+# --------------------------------------------------------------------------
+
+def test_fmu_state_round_trips_as_in_fmi2(pair, model3):
+    """fmi3GetFMUState / fmi3SetFMUState and (de)serialization into another
+    instance: the continuation is the uninterrupted run's, which is the FMI 2.0
+    FMU's, bit for bit."""
+    from test_state import PLAN_AFTER, PLAN_BEFORE, assert_identical, run_plan
+
+    a2, a3 = pair("state")
+    for inst in (a2, a3):
+        inst.initialize(paper_case(2.5, -1))
+        run_plan(inst, PLAN_BEFORE)
+    t_save = a3.time
+    state = a3.slave.getFMUState()
+    blob = a3.slave.serializeFMUState(state)
+    expected2, expected3 = run_plan(a2, PLAN_AFTER), run_plan(a3, PLAN_AFTER)
+    assert_identical([{k: x[k] for k in expected2[0]} for x in expected3], expected2)
+    # back to the saved state in the same instance, twice
+    for _ in range(2):
+        a3.slave.setFMUState(state)
+        a3.time = t_save
+        assert_identical(run_plan(a3, PLAN_AFTER), expected3)
+    a3.slave.freeFMUState(state)
+    # the serialized state into another instance, initialized differently
+    b = model3.instance("state-b")
+    try:
+        b.initialize(paper_case(3.5, 2))
+        s = b.slave.deserializeFMUState(blob)
+        b.slave.setFMUState(s)
+        b.slave.freeFMUState(s)
+        b.time = t_save
+        assert_identical(run_plan(b, PLAN_AFTER), expected3)
+        assert b.slave.serializeFMUState(b.slave.getFMUState()) != blob  # it did move on
+    finally:
+        b.free()
+
+
+def test_redo_the_step_that_ended_the_simulation(pair):
+    """The state saved before the exhaustion step, restored after fmi3DoStep's
+    terminateSimulation: a shorter step completes, and the step over the
+    exhaustion ends the simulation again at the same time (to rounding: it is
+    reached from another step's start)."""
+    _, inst = pair("redo")
+    inst.initialize(paper_case(3.5, 0, stop_at_exhaustion=True))
+    assert inst.step(170.0) == fmi3OK and inst.last_step[1] is False
+    state = inst.slave.getFMUState()
+    at_170 = inst.snapshot()
+    assert inst.step(10.0) == fmi3OK and inst.last_step[1:3] == (True, True)
+    t_exhausted = inst.last_successful_time()
+    assert t_exhausted == pytest.approx(ref.ENDURANCE[(3.5, "shoulder")][2], rel=5e-4)
+    inst.slave.setFMUState(state)
+    inst.time = 170.0
+    assert same_bits(inst.snapshot(), at_170) == []
+    assert inst.step(t_exhausted - 170.0 - 0.5) == fmi3OK and inst.last_step[1] is False
+    assert inst.get("shoulder.exhausted") is False
+    assert inst.step(10.0) == fmi3OK and inst.last_step[1:3] == (True, True)
+    assert inst.last_successful_time() == pytest.approx(t_exhausted, rel=1e-14)
+    inst.slave.freeFMUState(state)
+
+
+# --------------------------------------------------------------------------
 # Model Exchange under CVode
 # --------------------------------------------------------------------------
 
