@@ -13,9 +13,9 @@ use armfatigue::fmu::variables::GUID;
 use armfatigue::fmu::*;
 use fmi2::{Instance, State, Status};
 use std::collections::HashMap;
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_void, CString};
 use std::ptr::{null, null_mut};
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 // ---------- the value references, from the FMI 3.0 description ----------
 
@@ -62,126 +62,25 @@ fn token() -> String {
     t
 }
 
-// ---------- an FMI 3.0 importer in a few lines ----------
-
-#[derive(Default, Debug)]
-struct Recorder {
-    records: Mutex<Vec<(Status, String, String)>>,
-}
-
-unsafe extern "C" fn log(env: *mut c_void, status: Status, category: *const c_char, message: *const c_char) {
-    let rec = &*(env as *const Recorder);
-    let text =
-        |p: *const c_char| if p.is_null() { String::new() } else { CStr::from_ptr(p).to_string_lossy().into_owned() };
-    rec.records.lock().unwrap().push((status, text(category), text(message)));
-}
-
-struct Fmu3 {
-    c: *mut c_void,
-    me: bool,
-    rec: Box<Recorder>,
-}
-
-fn try_instantiate(me: bool, token: &str, event_mode: bool) -> (*mut c_void, Box<Recorder>) {
-    let rec = Box::new(Recorder::default());
-    let env = &*rec as *const Recorder as *mut c_void;
-    let (name, token) = (CString::new("arm3").unwrap(), CString::new(token).unwrap());
-    let c = unsafe {
-        if me {
-            fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), null(), false, true, env, Some(log))
-        } else {
-            fmi3InstantiateCoSimulation(
-                name.as_ptr(),
-                token.as_ptr(),
-                null(),
-                false,
-                true,
-                event_mode,
-                true,
-                null(),
-                0,
-                env,
-                Some(log),
-                null(),
-            )
-        }
-    };
-    (c, rec)
-}
+#[path = "../fmi/tests/fmi3_importer/mod.rs"]
+mod fmi3_importer;
+use fmi3_importer::{assert_refused, log, Fmu3, Recorder, Row, S};
 
 impl Fmu3 {
     /// The paper's drilling case (3.5 kg, z = 0, Table 5's posture), instantiated.
     fn new(me: bool) -> Fmu3 {
-        let (c, rec) = try_instantiate(me, &token(), false);
-        assert!(!c.is_null());
-        let f = Fmu3 { c, me, rec };
+        let f = fmi3_importer::instantiate(me, &token(), true, false).unwrap_or_else(|r| panic!("{r:?}"));
         let deg = std::f64::consts::PI / 180.0;
         for (name, value) in [("q1", -30.0 * deg), ("q4", -90.0 * deg), ("load_mass", 3.5), ("thrust", 24.525)] {
             assert_eq!(f.set_f(vr(name, "Float64"), value), Status::Ok, "{name}");
         }
         f
     }
-    fn clear(&self) {
-        self.rec.records.lock().unwrap().clear();
-    }
-    fn last_error(&self) -> String {
-        let r = self.rec.records.lock().unwrap();
-        r.iter().rev().find(|r| r.0 == Status::Error).map(|r| r.2.clone()).unwrap_or_default()
-    }
     fn state(&self) -> State {
         unsafe { (*(self.c as *const Instance<ArmFmu>)).state() }
     }
-    /// The whole instance as bytes (wrapper and model).
-    fn bytes(&self) -> Vec<u8> {
-        unsafe {
-            let mut s = null_mut();
-            assert_eq!(fmi3GetFMUState(self.c, &mut s), Status::Ok);
-            let mut n = 0;
-            assert_eq!(fmi3SerializedFMUStateSize(self.c, s, &mut n), Status::Ok);
-            let mut b = vec![0u8; n];
-            assert_eq!(fmi3SerializeFMUState(self.c, s, b.as_mut_ptr(), n), Status::Ok);
-            assert_eq!(fmi3FreeFMUState(self.c, &mut s), Status::Ok);
-            b
-        }
-    }
-    /// fmi3DeserializeFMUState then fmi3SetFMUState.
-    fn restore(&self, b: &[u8]) -> Status {
-        unsafe {
-            let mut s = null_mut();
-            let r = fmi3DeserializeFMUState(self.c, b.as_ptr(), b.len(), &mut s);
-            if r != Status::Ok {
-                assert!(s.is_null());
-                return r;
-            }
-            let r = fmi3SetFMUState(self.c, s);
-            assert_eq!(fmi3FreeFMUState(self.c, &mut s), Status::Ok);
-            r
-        }
-    }
-    fn get_f(&self, v: u32) -> (Status, f64) {
-        let mut x = f64::NAN;
-        (unsafe { fmi3GetFloat64(self.c, &v, 1, &mut x, 1) }, x)
-    }
-    fn set_f(&self, v: u32, x: f64) -> Status {
-        unsafe { fmi3SetFloat64(self.c, &v, 1, &x, 1) }
-    }
-    fn get_b(&self, v: u32) -> (Status, bool) {
-        let mut x = false;
-        (unsafe { fmi3GetBoolean(self.c, &v, 1, &mut x, 1) }, x)
-    }
     fn time(&self) -> f64 {
         self.get_f(vr("time", "Float64")).1
-    }
-    fn step(&self, t: f64, h: f64) -> (Status, [bool; 3], f64) {
-        let (mut e, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let s = unsafe { fmi3DoStep(self.c, t, h, false, &mut e, &mut term, &mut early, &mut last) };
-        (s, [e, term, early], last)
-    }
-    fn update(&self) -> Status {
-        let mut f = [true; 5];
-        let mut next = f64::NAN;
-        let [a, b, c, d, e] = &mut f;
-        unsafe { fmi3UpdateDiscreteStates(self.c, a, b, c, d, e, &mut next) }
     }
     /// The continuous states (4 zeros where they cannot be read: co-simulation, Instantiated).
     fn states(&self) -> Vec<f64> {
@@ -191,33 +90,7 @@ impl Fmu3 {
     }
 }
 
-impl Drop for Fmu3 {
-    fn drop(&mut self) {
-        unsafe { fmi3FreeInstance(self.c) }
-    }
-}
-
-/// Asserts `call` is refused: fmi3Error, an error logged mentioning `needle`,
-/// the instance unchanged.
-fn assert_refused(f: &Fmu3, needle: &str, call: impl FnOnce() -> Status) {
-    let before = f.bytes();
-    f.clear();
-    assert_eq!(call(), Status::Error, "expected a refusal mentioning {needle:?}");
-    let msg = f.last_error();
-    assert!(msg.contains(needle), "message {msg:?} should mention {needle:?}");
-    assert_eq!(f.bytes(), before, "a refused call ({needle}) changed the instance");
-}
-
 // ---------- the state tables ----------
-
-#[derive(Clone, Copy, PartialEq, Debug)]
-enum S {
-    Inst,
-    Init,
-    Run, // Step Mode (co-simulation) or Event Mode (Model Exchange)
-    Cont,
-    Term,
-}
 
 fn reach(me: bool, s: S) -> Fmu3 {
     let f = Fmu3::new(me);
@@ -239,13 +112,11 @@ fn reach(me: bool, s: S) -> Fmu3 {
     f
 }
 
-type Call = fn(&Fmu3) -> Status;
-
 /// The FMI 3.0 tables (sections 2.3, 3.2 and 4.2 of the standard), for the
 /// variables of this model: (function, allowed in CS, allowed in ME, call).
 /// `resting` is a discrete input, set to the other value each call; `load_mass` a continuous input;
 /// `strength_mode` a fixed parameter (an Enumeration: Int64).
-fn calls() -> Vec<(&'static str, Vec<S>, Vec<S>, Call)> {
+fn calls() -> Vec<Row> {
     use S::*;
     let gets = vec![Init, Run, Term];
     let gets_me = vec![Init, Run, Cont, Term];
@@ -278,7 +149,7 @@ fn calls() -> Vec<(&'static str, Vec<S>, Vec<S>, Call)> {
         }),
         ("fmi3EnterEventMode", vec![], vec![Cont], |f| unsafe { fmi3EnterEventMode(f.c) }),
         ("fmi3EnterStepMode", vec![], vec![], |f| unsafe { fmi3EnterStepMode(f.c) }),
-        ("fmi3UpdateDiscreteStates", vec![], vec![Run], |f| f.update()),
+        ("fmi3UpdateDiscreteStates", vec![], vec![Run], |f| f.update().0),
         ("fmi3EnterContinuousTimeMode", vec![], vec![Run], |f| unsafe { fmi3EnterContinuousTimeMode(f.c) }),
         ("fmi3SetTime", vec![], vec![Cont], |f| unsafe { fmi3SetTime(f.c, f.time() + 0.25) }),
         ("fmi3SetContinuousStates", vec![], vec![Cont], |f| {
@@ -308,17 +179,6 @@ fn calls() -> Vec<(&'static str, Vec<S>, Vec<S>, Call)> {
     ]
 }
 
-fn state_of(f: &Fmu3) -> S {
-    match f.state() {
-        State::Instantiated => S::Inst,
-        State::InitializationMode => S::Init,
-        State::StepComplete | State::EventMode => S::Run,
-        State::ContinuousTimeMode => S::Cont,
-        State::Terminated => S::Term,
-        other => panic!("unexpected state {other:?}"),
-    }
-}
-
 #[test]
 fn every_call_in_every_state() {
     let mut refused = 0;
@@ -345,15 +205,13 @@ fn every_call_in_every_state() {
 fn instantiation_token_and_arguments() {
     for me in [false, true] {
         for bad in ["{00000000-0000-0000-0000-000000000000}", "", &GUID[1..]] {
-            let (c, rec) = try_instantiate(me, bad, false);
-            assert!(c.is_null(), "token {bad:?} accepted");
+            let rec = fmi3_importer::instantiate(me, bad, true, false).err().expect("a wrong token must give NULL");
             let msg = rec.records.lock().unwrap().last().map(|r| r.2.clone()).unwrap_or_default();
             assert!(msg.contains("instantiationToken"), "{msg}");
         }
     }
     // co-simulation's event mode is not offered (hasEventMode="false")
-    let (c, rec) = try_instantiate(false, GUID, true);
-    assert!(c.is_null());
+    let rec = fmi3_importer::instantiate(false, GUID, true, true).err().expect("no event mode");
     assert!(rec.records.lock().unwrap().last().unwrap().2.contains("hasEventMode"));
     unsafe {
         let rec = Recorder::default();
@@ -527,21 +385,7 @@ fn corrupted_and_foreign_states_are_refused() {
     let g = reach(true, S::Run);
     let me_blob = g.bytes();
     assert_refused(&f, "fmi3DeserializeFMUState", || f.restore(&me_blob));
-    let guid = CString::new(GUID).unwrap();
-    unsafe {
-        let c2 = fmi2Instantiate(c"f2".as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 0);
-        assert!(!c2.is_null());
-        let mut s2 = null_mut();
-        assert_eq!(fmi2GetFMUstate(c2, &mut s2), Status::Ok);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c2, s2, &mut n), Status::Ok);
-        let mut b2 = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c2, s2, b2.as_mut_ptr() as *mut c_char, n), Status::Ok);
-        assert_refused(&f, "FMI 3.0", || f.restore(&b2));
-        assert_refused(&f, "fmi3SetFMUState", || fmi3SetFMUState(f.c, s2));
-        fmi2FreeFMUstate(c2, &mut s2);
-        fmi2FreeInstance(c2);
-    }
+    fmi3_importer::assert_fmi2_state_refused(&f, GUID);
 }
 
 #[test]
@@ -570,42 +414,12 @@ fn exhaustion_ends_the_simulation_with_terminate_simulation() {
 /// nothing panics; co-simulation and Model Exchange, with fmi3Reset now and then.
 #[test]
 fn random_call_sequences() {
-    let mut seed = 0x2545_F491_4F6C_DD1Du64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        seed
-    };
-    let table = calls();
-    let mut counts = [0usize; 2];
-    for round in 0..120 {
-        let me = round % 2 == 1;
-        let f = Fmu3::new(me);
-        let mut s = S::Inst;
-        for _ in 0..25 {
-            let (name, cs_ok, me_ok, call) = &table[(next() % table.len() as u64) as usize];
-            let allowed = if f.me { me_ok } else { cs_ok };
-            if allowed.contains(&s) {
-                let st = call(&f);
-                assert_eq!(st, Status::Ok, "{name} in {s:?} (me {me}): {}", f.last_error());
-                counts[0] += 1;
-            } else {
-                let before = f.bytes();
-                f.clear();
-                let st = call(&f);
-                assert_eq!(st, Status::Error, "{name} in {s:?} (me {me}) must be refused");
-                assert!(f.last_error().contains(name), "{name}: {}", f.last_error());
-                assert_eq!(f.bytes(), before, "{name} in {s:?} changed the instance");
-                counts[1] += 1;
-            }
-            s = state_of(&f);
-            if next() % 19 == 0 {
-                assert_eq!(unsafe { fmi3Reset(f.c) }, Status::Ok);
-                assert_eq!(f.state(), State::Instantiated);
-                s = S::Inst;
-            }
-        }
-    }
+    let counts = fmi3_importer::random_call_sequences(
+        fmi3_importer::Sequences { seed: 0x2545_F491_4F6C_DD1D, rounds: 120, length: 25, reset_every: 19 },
+        &calls(),
+        Fmu3::new,
+        |f| f.state(),
+        &[],
+    );
     assert!(counts[0] > 300 && counts[1] > 300, "{counts:?}");
 }

@@ -14,27 +14,11 @@ fmi2::export_fmi3!(model::Decay);
 use fmi2::fmi3::{BOOLEAN_OFFSET, EVENT_INDICATORS, INTEGER_OFFSET};
 use fmi2::{Instance, State, Status};
 use model::{vr, Decay, GUID};
-use std::ffi::{c_char, c_void, CStr, CString};
+use std::ffi::{c_void, CStr, CString};
 use std::ptr::{null, null_mut};
-use std::sync::Mutex;
 
-// ---------- an FMI 3.0 importer in a few lines ----------
-
-#[derive(Default, Debug)]
-struct Recorder {
-    records: Mutex<Vec<(Status, String, String)>>,
-}
-
-unsafe extern "C" fn log(env: *mut c_void, status: Status, category: *const c_char, message: *const c_char) {
-    let rec = &*(env as *const Recorder);
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
-    rec.records.lock().unwrap().push((status, text(category), text(message)));
-}
-
-struct Fmu3 {
-    c: *mut c_void,
-    rec: Box<Recorder>,
-}
+mod fmi3_importer;
+use fmi3_importer::{assert_refused, log, Fmu3, Recorder, Row, S};
 
 const X: u32 = vr::X;
 const U: u32 = vr::U;
@@ -49,34 +33,7 @@ const ENABLE: u32 = BOOLEAN_OFFSET + vr::ENABLE;
 
 impl Fmu3 {
     fn try_new(me: bool, token: &str, early_return: bool) -> Result<Fmu3, Box<Recorder>> {
-        let rec = Box::new(Recorder::default());
-        let env = &*rec as *const Recorder as *mut c_void;
-        let (name, token) = (CString::new("d3").unwrap(), CString::new(token).unwrap());
-        let c = unsafe {
-            if me {
-                fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), null(), false, true, env, Some(log))
-            } else {
-                fmi3InstantiateCoSimulation(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    null(),
-                    false,
-                    true,
-                    false,
-                    early_return,
-                    null(),
-                    0,
-                    env,
-                    Some(log),
-                    null(),
-                )
-            }
-        };
-        if c.is_null() {
-            Err(rec)
-        } else {
-            Ok(Fmu3 { c, rec })
-        }
+        fmi3_importer::instantiate(me, token, early_return, false)
     }
     fn cs() -> Fmu3 {
         Self::try_new(false, GUID, true).unwrap()
@@ -84,28 +41,8 @@ impl Fmu3 {
     fn me() -> Fmu3 {
         Self::try_new(true, GUID, false).unwrap()
     }
-    fn clear(&self) {
-        self.rec.records.lock().unwrap().clear();
-    }
-    fn last_error(&self) -> String {
-        let r = self.rec.records.lock().unwrap();
-        r.iter().rev().find(|r| r.0 == Status::Error).map(|r| r.2.clone()).unwrap_or_default()
-    }
     fn state(&self) -> State {
         unsafe { (*(self.c as *const Instance<Decay>)).state() }
-    }
-    /// The complete instance as bytes (wrapper and model).
-    fn bytes(&self) -> Vec<u8> {
-        unsafe {
-            let mut s = null_mut();
-            assert_eq!(fmi3GetFMUState(self.c, &mut s), Status::Ok);
-            let mut n = 0;
-            assert_eq!(fmi3SerializedFMUStateSize(self.c, s, &mut n), Status::Ok);
-            let mut b = vec![0u8; n];
-            assert_eq!(fmi3SerializeFMUState(self.c, s, b.as_mut_ptr(), n), Status::Ok);
-            assert_eq!(fmi3FreeFMUState(self.c, &mut s), Status::Ok);
-            b
-        }
     }
     fn init(&self) {
         unsafe {
@@ -113,49 +50,6 @@ impl Fmu3 {
             assert_eq!(fmi3ExitInitializationMode(self.c), Status::Ok, "{}", self.last_error());
         }
     }
-    fn get_f(&self, v: u32) -> (Status, f64) {
-        let mut x = f64::NAN;
-        (unsafe { fmi3GetFloat64(self.c, &v, 1, &mut x, 1) }, x)
-    }
-    fn set_f(&self, v: u32, x: f64) -> Status {
-        unsafe { fmi3SetFloat64(self.c, &v, 1, &x, 1) }
-    }
-    fn set_b(&self, v: u32, x: bool) -> Status {
-        unsafe { fmi3SetBoolean(self.c, &v, 1, &x, 1) }
-    }
-    fn set_i32(&self, v: u32, x: i32) -> Status {
-        unsafe { fmi3SetInt32(self.c, &v, 1, &x, 1) }
-    }
-    fn step(&self, t: f64, h: f64) -> (Status, [bool; 3], f64) {
-        let (mut e, mut term, mut early, mut last) = (true, true, true, f64::NAN);
-        let s = unsafe { fmi3DoStep(self.c, t, h, false, &mut e, &mut term, &mut early, &mut last) };
-        (s, [e, term, early], last)
-    }
-    fn update(&self) -> (Status, [bool; 5], f64) {
-        let mut f = [true; 5];
-        let mut next = f64::NAN;
-        let [a, b, c, d, e] = &mut f;
-        let s = unsafe { fmi3UpdateDiscreteStates(self.c, a, b, c, d, e, &mut next) };
-        (s, f, next)
-    }
-}
-
-impl Drop for Fmu3 {
-    fn drop(&mut self) {
-        unsafe { fmi3FreeInstance(self.c) }
-    }
-}
-
-/// Asserts `call` is refused: fmi3Error, an error logged mentioning `needle`
-/// (category logStatusError), the instance unchanged.
-fn assert_refused(f: &Fmu3, needle: &str, call: impl FnOnce() -> Status) {
-    let before = f.bytes();
-    f.clear();
-    assert_eq!(call(), Status::Error);
-    let msg = f.last_error();
-    assert!(msg.contains(needle), "message {msg:?} should mention {needle:?}");
-    assert_eq!(f.rec.records.lock().unwrap().last().unwrap().1, "logStatusError");
-    assert_eq!(f.bytes(), before, "a refused call changed the instance");
 }
 
 // ---------- tests ----------
@@ -232,16 +126,6 @@ fn version_and_instantiation() {
     }
 }
 
-#[derive(Clone, Copy, PartialEq, Debug)]
-enum S {
-    Inst,
-    Init,
-    Run, // Step Mode (co-simulation) or Event Mode (Model Exchange)
-    Cont,
-    Term,
-    Err,
-}
-
 fn reach(me: bool, s: S) -> Fmu3 {
     let f = if me { Fmu3::me() } else { Fmu3::cs() };
     unsafe {
@@ -274,8 +158,6 @@ fn reach(me: bool, s: S) -> Fmu3 {
     f
 }
 
-type Call = fn(&Fmu3) -> Status;
-
 /// A value of `kick` never set before (in this test binary).
 fn new_kick() -> i32 {
     static NEXT: std::sync::atomic::AtomicI32 = std::sync::atomic::AtomicI32::new(1);
@@ -283,7 +165,7 @@ fn new_kick() -> i32 {
 }
 
 /// The FMI 3.0 tables (section 2.3, 3.2, 4.2): (function, allowed in CS, allowed in ME, call).
-fn calls() -> Vec<(&'static str, Vec<S>, Vec<S>, Call)> {
+fn calls() -> Vec<Row> {
     use S::*;
     let gets = vec![Init, Run, Term, Err];
     let gets_me = vec![Init, Run, Cont, Term, Err];
@@ -472,40 +354,14 @@ fn corrupted_and_foreign_states_are_refused() {
     f.init();
     assert_eq!(f.step(0.0, 0.1).0, Status::Ok);
     let blob = f.bytes();
-    let deser = |b: &[u8]| unsafe {
-        let mut s = null_mut();
-        let r = fmi3DeserializeFMUState(f.c, b.as_ptr(), b.len(), &mut s);
-        if !s.is_null() {
-            assert_eq!(r, Status::Ok);
-            assert_eq!(fmi3SetFMUState(f.c, s), Status::Ok);
-            fmi3FreeFMUState(f.c, &mut s);
-        }
-        r
-    };
-    assert_eq!(deser(&blob), Status::Ok);
+    assert_eq!(f.restore(&blob), Status::Ok);
     for i in (0..blob.len()).step_by(3) {
         let mut b = blob.clone();
         b[i] ^= 0x5A;
-        assert_refused(&f, "fmi3DeserializeFMUState", || deser(&b));
+        assert_refused(&f, "fmi3DeserializeFMUState", || f.restore(&b));
     }
     // an FMI 2.0 instance's state of the same model is not an FMI 3.0 one
-    let name = CString::new("f2").unwrap();
-    let guid = CString::new(GUID).unwrap();
-    unsafe {
-        let c2 = fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), null(), null(), 0, 0);
-        assert!(!c2.is_null());
-        let mut s2 = null_mut();
-        assert_eq!(fmi2GetFMUstate(c2, &mut s2), Status::Ok);
-        let mut n = 0;
-        assert_eq!(fmi2SerializedFMUstateSize(c2, s2, &mut n), Status::Ok);
-        let mut b2 = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c2, s2, b2.as_mut_ptr() as *mut c_char, n), Status::Ok);
-        assert_refused(&f, "FMI 3.0", || deser(&b2));
-        // and an in-memory FMI 2.0 state is not this model's FMI 3.0 state
-        assert_refused(&f, "does not belong", || fmi3SetFMUState(f.c, s2));
-        fmi2FreeFMUstate(c2, &mut s2);
-        fmi2FreeInstance(c2);
-    }
+    fmi3_importer::assert_fmi2_state_refused(&f, GUID);
 }
 
 /// Model Exchange through FMI 3.0 and FMI 2.0 with the same explicit Euler
@@ -580,48 +436,13 @@ fn model_exchange_equals_fmi2() {
 /// Exchange.
 #[test]
 fn random_call_sequences() {
-    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        seed ^= seed << 13;
-        seed ^= seed >> 7;
-        seed ^= seed << 17;
-        seed
-    };
-    let table = calls();
-    let mut counts = [0usize; 2];
-    for round in 0..300 {
-        let me = round % 2 == 1;
-        let f = if me { Fmu3::me() } else { Fmu3::cs() };
-        let mut s = S::Inst;
-        for _ in 0..30 {
-            let (name, cs_ok, me_ok, call) = &table[(next() % table.len() as u64) as usize];
-            let allowed = if me { me_ok } else { cs_ok };
-            if allowed.contains(&s) {
-                // a step or a time in the past may be refused for its arguments; follow the instance
-                let st = call(&f);
-                assert!(st == Status::Ok || *name == "fmi3DoStep" || *name == "fmi3SetTime", "{name} in {s:?}: {st:?}");
-                counts[0] += 1;
-            } else {
-                let before = f.bytes();
-                let st = call(&f);
-                assert_eq!(st, Status::Error, "{name} in {s:?} (me {me}) must be refused");
-                assert!(f.last_error().contains(name), "{name}: {}", f.last_error());
-                assert_eq!(f.bytes(), before, "{name} in {s:?} changed the instance");
-                counts[1] += 1;
-            }
-            s = match f.state() {
-                State::Instantiated => S::Inst,
-                State::InitializationMode => S::Init,
-                State::StepComplete | State::EventMode => S::Run,
-                State::ContinuousTimeMode => S::Cont,
-                State::Terminated => S::Term,
-                other => panic!("unexpected state {other:?}"),
-            };
-            if next() % 23 == 0 {
-                assert_eq!(unsafe { fmi3Reset(f.c) }, Status::Ok);
-                s = S::Inst;
-            }
-        }
-    }
+    // a step or a time in the past may be refused for its arguments; the test follows the instance
+    let counts = fmi3_importer::random_call_sequences(
+        fmi3_importer::Sequences { seed: 0x9E37_79B9_7F4A_7C15, rounds: 300, length: 30, reset_every: 23 },
+        &calls(),
+        |me| if me { Fmu3::me() } else { Fmu3::cs() },
+        |f| f.state(),
+        &["fmi3DoStep", "fmi3SetTime"],
+    );
     assert!(counts[0] > 1000 && counts[1] > 1000, "{counts:?}");
 }

@@ -158,15 +158,21 @@ class Instance:
     def initialize(self, values: dict | None = None, start_time: float = 0.0, init_values: dict | None = None):
         """setupExperiment, set `values` (instantiated mode), enter init, set
         `init_values` (initialization mode), exit init."""
-        self.slave.setupExperiment(startTime=start_time)
+        self._setup_experiment(start_time)
         if values:
             self.set(values)
-        self.slave.enterInitializationMode()
+        self._enter_initialization_mode(start_time)
         if init_values:
             self.set(init_values)
         self.slave.exitInitializationMode()
         self.time = start_time
         return self
+
+    def _setup_experiment(self, start_time: float) -> None:
+        self.slave.setupExperiment(startTime=start_time)
+
+    def _enter_initialization_mode(self, start_time: float) -> None:
+        self.slave.enterInitializationMode()
 
     def step(self, h: float) -> int:
         """One doStep from the current time; returns the FMI status (raises nothing
@@ -286,15 +292,11 @@ class Instance3(Instance):
                 out.update({v.name: (bool(x) if t == "Boolean" else x) for v, x in zip(vs, values)})
         return out
 
-    def initialize(self, values: dict | None = None, start_time: float = 0.0, init_values: dict | None = None):
-        if values:
-            self.set(values)
+    def _setup_experiment(self, start_time: float) -> None:
+        pass  # FMI 3.0 has no fmi3SetupExperiment: the start time goes to fmi3EnterInitializationMode
+
+    def _enter_initialization_mode(self, start_time: float) -> None:
         self.slave.enterInitializationMode(startTime=start_time)
-        if init_values:
-            self.set(init_values)
-        self.slave.exitInitializationMode()
-        self.time = start_time
-        return self
 
     def step(self, h: float) -> int:
         """One fmi3DoStep from the current time; the time advances to

@@ -451,14 +451,20 @@ def table6_plan(model) -> list[str]:
     return plan
 
 
-def test_table6_endurance_through_the_dll(runs, model):
+def run_table6(runs, model, name: str) -> tuple[list[list[str]], list[list[str]]]:
+    """Table 6's plan natively and under wine: the same lines, every Real bit-equal."""
     plan = table6_plan(model)
-    windows = runs.windows("table6", plan)
-    linux = runs.native("table6", plan)
+    windows = runs.windows(name, plan)
+    linux = runs.native(name, plan)
     compare(linux, windows)
     for command in ("get_real", "last_successful_time"):
         n, equal, _ = compare_reals(real_rows(linux, command), real_rows(windows, command))
         assert equal == n, f"{command}: only {equal} of {n} Reals bit-equal"
+    return linux, windows
+
+
+def test_table6_endurance_through_the_dll(runs, model):
+    linux, windows = run_table6(runs, model, "table6")
     cases = iter([(m, iz) for m in (2.5, 3.5) for iz in range(len(ref.Z_VALUES))])
     checked = 0
     for i, line in enumerate(windows):
@@ -541,13 +547,7 @@ def test_fmi3_table6_through_the_dll(runs3, runs, model, model3):
     """fmi3DoStep ends each 2000 s step at the shoulder's exhaustion with fmi3OK,
     terminateSimulation and earlyReturn; its lastSuccessfulTime is the FMI 2.0
     FMU's fmi2LastSuccessfulTime after fmi2Discard, bit for bit."""
-    plan = table6_plan(model3)
-    windows = runs3.windows("table6_3", plan)
-    linux = runs3.native("table6_3", plan)
-    compare(linux, windows)
-    for command in ("get_real", "last_successful_time"):
-        n, equal, _ = compare_reals(real_rows(linux, command), real_rows(windows, command))
-        assert equal == n, f"{command}: only {equal} of {n} Float64s bit-equal"
+    _, windows = run_table6(runs3, model3, "table6_3")
     assert [line for line in windows if line[0] == "do_step"] == [["do_step", "0", "0", "1", "1"]] * 10
     assert [line[1:] for line in windows if line[0] == "get_boolean"] == [["0", "1", "0"]] * 10
     fmi2 = runs.native("table6", table6_plan(model))
