@@ -159,7 +159,7 @@ test-rust:
 test-c: build
 	CARGO='$(CARGO)' tests/c/run.sh
 
-# aarch64 under qemu-user equals x86_64 bit for bit (the C example, an importer-style driver)
+# aarch64 under qemu-user equals x86_64 bit for bit (the C example, the FMI 2.0 and FMI 3.0 importer-style drivers)
 test-aarch64: build build-aarch64 venv
 	tests/aarch64/run.sh
 
