@@ -40,14 +40,92 @@
 #include <stdint.h>
 
 /**
- * Bit of `AfShiftResult::exhausted_joints` for the shoulder.
+ * How many muscle groups the arm has: `AfArmParameters::groups`,
+ * `AfArmOutputs::groups` and the states of `af_arm_get_state` are indexed by
+ * the `AF_GROUP_` constants.
  */
-#define AF_JOINT_SHOULDER_BIT 1
+#define AF_N_GROUPS 10
 
 /**
- * Bit of `AfShiftResult::exhausted_joints` for the elbow.
+ * How many degrees of freedom carry a moment: `AfArmInputs::moments` is
+ * indexed by the `AF_DOF_` constants.
  */
-#define AF_JOINT_ELBOW_BIT 2
+#define AF_N_DOFS 5
+
+/**
+ * Shoulder flexion (q1): loaded by a positive shoulder flexion moment.
+ */
+#define AF_GROUP_SHOULDER_FLEXION 0
+
+/**
+ * Shoulder extension: loaded by a negative shoulder flexion moment.
+ */
+#define AF_GROUP_SHOULDER_EXTENSION 1
+
+/**
+ * Shoulder adduction (q2): loaded by a positive adduction moment.
+ */
+#define AF_GROUP_SHOULDER_ADDUCTION 2
+
+/**
+ * Shoulder abduction: loaded by a negative adduction moment.
+ */
+#define AF_GROUP_SHOULDER_ABDUCTION 3
+
+/**
+ * Shoulder internal rotation (q3): loaded by a positive rotation moment.
+ */
+#define AF_GROUP_SHOULDER_INTERNAL_ROTATION 4
+
+/**
+ * Shoulder external rotation: loaded by a negative rotation moment.
+ */
+#define AF_GROUP_SHOULDER_EXTERNAL_ROTATION 5
+
+/**
+ * Elbow flexion (q4): loaded by a positive elbow flexion moment.
+ */
+#define AF_GROUP_ELBOW_FLEXION 6
+
+/**
+ * Elbow extension: loaded by a negative elbow flexion moment.
+ */
+#define AF_GROUP_ELBOW_EXTENSION 7
+
+/**
+ * Forearm pronation (q5): loaded by a positive pronation moment.
+ */
+#define AF_GROUP_FOREARM_PRONATION 8
+
+/**
+ * Forearm supination: loaded by a negative pronation moment.
+ */
+#define AF_GROUP_FOREARM_SUPINATION 9
+
+/**
+ * Shoulder flexion moment (OpenSim's `arm_flex` sign: positive = flexion).
+ */
+#define AF_DOF_SHOULDER_FLEXION 0
+
+/**
+ * Shoulder adduction moment (`arm_add`: positive = adduction).
+ */
+#define AF_DOF_SHOULDER_ADDUCTION 1
+
+/**
+ * Shoulder rotation moment (`arm_rot`: positive = internal rotation).
+ */
+#define AF_DOF_SHOULDER_ROTATION 2
+
+/**
+ * Elbow flexion moment (`elbow_flex`: positive = flexion).
+ */
+#define AF_DOF_ELBOW_FLEXION 3
+
+/**
+ * Forearm pronation moment (`pro_sup`: positive = pronation).
+ */
+#define AF_DOF_FOREARM_PRONATION 4
 
 /**
  * Longest time span [s] any function accepts: a step, a work or rest phase,
@@ -100,8 +178,8 @@ typedef enum AfStatus {
 } AfStatus;
 
 /**
- * An arm: its parameters, current inputs and the fatigue state of shoulder
- * and elbow. Opaque; created by `af_arm_new`, owned by the caller, released
+ * An arm: its parameters, current inputs and the fatigue state of its ten
+ * muscle groups. Opaque; created by `af_arm_new`, owned by the caller, released
  * by `af_arm_free`. Not for use from two threads at once. Every call leaves
  * it with finite outputs (`af_arm_outputs`): a call that would make one of
  * them NaN or infinite fails and leaves the arm as it was.
@@ -109,14 +187,15 @@ typedef enum AfStatus {
 typedef struct AfArm AfArm;
 
 /**
- * What drives the fatigue; one of the `AF_LOAD_` constants (an `int`, so that
- * any value can be checked).
+ * What loads the muscle groups; one of the `AF_LOAD_` constants (an `int`,
+ * so that any value can be checked).
  */
 typedef int AfLoadSource;
 
 /**
- * Where strengths come from; one of the `AF_STRENGTH_` constants (an `int`, so
- * that any value can be checked).
+ * Where the two flexion groups' strengths come from; one of the
+ * `AF_STRENGTH_` constants (an `int`, so that any value can be checked).
+ * The other eight groups always take mean + z·SD.
  */
 typedef int AfStrengthMode;
 
@@ -125,6 +204,36 @@ typedef int AfStrengthMode;
  * enum, so that any value a caller passes can be checked and refused.)
  */
 typedef int AfRecoveryMode;
+
+/**
+ * One muscle group's rates and strength. A moment loads the group it pulls
+ * on by its magnitude (Γ = |moment|) and the opposite group not at all.
+ */
+typedef struct AfGroupParameters {
+  /**
+   * Fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and `AF_MAX_RATE`
+   * per second; Table 1: 1).
+   */
+  double fatigue_rate_per_min;
+  /**
+   * Recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
+   */
+  double recovery_rate_per_min;
+  /**
+   * Strength mean [N·m], in (0, 10⁴] (Table 5 for the flexion groups, the
+   * published strengths of docs/sources.md for the others).
+   */
+  double strength_mean;
+  /**
+   * Strength SD [N·m], in [0, 10⁴].
+   */
+  double strength_sd;
+  /**
+   * Population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean
+   * worker); mean + z·SD must be > 0.
+   */
+  double strength_z;
+} AfGroupParameters;
 
 /**
  * Everything fixed for an arm. `af_arm_parameters_default` fills in the
@@ -154,51 +263,9 @@ typedef struct AfArmParameters {
    */
   AfLoadSource load_source;
   /**
-   * Shoulder fatigue rate k [1/min], in [6e-5, 60] (`AF_MIN_RATE` and
-   * `AF_MAX_RATE` per second; Table 1: 1).
-   */
-  double shoulder_fatigue_rate_per_min;
-  /**
-   * Shoulder recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
-   */
-  double shoulder_recovery_rate_per_min;
-  /**
-   * Elbow fatigue rate k [1/min], in [6e-5, 60] (Table 1: 1).
-   */
-  double elbow_fatigue_rate_per_min;
-  /**
-   * Elbow recovery rate R [1/min], in [6e-5, 60] (Table 1: 2.4).
-   */
-  double elbow_recovery_rate_per_min;
-  /**
-   * Shoulder population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
-   */
-  double shoulder_strength_z;
-  /**
-   * Elbow population position z, |z| ≤ 4: Γmax = mean + z·SD (0 = the mean worker).
-   */
-  double elbow_strength_z;
-  /**
    * `AF_STRENGTH_FIXED` (default) or `AF_STRENGTH_POSTURE`.
    */
   AfStrengthMode strength_mode;
-  /**
-   * Shoulder flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.620),
-   * fixed mode; mean + z·SD must be > 0.
-   */
-  double shoulder_mean;
-  /**
-   * Shoulder flexion strength SD [N·m], in [0, 10⁴] (Table 5: 17.476), fixed mode.
-   */
-  double shoulder_sd;
-  /**
-   * Elbow flexion strength mean [N·m], in (0, 10⁴] (Table 5: 75.141), fixed mode.
-   */
-  double elbow_mean;
-  /**
-   * Elbow flexion strength SD [N·m], in [0, 10⁴] (Table 5: 18.470), fixed mode.
-   */
-  double elbow_sd;
   /**
    * `AF_RECOVERY_PAPER` (default) or `AF_RECOVERY_SIMULTANEOUS`.
    */
@@ -208,6 +275,10 @@ typedef struct AfArmParameters {
    * (0, `AF_MAX_HORIZON`] (86400).
    */
   double endurance_cap;
+  /**
+   * Every muscle group's rates and strength, by `AF_GROUP_` index.
+   */
+  struct AfGroupParameters groups[AF_N_GROUPS];
 } AfArmParameters;
 
 /**
@@ -243,15 +314,12 @@ typedef struct AfArmInputs {
    */
   double hand_force[3];
   /**
-   * External shoulder flexion moment [N·m], |·| ≤ 10⁴, positive = flexion
-   * (as OpenSim's inverse dynamics reports it); the shoulder's load with
-   * `AF_LOAD_EXTERNAL`, ignored with `AF_LOAD_ARM` (default 0).
+   * External moments about the five degrees of freedom [N·m], by
+   * `AF_DOF_` index, each |·| ≤ 10⁴, OpenSim's signs (as its inverse
+   * dynamics reports them); the groups' loads with `AF_LOAD_EXTERNAL`,
+   * ignored with `AF_LOAD_ARM` (default 0).
    */
-  double shoulder_torque;
-  /**
-   * External elbow flexion moment [N·m], as `shoulder_torque`.
-   */
-  double elbow_torque;
+  double moments[AF_N_DOFS];
   /**
    * Nonzero: the arm rests (no fatigue, recovery by Eq. 3).
    */
@@ -279,7 +347,7 @@ typedef struct AfLoads {
 } AfLoads;
 
 /**
- * Shoulder and elbow flexion strength Γmax [N·m].
+ * Strength Γmax [N·m] of the two flexion groups (`af_strength`).
  */
 typedef struct AfStrengths {
   /**
@@ -297,7 +365,7 @@ typedef struct AfStrengths {
  */
 typedef struct AfShiftResult {
   /**
-   * 1 when no joint was exhausted in the shift, else 0.
+   * 1 when no muscle group was exhausted in the shift, else 0.
    */
   int completed;
   /**
@@ -305,11 +373,11 @@ typedef struct AfShiftResult {
    */
   double exhausted_at;
   /**
-   * The joints exhausted at that instant: `AF_JOINT_SHOULDER_BIT` |
-   * `AF_JOINT_ELBOW_BIT` (both only when they give out at the same
-   * instant); 0 when completed.
+   * The groups exhausted at that instant, bit `1 << g` for group `g`
+   * (`AF_GROUP_`; several only when they give out at the same instant); 0
+   * when completed.
    */
-  int exhausted_joints;
+  int exhausted_groups;
   /**
    * Holes (work phases) in the shift: ⌊(duration − work)/(work + rest)⌋ + 1,
    * 0 when the shift is shorter than one hole; at most `AF_MAX_SHIFT_HOLES`.
@@ -322,7 +390,8 @@ typedef struct AfShiftResult {
 } AfShiftResult;
 
 /**
- * The fatigue state of one joint.
+ * The fatigue state of one joint, or of one muscle group of an arm
+ * (`af_arm_get_state`, `af_arm_set_state`).
  */
 typedef struct AfJointState {
   /**
@@ -336,12 +405,11 @@ typedef struct AfJointState {
 } AfJointState;
 
 /**
- * Outputs of one joint.
+ * Outputs of one muscle group (`AfArmOutputs::groups`).
  */
 typedef struct AfJointOutputs {
   /**
-   * Flexion load Γ [N·m]: max(0, −τ) with `AF_LOAD_ARM`, max(0, external
-   * torque) with `AF_LOAD_EXTERNAL`.
+   * Load Γ ≥ 0 [N·m]: the magnitude of the moment that pulls on the group.
    */
   double load;
   /**
@@ -396,21 +464,18 @@ typedef struct AfArmOutputs {
    */
   double hand[3];
   /**
-   * Stress index of Eq. 11.
+   * Stress index of Eq. 11 over the muscle groups: Σ (Γ/Γmax)².
    */
   double stress_index;
   /**
-   * Discomfort of Eq. 12, shoulder plus elbow, default parameters.
+   * Discomfort of Eq. 12, shoulder plus elbow flexion angles, default
+   * parameters.
    */
   double discomfort;
   /**
-   * Shoulder flexion (joint 1).
+   * Every muscle group, by `AF_GROUP_` index.
    */
-  struct AfJointOutputs shoulder;
-  /**
-   * Elbow flexion (joint 4).
-   */
-  struct AfJointOutputs elbow;
+  struct AfJointOutputs groups[AF_N_GROUPS];
 } AfArmOutputs;
 
 /**
@@ -432,29 +497,28 @@ typedef struct AfDiscomfort {
 } AfDiscomfort;
 
 /**
- * Γmax = mean + z·SD with the mean and SD of `AfArmParameters`, whatever the posture.
+ * Γmax = mean + z·SD with the group's mean and SD, whatever the posture.
  */
 #define AF_STRENGTH_FIXED 0
 
 /**
- * Γmax from the posture regressions with the default coefficients (an
- * assumption: the Stobbe/Chaffin form scaled to Table 5 at α_E = α_S = 90°,
- * docs/model.md); the mean and SD fields of `AfArmParameters` are checked
- * but not used.
+ * The flexion groups' Γmax from the posture regressions with the default
+ * coefficients (an assumption: the Stobbe/Chaffin form scaled to Table 5 at
+ * α_E = α_S = 90°, docs/model.md); their mean and SD fields are checked but
+ * not used.
  */
 #define AF_STRENGTH_POSTURE 1
 
 /**
- * The built-in arm: loads Γ = max(0, −τ) of its inverse dynamics, joints 1
- * and 4 (Sec. 4.4).
+ * The built-in arm: the moments of its inverse dynamics τ1…τ5 (Sec. 4.4),
+ * with OpenSim's signs (−τ1, τ2, τ3, −τ4, τ5: flexion is negative q in the
+ * chain).
  */
 #define AF_LOAD_ARM 0
 
 /**
- * External flexion moments: loads Γ = max(0, torque) of the inputs'
- * `shoulder_torque` and `elbow_torque` (a negative moment, an extensor demand,
- * loads the flexors not at all); the arm's torques are still computed and
- * reported in `AfArmOutputs::tau` but do not drive the fatigue.
+ * The five moments of `AfArmInputs::moments`; the arm's torques are still
+ * computed and reported in `AfArmOutputs::tau` but load nothing.
  */
 #define AF_LOAD_EXTERNAL 1
 
@@ -485,8 +549,10 @@ const char *af_last_error_message(void);
 /**
  * Fills `out` with the paper's worker: 70 kg, 1.70 m, g = 9.81 m/s², tool
  * 0.02 m beyond the wrist, loads from the built-in arm (`AF_LOAD_ARM`),
- * k = 1 min⁻¹ and R = 2.4 min⁻¹ at both joints (Table 1), fixed strengths
- * of Table 5 at z = 0, the paper's recovery rule, cap 86400 s.
+ * k = 1 min⁻¹ and R = 2.4 min⁻¹ for every muscle group (Table 1), fixed
+ * strengths at z = 0 (the flexion groups Table 5's, the other eight the
+ * published means and SDs of docs/sources.md), the paper's recovery rule,
+ * cap 86400 s.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -527,8 +593,9 @@ void af_arm_free(struct AfArm *arm);
  * torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
  * velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
  * in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
- * arm's `tool_offset`. Robotics convention: flexion loads are −τ1
- * (shoulder) and −τ4 (elbow). The arm's state is not changed.
+ * arm's `tool_offset`. Robotics convention: the moments in OpenSim's signs
+ * (`AF_DOF_` order) are −τ1, τ2, τ3, −τ4, τ5, so a flexion load is −τ1
+ * (shoulder) or −τ4 (elbow). The arm's state is not changed.
  *
  * # Safety
  * `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
@@ -552,11 +619,13 @@ enum AfStatus af_arm_joint_torques(const struct AfArm *arm,
 enum AfStatus af_arm_hand_position(const struct AfArm *arm, const double *q, double *out);
 
 /**
- * Shoulder and elbow flexion strength Γmax = mean + z·SD [N·m] (Sec. 4.5,
- * Table 5) with the arm's strength model, at shoulder angle `q1` and elbow
- * angle `q4` [rad, chain convention, each |q| ≤ 2π; used in posture mode only] and
- * population positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the arm's own
- * `shoulder_strength_z` and `elbow_strength_z` are not used).
+ * Strength Γmax [N·m] of the two flexion groups (Sec. 4.5, Table 5) with
+ * the arm's strength model — mean + z·SD, or the posture regression in
+ * posture mode — at shoulder angle `q1` and elbow angle `q4` [rad, chain
+ * convention, each |q| ≤ 2π; used in posture mode only] and population
+ * positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the `strength_z` of the
+ * arm's `AF_GROUP_SHOULDER_FLEXION` and `AF_GROUP_ELBOW_FLEXION` groups are
+ * not used). The other groups' Γmax are in `AfArmOutputs::groups`.
  *
  * # Safety
  * `arm` is NULL or a live handle; `out` is NULL or a valid, aligned pointer.
@@ -579,12 +648,12 @@ enum AfStatus af_strength(const struct AfArm *arm,
 enum AfStatus af_arm_set_inputs(struct AfArm *arm, const struct AfArmInputs *inputs);
 
 /**
- * Advances shoulder and elbow by `dt` seconds (in (0, `AF_MAX_HORIZON`])
+ * Advances every muscle group by `dt` seconds (in (0, `AF_MAX_HORIZON`])
  * under the current inputs, exactly (Eq. 1–3). With `stop_at_exhaustion`
- * nonzero the step ends early at the instant a joint's Γcem reaches its
+ * nonzero the step ends early at the instant a group's Γcem reaches its
  * load. `*elapsed_out` receives the time actually advanced [s] (`dt`, or
  * less when stopped); `elapsed_out` may be NULL. A step after which a
- * joint's U (or an output) would exceed the largest double — a loaded joint
+ * group's U (or an output) would exceed the largest double — a loaded group
  * far past exhaustion without `stop_at_exhaustion` — is refused and the arm
  * left as it was.
  *
@@ -608,7 +677,7 @@ enum AfStatus af_arm_step(struct AfArm *arm,
  * through this API or the FMU, with the phase times summed from 0. Stops at
  * the first exhaustion; the arm then holds the state at that instant (else
  * at the end of the shift). For a shift from rest, first restore a rested
- * state with `af_arm_set_state` ({1, 0} per joint). On error nothing changes.
+ * state with `af_arm_set_state` ({1, 0} per group). On error nothing changes.
  *
  * Cost: at most `AF_MAX_SHIFT_HOLES` holes, so at most 2·10⁶ − 1 exact
  * steps; a schedule with more holes, ⌊(duration − work)/(work + rest)⌋ + 1,
@@ -624,31 +693,32 @@ enum AfStatus af_arm_run_shift(struct AfArm *arm,
                                struct AfShiftResult *result_out);
 
 /**
- * The fatigue state of shoulder and elbow (`state_out[0]`, `state_out[1]`):
- * capacity Γcem/Γmax and U of Eq. 1 [s] — what a checkpoint needs, with the
- * parameters and inputs the caller already has.
+ * The fatigue state of every muscle group (`state_out[g]` for group `g`,
+ * by `AF_GROUP_` index): capacity Γcem/Γmax and U of Eq. 1 [s] — what a
+ * checkpoint needs, with the parameters and inputs the caller already has.
  *
  * # Safety
- * `arm` is NULL or a live handle; `state_out` is NULL or points to 2 writable
- * `AfJointState`.
+ * `arm` is NULL or a live handle; `state_out` is NULL or points to
+ * `AF_N_GROUPS` writable `AfJointState`.
  */
 enum AfStatus af_arm_get_state(const struct AfArm *arm, struct AfJointState *state_out);
 
 /**
- * Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
- * each capacity in (0, 1], U finite and ≥ 0, and the outputs it gives under
- * the current inputs finite); on error nothing changes.
+ * Replaces the fatigue state of every muscle group (`state[g]` for group
+ * `g`, by `AF_GROUP_` index; each capacity in (0, 1], U finite and ≥ 0, and
+ * the outputs it gives under the current inputs finite); on error nothing
+ * changes and the message names the group.
  *
  * # Safety
- * `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
- * `AfJointState`.
+ * `arm` is NULL or a live handle; `state` is NULL or points to
+ * `AF_N_GROUPS` readable `AfJointState`.
  */
 enum AfStatus af_arm_set_state(struct AfArm *arm, const struct AfJointState *state);
 
 /**
  * The arm's outputs for its current inputs and fatigue state: torques,
- * hand position, stress index (Eq. 11), discomfort (Eq. 12) and, per joint,
- * load, Γmax, Γcem, U (Eq. 1), endurance and rates.
+ * hand position, stress index (Eq. 11), discomfort (Eq. 12) and, per muscle
+ * group, load, Γmax, Γcem, U (Eq. 1), endurance and rates.
  *
  * # Safety
  * `arm` is NULL or a live handle; `out` is NULL or a valid, aligned pointer.

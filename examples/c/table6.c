@@ -3,8 +3,9 @@
  * -2, -1, 0, +1, +2 standard deviations of the population strength.
  *
  * Loads: inverse dynamics at the paper's posture (q1 = -30 deg, q4 = -90 deg),
- * thrust 24.525 N, tool 2.5 / 3.5 kg; strengths: Gmax = mean + z SD (Table 5);
- * endurance: Eq. 2 under a constant load, k = 1/min.
+ * thrust 24.525 N, tool 2.5 / 3.5 kg; strengths of the shoulder and elbow
+ * flexion groups: Gmax = mean + z SD (Table 5); endurance: Eq. 2 under a
+ * constant load, k = 1/min.
  *
  * Output, one line per row: "<mass> kg <joint>: t(-2) t(-1) t(0) t(+1) t(+2)". */
 #include <stdio.h>
@@ -42,9 +43,11 @@ int main(void)
         check(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), "af_arm_joint_torques");
 
         for (joint = 0; joint < 2; joint++) {
-            /* Flexion loads are -tau1 (shoulder) and -tau4 (elbow). */
+            /* Flexion loads are -tau1 (shoulder) and -tau4 (elbow): the
+             * flexion groups' moments in OpenSim's signs. */
+            const int group = joint == 0 ? AF_GROUP_SHOULDER_FLEXION : AF_GROUP_ELBOW_FLEXION;
             const double load = joint == 0 ? -tau[0] : -tau[3];
-            const double k = (joint == 0 ? params.shoulder_fatigue_rate_per_min : params.elbow_fatigue_rate_per_min) / 60.0;
+            const double k = params.groups[group].fatigue_rate_per_min / 60.0;
             printf("%.1f kg %s:", masses[m], joint == 0 ? "shoulder" : "elbow");
             for (n = -2; n <= 2; n++) {
                 AfStrengths gmax;

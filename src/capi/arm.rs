@@ -1,6 +1,7 @@
 //! The whole arm behind an opaque handle: inverse dynamics (Sec. 4.4), hand
-//! position (Eq. 6), strengths (Sec. 4.5) and the fatigue of shoulder and
-//! elbow stepped exactly (Eq. 1–3).
+//! position (Eq. 6), strengths (Sec. 4.5) and the fatigue of its ten muscle
+//! groups (one per direction of each degree of freedom) stepped exactly
+//! (Eq. 1–3).
 
 use std::ffi::c_int;
 
@@ -19,8 +20,8 @@ use crate::muscle::fatigue::JointState;
 use crate::muscle::groups::Group;
 use crate::muscle::schedule::{holes_in_shift, run_shift, Schedule};
 
-/// An arm: its parameters, current inputs and the fatigue state of shoulder
-/// and elbow. Opaque; created by `af_arm_new`, owned by the caller, released
+/// An arm: its parameters, current inputs and the fatigue state of its ten
+/// muscle groups. Opaque; created by `af_arm_new`, owned by the caller, released
 /// by `af_arm_free`. Not for use from two threads at once. Every call leaves
 /// it with finite outputs (`af_arm_outputs`): a call that would make one of
 /// them NaN or infinite fails and leaves the arm as it was.
@@ -78,8 +79,10 @@ fn atomically<T>(arm: &mut ArmModel, change: impl FnOnce(&mut ArmModel) -> Resul
 
 /// Fills `out` with the paper's worker: 70 kg, 1.70 m, g = 9.81 m/s², tool
 /// 0.02 m beyond the wrist, loads from the built-in arm (`AF_LOAD_ARM`),
-/// k = 1 min⁻¹ and R = 2.4 min⁻¹ at both joints (Table 1), fixed strengths
-/// of Table 5 at z = 0, the paper's recovery rule, cap 86400 s.
+/// k = 1 min⁻¹ and R = 2.4 min⁻¹ for every muscle group (Table 1), fixed
+/// strengths at z = 0 (the flexion groups Table 5's, the other eight the
+/// published means and SDs of docs/sources.md), the paper's recovery rule,
+/// cap 86400 s.
 ///
 /// # Safety
 /// `out` is NULL or a valid, aligned pointer.
@@ -140,8 +143,9 @@ pub unsafe extern "C" fn af_arm_free(arm: *mut AfArm) {
 /// torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
 /// velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
 /// in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
-/// arm's `tool_offset`. Robotics convention: flexion loads are −τ1
-/// (shoulder) and −τ4 (elbow). The arm's state is not changed.
+/// arm's `tool_offset`. Robotics convention: the moments in OpenSim's signs
+/// (`AF_DOF_` order) are −τ1, τ2, τ3, −τ4, τ5, so a flexion load is −τ1
+/// (shoulder) or −τ4 (elbow). The arm's state is not changed.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
@@ -202,11 +206,13 @@ pub unsafe extern "C" fn af_arm_hand_position(arm: *const AfArm, q: *const f64, 
     })
 }
 
-/// Shoulder and elbow flexion strength Γmax = mean + z·SD [N·m] (Sec. 4.5,
-/// Table 5) with the arm's strength model, at shoulder angle `q1` and elbow
-/// angle `q4` [rad, chain convention, each |q| ≤ 2π; used in posture mode only] and
-/// population positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the arm's own
-/// `shoulder_strength_z` and `elbow_strength_z` are not used).
+/// Strength Γmax [N·m] of the two flexion groups (Sec. 4.5, Table 5) with
+/// the arm's strength model — mean + z·SD, or the posture regression in
+/// posture mode — at shoulder angle `q1` and elbow angle `q4` [rad, chain
+/// convention, each |q| ≤ 2π; used in posture mode only] and population
+/// positions `z_shoulder` and `z_elbow` (|z| ≤ 4; the `strength_z` of the
+/// arm's `AF_GROUP_SHOULDER_FLEXION` and `AF_GROUP_ELBOW_FLEXION` groups are
+/// not used). The other groups' Γmax are in `AfArmOutputs::groups`.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `out` is NULL or a valid, aligned pointer.
@@ -247,12 +253,12 @@ pub unsafe extern "C" fn af_arm_set_inputs(arm: *mut AfArm, inputs: *const AfArm
     })
 }
 
-/// Advances shoulder and elbow by `dt` seconds (in (0, `AF_MAX_HORIZON`])
+/// Advances every muscle group by `dt` seconds (in (0, `AF_MAX_HORIZON`])
 /// under the current inputs, exactly (Eq. 1–3). With `stop_at_exhaustion`
-/// nonzero the step ends early at the instant a joint's Γcem reaches its
+/// nonzero the step ends early at the instant a group's Γcem reaches its
 /// load. `*elapsed_out` receives the time actually advanced [s] (`dt`, or
 /// less when stopped); `elapsed_out` may be NULL. A step after which a
-/// joint's U (or an output) would exceed the largest double — a loaded joint
+/// group's U (or an output) would exceed the largest double — a loaded group
 /// far past exhaustion without `stop_at_exhaustion` — is refused and the arm
 /// left as it was.
 ///
@@ -294,7 +300,7 @@ pub unsafe extern "C" fn af_arm_step(
 /// through this API or the FMU, with the phase times summed from 0. Stops at
 /// the first exhaustion; the arm then holds the state at that instant (else
 /// at the end of the shift). For a shift from rest, first restore a rested
-/// state with `af_arm_set_state` ({1, 0} per joint). On error nothing changes.
+/// state with `af_arm_set_state` ({1, 0} per group). On error nothing changes.
 ///
 /// Cost: at most `AF_MAX_SHIFT_HOLES` holes, so at most 2·10⁶ − 1 exact
 /// steps; a schedule with more holes, ⌊(duration − work)/(work + rest)⌋ + 1,
@@ -332,13 +338,13 @@ pub unsafe extern "C" fn af_arm_run_shift(
     })
 }
 
-/// The fatigue state of shoulder and elbow (`state_out[0]`, `state_out[1]`):
-/// capacity Γcem/Γmax and U of Eq. 1 [s] — what a checkpoint needs, with the
-/// parameters and inputs the caller already has.
+/// The fatigue state of every muscle group (`state_out[g]` for group `g`,
+/// by `AF_GROUP_` index): capacity Γcem/Γmax and U of Eq. 1 [s] — what a
+/// checkpoint needs, with the parameters and inputs the caller already has.
 ///
 /// # Safety
-/// `arm` is NULL or a live handle; `state_out` is NULL or points to 2 writable
-/// `AfJointState`.
+/// `arm` is NULL or a live handle; `state_out` is NULL or points to
+/// `AF_N_GROUPS` writable `AfJointState`.
 #[no_mangle]
 pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJointState) -> AfStatus {
     guard("af_arm_get_state", || {
@@ -351,13 +357,14 @@ pub unsafe extern "C" fn af_arm_get_state(arm: *const AfArm, state_out: *mut AfJ
     })
 }
 
-/// Replaces the fatigue state of shoulder and elbow (`state[0]`, `state[1]`;
-/// each capacity in (0, 1], U finite and ≥ 0, and the outputs it gives under
-/// the current inputs finite); on error nothing changes.
+/// Replaces the fatigue state of every muscle group (`state[g]` for group
+/// `g`, by `AF_GROUP_` index; each capacity in (0, 1], U finite and ≥ 0, and
+/// the outputs it gives under the current inputs finite); on error nothing
+/// changes and the message names the group.
 ///
 /// # Safety
-/// `arm` is NULL or a live handle; `state` is NULL or points to 2 readable
-/// `AfJointState`.
+/// `arm` is NULL or a live handle; `state` is NULL or points to
+/// `AF_N_GROUPS` readable `AfJointState`.
 #[no_mangle]
 pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJointState) -> AfStatus {
     guard("af_arm_set_state", || {
@@ -365,7 +372,9 @@ pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJoint
         input(state, "state")?;
         let mut checked = [JointState::FRESH; AF_N_GROUPS];
         for (g, s) in checked.iter_mut().enumerate() {
-            *s = (*state.add(g)).checked()?;
+            *s = (*state.add(g))
+                .checked()
+                .map_err(|Failure(status, msg)| Failure(status, format!("state[{g}] ({}): {msg}", Group::ALL[g].name())))?;
         }
         let state = checked;
         atomically(arm, |arm| Ok(arm.set_state(state)?))
@@ -373,8 +382,8 @@ pub unsafe extern "C" fn af_arm_set_state(arm: *mut AfArm, state: *const AfJoint
 }
 
 /// The arm's outputs for its current inputs and fatigue state: torques,
-/// hand position, stress index (Eq. 11), discomfort (Eq. 12) and, per joint,
-/// load, Γmax, Γcem, U (Eq. 1), endurance and rates.
+/// hand position, stress index (Eq. 11), discomfort (Eq. 12) and, per muscle
+/// group, load, Γmax, Γcem, U (Eq. 1), endurance and rates.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; `out` is NULL or a valid, aligned pointer.
@@ -399,8 +408,8 @@ fn representable(state: [JointState; AF_N_GROUPS], what: &str) -> Outcome {
                 ("fatigue index U", s.fatigue_index)
             };
             return Err(invalid(format!(
-                "invalid {what}: the {name}'s {quantity} would be {} (the joint is exhausted long before: take a \
-                 shorter step or stop at exhaustion)",
+                "invalid {what}: the {name} group's {quantity} would be {} (the group is exhausted long before: \
+                 take a shorter step or stop at exhaustion)",
                 show(value)
             )));
         }

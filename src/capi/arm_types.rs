@@ -306,7 +306,7 @@ impl AfArmInputs {
     }
 }
 
-/// Outputs of one muscle group (or, in `af_joint_outputs`, of one joint).
+/// Outputs of one muscle group (`AfArmOutputs::groups`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfJointOutputs {
@@ -358,15 +358,16 @@ pub struct AfArmOutputs {
     pub tau: [f64; 5],
     /// Wrist position, base frame [m] (Eq. 6).
     pub hand: [f64; 3],
-    /// Stress index of Eq. 11.
+    /// Stress index of Eq. 11 over the muscle groups: Σ (Γ/Γmax)².
     pub stress_index: f64,
-    /// Discomfort of Eq. 12, shoulder plus elbow, default parameters.
+    /// Discomfort of Eq. 12, shoulder plus elbow flexion angles, default
+    /// parameters.
     pub discomfort: f64,
     /// Every muscle group, by `AF_GROUP_` index.
     pub groups: [AfJointOutputs; AF_N_GROUPS],
 }
 
-/// Shoulder and elbow flexion strength Γmax [N·m].
+/// Strength Γmax [N·m] of the two flexion groups (`af_strength`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfStrengths {

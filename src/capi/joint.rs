@@ -35,7 +35,8 @@ pub(crate) fn recovery_mode(mode: AfRecoveryMode) -> Result<RecoveryMode, Failur
     }
 }
 
-/// The fatigue state of one joint.
+/// The fatigue state of one joint, or of one muscle group of an arm
+/// (`af_arm_get_state`, `af_arm_set_state`).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AfJointState {

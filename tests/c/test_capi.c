@@ -12,6 +12,8 @@
 #define PI 3.14159265358979323846
 #define DEG (PI / 180.0)
 #define SENTINEL (-12345.0)
+#define SHOULDER AF_GROUP_SHOULDER_FLEXION
+#define ELBOW AF_GROUP_ELBOW_FLEXION
 
 static int checks, failures;
 
@@ -69,17 +71,27 @@ static int same_joint(const AfJointOutputs *a, const AfJointOutputs *b)
            a->strength_rate == b->strength_rate && a->fatigue_index_rate == b->fatigue_index_rate;
 }
 
+static int same_groups(const AfArmOutputs *a, const AfArmOutputs *b)
+{
+    int g;
+    for (g = 0; g < AF_N_GROUPS; g++)
+        if (!same_joint(&a->groups[g], &b->groups[g]))
+            return 0;
+    return 1;
+}
+
 static int same_outputs(const AfArmOutputs *a, const AfArmOutputs *b)
 {
     return memcmp(a->tau, b->tau, sizeof a->tau) == 0 && memcmp(a->hand, b->hand, sizeof a->hand) == 0 &&
            a->stress_index == b->stress_index && a->discomfort == b->discomfort &&
-           same_joint(&a->shoulder, &b->shoulder) && same_joint(&a->elbow, &b->elbow);
+           same_groups(a, b);
 }
 
 static void test_defaults(void)
 {
     AfArmParameters p;
     AfArmInputs in;
+    int g;
     const char *msg = af_last_error_message();
     CHECK(msg != NULL && msg[0] == '\0'); /* nothing has failed yet */
 
@@ -88,18 +100,24 @@ static void test_defaults(void)
     OK(af_arm_parameters_default(&p), "af_arm_parameters_default");
     CHECK(strstr(af_last_error_message(), "out is NULL") != NULL); /* success keeps it */
     CHECK(p.body_mass == 70.0 && p.body_height == 1.70 && p.gravity == 9.81);
-    CHECK(p.tool_offset == 0.02 && p.shoulder_strength_z == 0.0 && p.elbow_strength_z == 0.0 && p.endurance_cap == 86400.0);
-    CHECK(close_to(p.shoulder_fatigue_rate_per_min, 1.0, 1e-12) && close_to(p.shoulder_recovery_rate_per_min, 2.4, 1e-12));
-    CHECK(close_to(p.elbow_fatigue_rate_per_min, 1.0, 1e-12) && close_to(p.elbow_recovery_rate_per_min, 2.4, 1e-12));
+    CHECK(p.tool_offset == 0.02 && p.endurance_cap == 86400.0);
+    /* Table 1: k = 1/min and R = 2.4/min for every group, the mean worker (z = 0). */
+    for (g = 0; g < AF_N_GROUPS; g++) {
+        CHECK(close_to(p.groups[g].fatigue_rate_per_min, 1.0, 1e-12));
+        CHECK(close_to(p.groups[g].recovery_rate_per_min, 2.4, 1e-12));
+        CHECK(p.groups[g].strength_z == 0.0 && p.groups[g].strength_mean > 0.0 && p.groups[g].strength_sd >= 0.0);
+    }
     CHECK(p.strength_mode == AF_STRENGTH_FIXED && p.recovery_mode == AF_RECOVERY_PAPER && p.load_source == AF_LOAD_ARM);
-    CHECK(p.shoulder_mean == 75.620 && p.shoulder_sd == 17.476);
-    CHECK(p.elbow_mean == 75.141 && p.elbow_sd == 18.470);
+    /* Table 5 for the two flexion groups. */
+    CHECK(p.groups[SHOULDER].strength_mean == 75.620 && p.groups[SHOULDER].strength_sd == 17.476);
+    CHECK(p.groups[ELBOW].strength_mean == 75.141 && p.groups[ELBOW].strength_sd == 18.470);
 
     NUL(af_arm_inputs_default(NULL), "af_arm_inputs_default");
     OK(af_arm_inputs_default(&in), "af_arm_inputs_default");
     CHECK(close_to(in.q[0], -30.0 * DEG, 1e-12) && close_to(in.q[3], -90.0 * DEG, 1e-12));
     CHECK(in.load_mass == 2.5 && in.thrust == 24.525 && in.resting == 0);
-    CHECK(in.shoulder_torque == 0.0 && in.elbow_torque == 0.0);
+    for (g = 0; g < AF_N_DOFS; g++)
+        CHECK(in.moments[g] == 0.0);
 }
 
 static void test_new_free(void)
@@ -126,28 +144,37 @@ static void test_new_free(void)
     REJECT(body_height, -1.7);
     REJECT(gravity, INFINITY);
     REJECT(tool_offset, -0.1);
-    REJECT(shoulder_fatigue_rate_per_min, 0.0);
-    REJECT(elbow_fatigue_rate_per_min, -1.0);
-    REJECT(shoulder_recovery_rate_per_min, NAN);
-    REJECT(elbow_recovery_rate_per_min, INFINITY);
-    REJECT(shoulder_strength_z, 5.0);
-    REJECT(shoulder_strength_z, NAN);
-    REJECT(shoulder_strength_z, -4.5);
-    REJECT(elbow_strength_z, 4.5);
-    REJECT(elbow_strength_z, -INFINITY);
+    for (i = 0; i < AF_N_GROUPS; i++) { /* every group's fields are checked */
+        REJECT(groups[i].fatigue_rate_per_min, 0.0);
+        REJECT(groups[i].recovery_rate_per_min, NAN);
+        REJECT(groups[i].strength_z, 5.0);
+        REJECT(groups[i].strength_z, -INFINITY);
+        REJECT(groups[i].strength_mean, 0.0);
+        REJECT(groups[i].strength_sd, -1.0);
+    }
+    REJECT(groups[ELBOW].fatigue_rate_per_min, -1.0);
+    REJECT(groups[ELBOW].recovery_rate_per_min, INFINITY);
+    REJECT(groups[SHOULDER].strength_z, NAN);
+    REJECT(groups[SHOULDER].strength_z, -4.5);
+    REJECT(groups[ELBOW].strength_z, 4.5);
     REJECT(strength_mode, 7);
     REJECT(load_source, 2);
     REJECT(load_source, -1);
     REJECT(recovery_mode, -1);
-    REJECT(shoulder_mean, 0.0);
-    REJECT(elbow_sd, -1.0);
-    REJECT(elbow_mean, NAN);
+    REJECT(groups[ELBOW].strength_mean, NAN);
     REJECT(endurance_cap, 0.0);
 #undef REJECT
     /* A strength that is not positive at z: 75.620 - 4 * 20 < 0. */
     bad = p;
-    bad.shoulder_sd = 20.0;
-    bad.shoulder_strength_z = -4.0;
+    bad.groups[SHOULDER].strength_sd = 20.0;
+    bad.groups[SHOULDER].strength_z = -4.0;
+    BAD(af_arm_new(&bad, &arm), "af_arm_new");
+    CHECK(arm == sentinel);
+    /* The same in the last group: 10 - 4 * 3 < 0. */
+    bad = p;
+    bad.groups[AF_GROUP_FOREARM_SUPINATION].strength_mean = 10.0;
+    bad.groups[AF_GROUP_FOREARM_SUPINATION].strength_sd = 3.0;
+    bad.groups[AF_GROUP_FOREARM_SUPINATION].strength_z = -4.0;
     BAD(af_arm_new(&bad, &arm), "af_arm_new");
     CHECK(arm == sentinel);
 
@@ -391,9 +418,10 @@ static void test_whole_arm(void)
     AfArmOutputs out, before;
     AfArm *arm = NULL;
     double elapsed = SENTINEL, et;
+    int g;
 
     af_arm_parameters_default(&p);
-    p.shoulder_strength_z = p.elbow_strength_z = -2.0;
+    p.groups[SHOULDER].strength_z = p.groups[ELBOW].strength_z = -2.0;
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in);
     in.load_mass = 3.5;
@@ -413,18 +441,27 @@ static void test_whole_arm(void)
     NUL(af_arm_outputs(NULL, &out), "af_arm_outputs");
     NUL(af_arm_outputs(arm, NULL), "af_arm_outputs");
     OK(af_arm_outputs(arm, &before), "af_arm_outputs"); /* still the default 2.5 kg */
-    CHECK(fabs(before.shoulder.load - 23.043) < 2e-3 && fabs(before.elbow.load - 7.394) < 2e-3);
+    CHECK(fabs(before.groups[SHOULDER].load - 23.043) < 2e-3 && fabs(before.groups[ELBOW].load - 7.394) < 2e-3);
 
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(fabs(out.shoulder.load - 26.873) < 2e-3 && fabs(out.tau[0] + out.shoulder.load) < 1e-12);
-    CHECK(close_to(out.shoulder.strength_max, 75.620 - 2 * 17.476, 1e-12));
-    CHECK(close_to(out.shoulder.endurance, 37.623, 5e-4) && close_to(out.elbow.endurance, 325.501, 5e-4));
-    CHECK(out.shoulder.strength == out.shoulder.strength_max && out.shoulder.exhausted == 0);
-    CHECK(close_to(out.stress_index, out.shoulder.load_ratio * out.shoulder.load_ratio +
-                                         out.elbow.load_ratio * out.elbow.load_ratio, 1e-12));
+    CHECK(fabs(out.groups[SHOULDER].load - 26.873) < 2e-3 && fabs(out.tau[0] + out.groups[SHOULDER].load) < 1e-12);
+    CHECK(close_to(out.groups[SHOULDER].strength_max, 75.620 - 2 * 17.476, 1e-12));
+    CHECK(close_to(out.groups[SHOULDER].endurance, 37.623, 5e-4) && close_to(out.groups[ELBOW].endurance, 325.501, 5e-4));
+    CHECK(out.groups[SHOULDER].strength == out.groups[SHOULDER].strength_max && out.groups[SHOULDER].exhausted == 0);
+    CHECK(close_to(out.stress_index, out.groups[SHOULDER].load_ratio * out.groups[SHOULDER].load_ratio +
+                                         out.groups[ELBOW].load_ratio * out.groups[ELBOW].load_ratio, 1e-12));
+    /* The paper's posture lies in the sagittal plane (q2 = q3 = q5 = 0) with
+     * every force in it, so the moments about the adduction, rotation and
+     * pronation axes (which lie in that plane) vanish: the two flexion groups
+     * alone are loaded. The chain leaves a rounding residue (cos(pi/2) =
+     * 6e-17 in its frames) of at most 1e-16 of the flexion load, which never
+     * exhausts: the endurance is the cap. */
+    for (g = 0; g < AF_N_GROUPS; g++)
+        if (g != SHOULDER && g != ELBOW)
+            CHECK(out.groups[g].load <= 1e-16 * out.groups[SHOULDER].load && out.groups[g].endurance == p.endurance_cap);
     CHECK(out.discomfort >= 0.0 && out.hand[0] > 0.0);
-    et = out.shoulder.endurance;
+    et = out.groups[SHOULDER].endurance;
 
     NUL(af_arm_step(NULL, 1.0, 0, &elapsed), "af_arm_step");
     BAD(af_arm_step(arm, 0.0, 0, &elapsed), "af_arm_step");
@@ -433,24 +470,27 @@ static void test_whole_arm(void)
     CHECK(elapsed == SENTINEL);
     OK(af_arm_outputs(arm, &before), "af_arm_outputs");
     /* Failed steps changed nothing. */
-    CHECK(before.shoulder.strength == out.shoulder.strength && before.elbow.strength == out.elbow.strength);
-    CHECK(before.shoulder.fatigue_index == 0.0 && before.elbow.fatigue_index == 0.0);
+    CHECK(before.groups[SHOULDER].strength == out.groups[SHOULDER].strength && before.groups[ELBOW].strength == out.groups[ELBOW].strength);
+    CHECK(before.groups[SHOULDER].fatigue_index == 0.0 && before.groups[ELBOW].fatigue_index == 0.0);
 
     OK(af_arm_step(arm, 10.0, 0, NULL), "af_arm_step");
     OK(af_arm_step(arm, 1000.0, 1, &elapsed), "af_arm_step");
     CHECK(close_to(10.0 + elapsed, et, 1e-9));
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.exhausted == 1 && out.elbow.exhausted == 0);
-    CHECK(close_to(out.shoulder.strength, out.shoulder.load, 1e-12));
-    CHECK(close_to(out.shoulder.fatigue_level, -log(out.shoulder.load_ratio), 1e-12));
+    CHECK(out.groups[SHOULDER].exhausted == 1 && out.groups[ELBOW].exhausted == 0);
+    CHECK(close_to(out.groups[SHOULDER].strength, out.groups[SHOULDER].load, 1e-12));
+    CHECK(close_to(out.groups[SHOULDER].fatigue_level, -log(out.groups[SHOULDER].load_ratio), 1e-12));
 
     /* Checkpoint: the state read back agrees with the outputs. */
-    AfJointState saved[2], refused[2], now[2];
+    AfJointState saved[AF_N_GROUPS], refused[AF_N_GROUPS], now[AF_N_GROUPS];
     NUL(af_arm_get_state(NULL, saved), "af_arm_get_state");
     NUL(af_arm_get_state(arm, NULL), "af_arm_get_state");
     OK(af_arm_get_state(arm, saved), "af_arm_get_state");
-    CHECK(close_to(saved[0].capacity * out.shoulder.strength_max, out.shoulder.strength, 1e-12));
-    CHECK(saved[0].fatigue_index == out.shoulder.fatigue_index && saved[1].fatigue_index == out.elbow.fatigue_index);
+    CHECK(close_to(saved[SHOULDER].capacity * out.groups[SHOULDER].strength_max, out.groups[SHOULDER].strength, 1e-12));
+    CHECK(saved[SHOULDER].fatigue_index == out.groups[SHOULDER].fatigue_index &&
+          saved[ELBOW].fatigue_index == out.groups[ELBOW].fatigue_index);
+    for (g = 0; g < AF_N_GROUPS; g++)
+        CHECK(close_to(saved[g].capacity * out.groups[g].strength_max, out.groups[g].strength, 1e-12));
 
     /* Rest: Eq. 3, and no step is cut short. */
     in.resting = 1;
@@ -458,25 +498,24 @@ static void test_whole_arm(void)
     OK(af_arm_step(arm, 600.0, 1, &elapsed), "af_arm_step");
     CHECK(elapsed == 600.0);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.exhausted == 0 && out.shoulder.strength > 0.99 * out.shoulder.strength_max);
-    CHECK(out.shoulder.endurance == p.endurance_cap);
+    CHECK(out.groups[SHOULDER].exhausted == 0 && out.groups[SHOULDER].strength > 0.99 * out.groups[SHOULDER].strength_max);
+    CHECK(out.groups[SHOULDER].endurance == p.endurance_cap);
 
     /* Restoring the checkpoint undoes the rest; refused states change nothing. */
-    refused[0] = saved[0];
-    refused[1] = saved[1];
-    refused[1].capacity = 0.0;
-    BAD(af_arm_set_state(arm, refused), "af_arm_set_state");
-    refused[1].capacity = saved[1].capacity;
-    refused[0].fatigue_index = NAN;
+    memcpy(refused, saved, sizeof refused);
+    refused[ELBOW].capacity = 0.0;
+    REFUSED(af_arm_set_state(arm, refused), "af_arm_set_state",
+            "state[6] (elbow_flexion): invalid capacity = 0: expected 0 < capacity <= 1");
+    refused[ELBOW].capacity = saved[ELBOW].capacity;
+    refused[SHOULDER].fatigue_index = NAN;
     BAD(af_arm_set_state(arm, refused), "af_arm_set_state");
     NUL(af_arm_set_state(NULL, saved), "af_arm_set_state");
     NUL(af_arm_set_state(arm, NULL), "af_arm_set_state");
     OK(af_arm_get_state(arm, now), "af_arm_get_state");
-    CHECK(now[0].capacity > 0.99 && now[0].fatigue_index == saved[0].fatigue_index);
+    CHECK(now[SHOULDER].capacity > 0.99 && now[SHOULDER].fatigue_index == saved[SHOULDER].fatigue_index);
     OK(af_arm_set_state(arm, saved), "af_arm_set_state");
     OK(af_arm_get_state(arm, now), "af_arm_get_state");
-    CHECK(now[0].capacity == saved[0].capacity && now[1].capacity == saved[1].capacity);
-    CHECK(now[0].fatigue_index == saved[0].fatigue_index && now[1].fatigue_index == saved[1].fatigue_index);
+    CHECK(memcmp(now, saved, sizeof now) == 0);
 
     test_dynamics(arm);
     test_strength(arm);
@@ -495,59 +534,61 @@ static void test_per_joint(void)
     const double k_elbow = 2.0 / 60.0, r_elbow = 1.2 / 60.0, k = 1.0 / 60.0, r = 2.4 / 60.0;
 
     af_arm_parameters_default(&p);
-    p.shoulder_strength_z = p.elbow_strength_z = -2.0;
-    p.elbow_fatigue_rate_per_min = 2.0;
-    p.elbow_recovery_rate_per_min = 1.2;
+    p.groups[SHOULDER].strength_z = p.groups[ELBOW].strength_z = -2.0;
+    p.groups[ELBOW].fatigue_rate_per_min = 2.0;
+    p.groups[ELBOW].recovery_rate_per_min = 1.2;
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in);
     in.load_mass = 3.5;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(close_to(out.shoulder.endurance, 37.623, 5e-4) && close_to(out.elbow.endurance, 325.501 / 2, 5e-4));
-    CHECK(close_to(out.shoulder.strength_max, 75.620 - 2 * 17.476, 1e-12) &&
-          close_to(out.elbow.strength_max, 75.141 - 2 * 18.470, 1e-12));
+    CHECK(close_to(out.groups[SHOULDER].endurance, 37.623, 5e-4) && close_to(out.groups[ELBOW].endurance, 325.501 / 2, 5e-4));
+    CHECK(close_to(out.groups[SHOULDER].strength_max, 75.620 - 2 * 17.476, 1e-12) &&
+          close_to(out.groups[ELBOW].strength_max, 75.141 - 2 * 18.470, 1e-12));
 
     OK(af_arm_step(arm, 30.0, 0, NULL), "af_arm_step");
     OK(af_arm_outputs(arm, &worked), "af_arm_outputs");
-    CHECK(close_to(worked.shoulder.strength, out.shoulder.strength_max * exp(-k * out.shoulder.load_ratio * 30.0), 1e-12));
-    CHECK(close_to(worked.elbow.strength, out.elbow.strength_max * exp(-k_elbow * out.elbow.load_ratio * 30.0), 1e-12));
+    CHECK(close_to(worked.groups[SHOULDER].strength, out.groups[SHOULDER].strength_max * exp(-k * out.groups[SHOULDER].load_ratio * 30.0), 1e-12));
+    CHECK(close_to(worked.groups[ELBOW].strength, out.groups[ELBOW].strength_max * exp(-k_elbow * out.groups[ELBOW].load_ratio * 30.0), 1e-12));
     in.resting = 1;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_step(arm, 40.0, 0, NULL), "af_arm_step");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(close_to(out.shoulder.strength,
-                   out.shoulder.strength_max + (worked.shoulder.strength - out.shoulder.strength_max) * exp(-r * 40.0), 1e-12));
-    CHECK(close_to(out.elbow.strength,
-                   out.elbow.strength_max + (worked.elbow.strength - out.elbow.strength_max) * exp(-r_elbow * 40.0), 1e-12));
+    CHECK(close_to(out.groups[SHOULDER].strength,
+                   out.groups[SHOULDER].strength_max + (worked.groups[SHOULDER].strength - out.groups[SHOULDER].strength_max) * exp(-r * 40.0), 1e-12));
+    CHECK(close_to(out.groups[ELBOW].strength,
+                   out.groups[ELBOW].strength_max + (worked.groups[ELBOW].strength - out.groups[ELBOW].strength_max) * exp(-r_elbow * 40.0), 1e-12));
     af_arm_free(arm);
 
     /* One population position per joint: Gmax = mean + z SD of Table 5 for each. */
-    p.shoulder_strength_z = 1.0;
-    p.elbow_strength_z = -1.5;
+    p.groups[SHOULDER].strength_z = 1.0;
+    p.groups[ELBOW].strength_z = -1.5;
     OK(af_arm_new(&p, &arm), "af_arm_new");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(close_to(out.shoulder.strength_max, 75.620 + 17.476, 1e-12) &&
-          close_to(out.elbow.strength_max, 75.141 - 1.5 * 18.470, 1e-12));
+    CHECK(close_to(out.groups[SHOULDER].strength_max, 75.620 + 17.476, 1e-12) &&
+          close_to(out.groups[ELBOW].strength_max, 75.141 - 1.5 * 18.470, 1e-12));
     af_arm_free(arm);
 }
 
-/* External joint torques (AF_LOAD_EXTERNAL): the loads are max(0, torque), the
- * arm's own torques are still reported (Table 5), and over piecewise-constant
- * moments the strengths follow Eq. 2 (working) and Eq. 4 (resting), written
- * here in closed form. NaN or infinite moments are refused and change nothing. */
+/* External moments (AF_LOAD_EXTERNAL): group 2d is loaded by max(0, m_d),
+ * group 2d + 1 by max(0, -m_d), the arm's own torques are still reported
+ * (Table 5), and over piecewise-constant moments every group's strength
+ * follows Eq. 2 (working) and Eq. 4 (resting), written here in closed form.
+ * NaN or infinite moments are refused and change nothing. */
 static void test_external(void)
 {
-    /* duration [s], shoulder and elbow moments [N.m], resting */
-    static const double phases[6][4] = {
-        {20.0, 30.0, -4.0, 0}, {15.0, 10.0, 12.0, 0}, {25.0, 45.0, 50.0, 1},
-        {30.0, -8.0, 20.0, 0}, {10.0, 0.0, 0.0, 0},   {40.0, 35.0, 25.0, 0},
+    /* duration [s], the five moments [N.m] (OpenSim's signs), resting */
+    static const double phases[6][7] = {
+        {20.0, 30.0, -4.0, 6.0, -5.0, 2.0, 0},   {15.0, -10.0, 12.0, -3.0, 8.0, -1.5, 0},
+        {25.0, 45.0, 50.0, 9.0, -20.0, 3.0, 1},  {30.0, -8.0, 20.0, -7.0, 15.0, 2.5, 0},
+        {10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0},      {40.0, 35.0, -25.0, 4.0, 10.0, -3.5, 0},
     };
     const double k = 1.0 / 60.0, r = 2.4 / 60.0;
     AfArmParameters p;
     AfArmInputs in, bad;
     AfArmOutputs out, before;
     AfArm *arm = NULL;
-    double gmax[2], g[2];
+    double gmax[AF_N_GROUPS], g[AF_N_GROUPS];
     int i, j;
 
     af_arm_parameters_default(&p);
@@ -556,58 +597,187 @@ static void test_external(void)
     af_arm_inputs_default(&in);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(fabs(-out.tau[0] - 23.043) < 2e-3 && fabs(-out.tau[3] - 7.394) < 2e-3);
-    CHECK(out.shoulder.load == 0.0 && out.elbow.load == 0.0);
-    gmax[0] = g[0] = out.shoulder.strength_max;
-    gmax[1] = g[1] = out.elbow.strength_max;
-    CHECK(gmax[0] == 75.620 && gmax[1] == 75.141);
+    for (j = 0; j < AF_N_GROUPS; j++) {
+        CHECK(out.groups[j].load == 0.0);
+        gmax[j] = g[j] = out.groups[j].strength_max;
+        CHECK(gmax[j] == p.groups[j].strength_mean); /* z = 0, fixed */
+    }
+    CHECK(gmax[SHOULDER] == 75.620 && gmax[ELBOW] == 75.141);
 
     for (i = 0; i < 6; i++) {
         const double t = phases[i][0];
-        in.shoulder_torque = phases[i][1];
-        in.elbow_torque = phases[i][2];
-        in.resting = phases[i][3] != 0.0;
+        for (j = 0; j < AF_N_DOFS; j++)
+            in.moments[j] = phases[i][1 + j];
+        in.resting = phases[i][6] != 0.0;
         OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
         OK(af_arm_step(arm, t, 0, NULL), "af_arm_step");
         OK(af_arm_outputs(arm, &out), "af_arm_outputs");
         CHECK(fabs(-out.tau[0] - 23.043) < 2e-3);
-        for (j = 0; j < 2; j++) {
-            const double moment = phases[i][1 + j], load = moment > 0.0 ? moment : 0.0;
-            const AfJointOutputs *o = j == 0 ? &out.shoulder : &out.elbow;
+        for (j = 0; j < AF_N_GROUPS; j++) {
+            const double m = phases[i][1 + j / 2], pull = j % 2 == 0 ? m : -m, load = pull > 0.0 ? pull : 0.0;
             if (in.resting)
                 g[j] = gmax[j] + (g[j] - gmax[j]) * exp(-r * t);
             else
                 g[j] *= exp(-k * load / gmax[j] * t);
-            CHECK(o->load == load);
-            CHECK(close_to(o->strength, g[j], 1e-12));
+            CHECK(out.groups[j].load == load);
+            CHECK(close_to(out.groups[j].strength, g[j], 1e-12));
         }
     }
 
     OK(af_arm_outputs(arm, &before), "af_arm_outputs");
-    bad = in;
-    bad.shoulder_torque = NAN;
-    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
-    bad = in;
-    bad.elbow_torque = INFINITY;
-    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
-    bad = in;
-    bad.elbow_torque = -INFINITY;
-    BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+    for (j = 0; j < AF_N_DOFS; j++) {
+        bad = in;
+        bad.moments[j] = NAN;
+        BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+        bad.moments[j] = j % 2 ? INFINITY : -INFINITY;
+        BAD(af_arm_set_inputs(arm, &bad), "af_arm_set_inputs");
+    }
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.load == before.shoulder.load && out.elbow.load == before.elbow.load);
-    CHECK(out.shoulder.strength == before.shoulder.strength && out.elbow.strength == before.elbow.strength);
-    CHECK(out.shoulder.fatigue_index == before.shoulder.fatigue_index);
+    CHECK(same_outputs(&out, &before));
     af_arm_free(arm);
 
-    /* With AF_LOAD_ARM the moments are ignored: the loads are -tau. */
+    /* With AF_LOAD_ARM the moments are ignored: the loads are the arm's own
+     * moments in OpenSim's signs, -tau1, tau2, tau3, -tau4, tau5. */
     p.load_source = AF_LOAD_ARM;
     OK(af_arm_new(&p, &arm), "af_arm_new");
-    in.shoulder_torque = 500.0;
-    in.elbow_torque = -500.0;
+    for (j = 0; j < AF_N_DOFS; j++)
+        in.moments[j] = j % 2 ? -500.0 : 500.0;
     in.resting = 0;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.load == -out.tau[0] && out.elbow.load == -out.tau[3]);
-    CHECK(fabs(out.shoulder.load - 23.043) < 2e-3);
+    CHECK(out.groups[SHOULDER].load == -out.tau[0] && out.groups[ELBOW].load == -out.tau[3]);
+    CHECK(fabs(out.groups[SHOULDER].load - 23.043) < 2e-3);
+    af_arm_free(arm);
+}
+
+/* The load of group g from the five moments m (OpenSim's signs), by the
+ * table of the groups: 2d pulls on a positive m[d], 2d + 1 on a negative. */
+static double group_load(const double *m, int g)
+{
+    const double pull = g % 2 == 0 ? m[g / 2] : -m[g / 2];
+    return pull > 0.0 ? pull : 0.0;
+}
+
+/* Per degree of freedom and sign, with AF_LOAD_EXTERNAL: a constant moment
+ * loads exactly its group, whose Gcem follows Eq. 2, Gmax exp(-k |m|/Gmax t),
+ * and U Eq. 1 integrated from rest, (exp(2 k f t) - 1) / (2 k), each to
+ * 1e-12; the nine other groups keep their rested state bit for bit. Every
+ * group has its own k and z, so a group read with another's parameters
+ * fails. Stepping on to exhaustion (af_arm_run_shift, continuous work) ends
+ * at -ln f / (k f) with exactly that group's bit set. */
+static void test_groups(void)
+{
+    const double t = 30.0, f = 0.4;
+    AfArmParameters p;
+    AfArmInputs in;
+    AfArmOutputs out;
+    AfShiftResult res;
+    AfJointState state[AF_N_GROUPS];
+    AfArm *arm = NULL;
+    int d, sign, g, h;
+
+    af_arm_parameters_default(&p);
+    p.load_source = AF_LOAD_EXTERNAL;
+    for (g = 0; g < AF_N_GROUPS; g++) {
+        p.groups[g].fatigue_rate_per_min = 1.0 + 0.1 * g;
+        p.groups[g].strength_z = -1.0 + 0.2 * g;
+    }
+    for (d = 0; d < AF_N_DOFS; d++) {
+        for (sign = 1; sign >= -1; sign -= 2) {
+            const int target = 2 * d + (sign < 0);
+            const double k = p.groups[target].fatigue_rate_per_min / 60.0;
+            const double gmax = p.groups[target].strength_mean + p.groups[target].strength_z * p.groups[target].strength_sd;
+            const double m = sign * f * gmax, load = fabs(m), ratio = load / gmax;
+            OK(af_arm_new(&p, &arm), "af_arm_new");
+            af_arm_inputs_default(&in);
+            in.moments[d] = m;
+            OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+            OK(af_arm_step(arm, t, 0, NULL), "af_arm_step");
+            OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+            OK(af_arm_get_state(arm, state), "af_arm_get_state");
+            for (g = 0; g < AF_N_GROUPS; g++) {
+                const AfJointOutputs *o = &out.groups[g];
+                CHECK(o->load == group_load(in.moments, g));
+                CHECK(close_to(o->strength_max,
+                               p.groups[g].strength_mean + p.groups[g].strength_z * p.groups[g].strength_sd, 1e-12));
+                if (g == target) {
+                    CHECK(o->load == load && o->exhausted == 0);
+                    CHECK(close_to(o->load_ratio, ratio, 1e-15));
+                    CHECK(close_to(o->strength, gmax * exp(-k * load / gmax * t), 1e-12));
+                    CHECK(close_to(o->fatigue_index, expm1(2 * k * ratio * t) / (2 * k), 1e-12));
+                    CHECK(close_to(o->endurance, -log(ratio) / (k * ratio) - t, 1e-9));
+                } else {
+                    CHECK(o->load == 0.0 && o->strength == o->strength_max && o->fatigue_index == 0.0);
+                    CHECK(state[g].capacity == 1.0 && state[g].fatigue_index == 0.0);
+                    CHECK(o->exhausted == 0 && o->endurance == p.endurance_cap);
+                }
+            }
+            /* On to exhaustion: that group's bit alone. */
+            for (h = 0; h < AF_N_GROUPS; h++) {
+                state[h].capacity = 1.0;
+                state[h].fatigue_index = 0.0;
+            }
+            OK(af_arm_set_state(arm, state), "af_arm_set_state");
+            OK(af_arm_run_shift(arm, 3600.0, 0.0, 3600.0, &res), "af_arm_run_shift");
+            CHECK(res.completed == 0 && res.exhausted_groups == 1 << target);
+            CHECK(close_to(res.exhausted_at, -log(ratio) / (k * ratio), 1e-9));
+            OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+            for (g = 0; g < AF_N_GROUPS; g++)
+                CHECK(out.groups[g].exhausted == (g == target));
+            af_arm_free(arm);
+        }
+    }
+
+    /* Two groups that give out at the same instant (the same strength, rate
+     * and load): both bits. */
+    af_arm_parameters_default(&p);
+    p.load_source = AF_LOAD_EXTERNAL;
+    p.groups[AF_GROUP_SHOULDER_ABDUCTION] = p.groups[AF_GROUP_FOREARM_SUPINATION];
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    af_arm_inputs_default(&in);
+    in.moments[AF_DOF_SHOULDER_ADDUCTION] = -0.5 * p.groups[AF_GROUP_FOREARM_SUPINATION].strength_mean;
+    in.moments[AF_DOF_FOREARM_PRONATION] = -0.5 * p.groups[AF_GROUP_FOREARM_SUPINATION].strength_mean;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_run_shift(arm, 3600.0, 0.0, 3600.0, &res), "af_arm_run_shift");
+    CHECK(res.exhausted_groups == ((1 << AF_GROUP_SHOULDER_ABDUCTION) | (1 << AF_GROUP_FOREARM_SUPINATION)));
+    CHECK(close_to(res.exhausted_at, -log(0.5) / (0.5 / 60.0), 1e-9));
+    af_arm_free(arm);
+
+    /* A bad state in the last group: refused, named, and nothing changes. */
+    af_arm_parameters_default(&p);
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    af_arm_inputs_default(&in);
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_step(arm, 20.0, 0, NULL), "af_arm_step");
+    {
+        AfJointState saved[AF_N_GROUPS], bad[AF_N_GROUPS], now[AF_N_GROUPS];
+        AfArmOutputs before;
+        OK(af_arm_get_state(arm, saved), "af_arm_get_state");
+        OK(af_arm_outputs(arm, &before), "af_arm_outputs");
+        CHECK(saved[SHOULDER].capacity < 1.0 && saved[ELBOW].capacity < 1.0);
+        for (g = 0; g < AF_N_GROUPS; g++) {
+            bad[g].capacity = 0.5;
+            bad[g].fatigue_index = 3.0;
+        }
+        bad[AF_GROUP_FOREARM_SUPINATION].capacity = 1.5;
+        REFUSED(af_arm_set_state(arm, bad), "af_arm_set_state",
+                "state[9] (forearm_supination): invalid capacity = 1.5: expected 0 < capacity <= 1");
+        bad[AF_GROUP_FOREARM_SUPINATION].capacity = 0.5;
+        bad[AF_GROUP_FOREARM_SUPINATION].fatigue_index = -1.0;
+        REFUSED(af_arm_set_state(arm, bad), "af_arm_set_state",
+                "state[9] (forearm_supination): invalid fatigue_index = -1: expected a finite fatigue_index >= 0 s");
+        bad[AF_GROUP_FOREARM_SUPINATION].fatigue_index = NAN;
+        BAD(af_arm_set_state(arm, bad), "af_arm_set_state");
+        OK(af_arm_get_state(arm, now), "af_arm_get_state");
+        CHECK(memcmp(now, saved, sizeof now) == 0);
+        OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+        CHECK(same_outputs(&out, &before));
+        /* and the same state with group 9 good is taken whole */
+        bad[AF_GROUP_FOREARM_SUPINATION].fatigue_index = 3.0;
+        OK(af_arm_set_state(arm, bad), "af_arm_set_state");
+        OK(af_arm_get_state(arm, now), "af_arm_get_state");
+        CHECK(memcmp(now, bad, sizeof now) == 0);
+    }
     af_arm_free(arm);
 }
 
@@ -622,11 +792,21 @@ static void test_shift(void)
     AfArmInputs in;
     AfArmOutputs out;
     AfShiftResult res, sentinel;
-    AfJointState fresh[2] = {{1.0, 0.0}, {1.0, 0.0}}, tired[2] = {{0.7, 2.0}, {0.9, 1.0}}, now[2];
+    AfJointState fresh[AF_N_GROUPS], tired[AF_N_GROUPS], now[AF_N_GROUPS];
     AfArm *arm = NULL;
     double elapsed, t, rest, e, f, want;
     unsigned hole, holes;
+    int g;
 
+    for (g = 0; g < AF_N_GROUPS; g++) {
+        fresh[g].capacity = 1.0;
+        fresh[g].fatigue_index = 0.0;
+        tired[g] = fresh[g];
+    }
+    tired[SHOULDER].capacity = 0.7;
+    tired[SHOULDER].fatigue_index = 2.0;
+    tired[ELBOW].capacity = 0.9;
+    tired[ELBOW].fatigue_index = 1.0;
     af_arm_parameters_default(&p);
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in); /* 2.5 kg, z = 0 */
@@ -634,18 +814,18 @@ static void test_shift(void)
 
     OK(af_arm_run_shift(arm, 30.0, 0.0, shift, &res), "af_arm_run_shift");
     CHECK(res.completed == 0 && close_to(res.exhausted_at, 233.984, 5e-4));
-    CHECK(res.exhausted_joints == AF_JOINT_SHOULDER_BIT && res.holes_planned == 960 && res.holes_completed == 7);
+    CHECK(res.exhausted_groups == 1 << SHOULDER && res.holes_planned == 960 && res.holes_completed == 7);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.exhausted == 1 && out.elbow.exhausted == 0);
+    CHECK(out.groups[SHOULDER].exhausted == 1 && out.groups[ELBOW].exhausted == 0);
 
     /* 3.5 kg, z = -1: 30 s holes and 5 s rests, then the same by hand. */
     in.load_mass = 3.5;
-    p.shoulder_strength_z = p.elbow_strength_z = -1.0;
+    p.groups[SHOULDER].strength_z = p.groups[ELBOW].strength_z = -1.0;
     af_arm_free(arm);
     OK(af_arm_new(&p, &arm), "af_arm_new");
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_run_shift(arm, 30.0, 5.0, shift, &res), "af_arm_run_shift");
-    CHECK(res.completed == 0 && res.exhausted_joints == AF_JOINT_SHOULDER_BIT && res.holes_planned == 823);
+    CHECK(res.completed == 0 && res.exhausted_groups == 1 << SHOULDER && res.holes_planned == 823);
     CHECK(res.holes_completed > 3 && res.holes_completed < 823);
     OK(af_arm_set_state(arm, fresh), "af_arm_set_state");
     t = 0.0;
@@ -671,22 +851,22 @@ static void test_shift(void)
     in.resting = 0;
     af_arm_set_inputs(arm, &in);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    f = out.shoulder.load_ratio;
+    f = out.groups[SHOULDER].load_ratio;
     OK(af_shortest_rest(30.0, f, k, r, AF_RECOVERY_PAPER, INFINITY, &rest), "af_shortest_rest");
     e = exp(-k * f * 30.0);
     want = -log((e - f) / (e * (1 - f))) / r;
     CHECK(close_to(rest, want, 1e-12) && rest > 0);
-    OK(af_shortest_rest(30.0, out.elbow.load_ratio, k, r, AF_RECOVERY_PAPER, INFINITY, &want), "af_shortest_rest");
+    OK(af_shortest_rest(30.0, out.groups[ELBOW].load_ratio, k, r, AF_RECOVERY_PAPER, INFINITY, &want), "af_shortest_rest");
     CHECK(want < rest); /* the shoulder limits */
     OK(af_shortest_rest(30.0, f, k, r, AF_RECOVERY_PAPER, shift, &want), "af_shortest_rest");
     CHECK(want <= rest * (1 + 1e-9) && want > 0.9 * rest); /* bisection: 1e-9 s */
     OK(af_arm_set_state(arm, fresh), "af_arm_set_state");
     OK(af_arm_run_shift(arm, 30.0, 1.01 * rest, shift, &res), "af_arm_run_shift");
-    CHECK(res.completed == 1 && isnan(res.exhausted_at) && res.exhausted_joints == 0);
+    CHECK(res.completed == 1 && isnan(res.exhausted_at) && res.exhausted_groups == 0);
     CHECK(res.holes_completed == res.holes_planned);
     OK(af_arm_set_state(arm, fresh), "af_arm_set_state");
     OK(af_arm_run_shift(arm, 30.0, 0.9 * rest, shift, &res), "af_arm_run_shift");
-    CHECK(res.completed == 0 && res.exhausted_joints == AF_JOINT_SHOULDER_BIT);
+    CHECK(res.completed == 0 && res.exhausted_groups == 1 << SHOULDER);
 
     OK(af_shortest_rest(30.0, 0.0, k, r, AF_RECOVERY_PAPER, INFINITY, &want), "af_shortest_rest");
     CHECK(want == 0.0);
@@ -716,7 +896,7 @@ static void test_shift(void)
     BAD(af_arm_run_shift(arm, 30.0, 10.0, INFINITY, &res), "af_arm_run_shift");
     CHECK(memcmp(&res, &sentinel, sizeof res) == 0);
     OK(af_arm_get_state(arm, now), "af_arm_get_state");
-    CHECK(now[0].capacity == 0.7 && now[0].fatigue_index == 2.0 && now[1].capacity == 0.9 && now[1].fatigue_index == 1.0);
+    CHECK(memcmp(now, tired, sizeof now) == 0);
 
     /* A shift shorter than one hole: nothing to do. */
     OK(af_arm_run_shift(arm, 30.0, 10.0, 20.0, &res), "af_arm_run_shift");
@@ -735,12 +915,17 @@ static void test_hostile_values(void)
     AfArmInputs in, hostile;
     AfArmOutputs before, out;
     AfShiftResult res;
-    AfJointState s = {SENTINEL, SENTINEL}, now[2], tiny[2] = {{1e-160, 0.0}, {1.0, 0.0}};
+    AfJointState s = {SENTINEL, SENTINEL}, now[AF_N_GROUPS], tiny[AF_N_GROUPS];
     AfArm *arm = NULL, *const sentinel = (AfArm *)&p;
     AfDiscomfort d = {SENTINEL, SENTINEL, SENTINEL};
     double x = SENTINEL, tau[5], q[5] = {0}, zero[5] = {0}, u, t;
     const double big[1] = {1e200};
     AfLoads loads = {0};
+    int g;
+
+    for (g = 0; g < AF_N_GROUPS; g++)
+        tiny[g] = fresh;
+    tiny[SHOULDER].capacity = 1e-160;
 
     /* A parameter or an input out of its range: refused, the range in the message. */
 #define REFUSED_PARAMETER(field, value, text)                  \
@@ -762,15 +947,17 @@ static void test_hostile_values(void)
     arm = sentinel;
     REFUSED_PARAMETER(gravity, 1e308, "invalid gravity = 1e308: expected 0 < gravity <= 100 m/s²");
     REFUSED_PARAMETER(tool_offset, 1e308, "invalid tool_offset = 1e308: expected 0 <= tool_offset <= 3 m");
-    REFUSED_PARAMETER(shoulder_fatigue_rate_per_min, 1e308,
-                      "invalid shoulder_fatigue_rate_per_min = 1e308: expected 6e-5 <= shoulder_fatigue_rate_per_min <= 60 1/min");
-    REFUSED_PARAMETER(elbow_recovery_rate_per_min, 1e-300,
-                      "invalid elbow_recovery_rate_per_min = 1e-300: expected 6e-5 <= elbow_recovery_rate_per_min <= 60 1/min");
+    REFUSED_PARAMETER(groups[SHOULDER].fatigue_rate_per_min, 1e308,
+                      "invalid groups[0].fatigue_rate_per_min (shoulder_flexion) = 1e308: expected 6e-5 <= "
+                      "groups[0].fatigue_rate_per_min (shoulder_flexion) <= 60 1/min");
+    REFUSED_PARAMETER(groups[AF_GROUP_FOREARM_SUPINATION].recovery_rate_per_min, 1e-300,
+                      "invalid groups[9].recovery_rate_per_min (forearm_supination) = 1e-300: expected 6e-5 <= "
+                      "groups[9].recovery_rate_per_min (forearm_supination) <= 60 1/min");
     REFUSED_PARAMETER(endurance_cap, 1e9, "invalid endurance_cap = 1e9: expected 0 < endurance_cap <= 1e7 s");
     REFUSED_PARAMETER(body_mass, 1e308, "invalid body_mass = 1e308: expected 0 < body_mass <= 500 kg");
     /* A strength in range whose load ratio overflows: Gamma / 1e-300 squared. */
-    REFUSED_PARAMETER(shoulder_mean, 1e-300,
-                      "invalid stress index = inf: expected a finite number (the inputs and parameters overflow the model)");
+    REFUSED_PARAMETER(groups[SHOULDER].strength_mean, 1e-300,
+                      "stress_index would be inf: the model overflows (no finite result)");
 
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in);
@@ -784,7 +971,7 @@ static void test_hostile_values(void)
     REFUSED_INPUT(q[0], 1e308, "invalid q[0] = 1e308: expected |q[0]| <= 6.283185307179586 rad");
     REFUSED_INPUT(qdd[4], -1e6, "invalid qdd[4] = -1000000: expected |qdd[4]| <= 100000 rad/s²");
     REFUSED_INPUT(hand_force[2], 2e4, "invalid hand_force[2] = 20000: expected |hand_force[2]| <= 10000 N");
-    REFUSED_INPUT(elbow_torque, -1e300, "invalid elbow_torque = -1e300: expected |elbow_torque| <= 10000 N·m");
+    REFUSED_INPUT(moments[AF_DOF_ELBOW_FLEXION], -1e300, "invalid moments[3] = -1e300: expected |moments[3]| <= 10000 N·m");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(same_outputs(&out, &before));
     /* The shift runs at the inputs that were kept: Table 6, 3.5 kg, z = 0. */
@@ -794,26 +981,25 @@ static void test_hostile_values(void)
     /* A state whose outputs overflow under load (dU/dt = f / x^2 = inf at
      * x = 1e-160) is refused; resting (f = 0) it is not, and then working is.
      * At x = 1e-300, x^2 underflows to 0: 0 / 0 even at rest. */
-    tiny[1] = fresh;
     OK(af_arm_get_state(arm, now), "af_arm_get_state");
     REFUSED(af_arm_set_state(arm, tiny), "af_arm_set_state",
-            "shoulder.fatigue_index_rate would be inf: the model overflows (no finite result)");
-    OK(af_arm_get_state(arm, tiny + 0), "af_arm_get_state"); /* reads back what was there */
+            "groups[0].fatigue_index_rate would be inf: the model overflows (no finite result)");
+    OK(af_arm_get_state(arm, tiny), "af_arm_get_state"); /* reads back what was there */
     CHECK(memcmp(tiny, now, sizeof now) == 0);
-    tiny[0].capacity = 1e-300;
-    tiny[0].fatigue_index = 0.0;
-    tiny[1] = fresh;
+    for (g = 0; g < AF_N_GROUPS; g++)
+        tiny[g] = fresh;
+    tiny[SHOULDER].capacity = 1e-300;
     in.resting = 1;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     REFUSED(af_arm_set_state(arm, tiny), "af_arm_set_state",
-            "shoulder.fatigue_index_rate would be NaN: the model overflows (no finite result)");
-    tiny[0].capacity = 1e-160;
+            "groups[0].fatigue_index_rate would be NaN: the model overflows (no finite result)");
+    tiny[SHOULDER].capacity = 1e-160;
     OK(af_arm_set_state(arm, tiny), "af_arm_set_state");
     in.resting = 0;
     REFUSED(af_arm_set_inputs(arm, &in), "af_arm_set_inputs",
-            "shoulder.fatigue_index_rate would be inf: the model overflows (no finite result)");
+            "groups[0].fatigue_index_rate would be inf: the model overflows (no finite result)");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    CHECK(out.shoulder.fatigue_index_rate == 0.0); /* still resting */
+    CHECK(out.groups[SHOULDER].fatigue_index_rate == 0.0); /* still resting */
     OK(af_arm_set_state(arm, now), "af_arm_set_state");
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     af_arm_free(arm);
@@ -827,17 +1013,16 @@ static void test_hostile_values(void)
     x = SENTINEL;
     REFUSED(af_arm_step(arm, 1e308, 0, &x), "af_arm_step", "invalid dt = 1e308: expected 0 < dt <= 1e7 s");
     REFUSED(af_arm_step(arm, 8e4, 0, &x), "af_arm_step",
-            "invalid dt = 80000 s: the shoulder's fatigue index U would be inf (the joint is exhausted long "
-            "before: take a shorter step or stop at exhaustion)");
+            "the shoulder_flexion fatigue index U = inf is outside [0.0, 1.7976931348623157e308]");
     CHECK(x == SENTINEL);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(same_outputs(&out, &before));
-    t = log(2 * k * 1.7976931348623157e308) / (2 * k * before.shoulder.load_ratio);
+    t = log(2 * k * 1.7976931348623157e308) / (2 * k * before.groups[SHOULDER].load_ratio);
     CHECK(t > 69000.0 && t < 70000.0);
     OK(af_arm_step(arm, 6e4, 0, &x), "af_arm_step");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    u = expm1(2 * k * before.shoulder.load_ratio * 6e4) / (2 * k);
-    CHECK(x == 6e4 && close_to(out.shoulder.fatigue_index, u, 1e-12) && isfinite(out.shoulder.fatigue_index_rate));
+    u = expm1(2 * k * before.groups[SHOULDER].load_ratio * 6e4) / (2 * k);
+    CHECK(x == 6e4 && close_to(out.groups[SHOULDER].fatigue_index, u, 1e-12) && isfinite(out.groups[SHOULDER].fatigue_index_rate));
     af_arm_free(arm);
 
     /* The joint-level step: dt and the load out of range, a load that
@@ -909,25 +1094,31 @@ static void test_hostile_values(void)
 static void test_bounded_calls(void)
 {
     const double k = 1.0 / 60.0, r = 2.4 / 60.0;
-    const AfJointState fresh[2] = {{1.0, 0.0}, {1.0, 0.0}};
+    AfJointState fresh[AF_N_GROUPS];
     AfArmParameters p;
     AfArmInputs in;
     AfArmOutputs out;
     AfShiftResult res, sentinel;
     AfArm *arm = NULL;
-    AfJointState now[2];
+    AfJointState now[AF_N_GROUPS];
     uint64_t holes = 77;
     double rest = SENTINEL, long_run, f, c;
+    int g;
+
+    for (g = 0; g < AF_N_GROUPS; g++) {
+        fresh[g].capacity = 1.0;
+        fresh[g].fatigue_index = 0.0;
+    }
 
     /* 60 N.m on the mean shoulder: exhausted after -ln f / (k f) = 17.5 s. */
     af_arm_parameters_default(&p);
     p.load_source = AF_LOAD_EXTERNAL;
     OK(af_arm_new(&p, &arm), "af_arm_new");
     af_arm_inputs_default(&in);
-    in.shoulder_torque = 60.0;
+    in.moments[AF_DOF_SHOULDER_FLEXION] = 60.0;
     OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
-    f = out.shoulder.load_ratio;
+    f = out.groups[SHOULDER].load_ratio;
     CHECK(close_to(f, 60.0 / 75.620, 1e-15));
     memset(&sentinel, 0x5a, sizeof sentinel);
     res = sentinel;
@@ -1023,6 +1214,7 @@ int main(void)
     test_whole_arm();
     test_per_joint();
     test_external();
+    test_groups();
     test_shift();
     test_hostile_values();
     test_bounded_calls();
