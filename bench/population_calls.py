@@ -49,7 +49,8 @@ def best(f, repeat: int) -> float:
 
 def arm_for(lib, z: float, load: float):
     p = lib.parameters_default()
-    p.shoulder_strength_z = p.elbow_strength_z = z
+    for g in range(capi.AF_N_GROUPS):  # one z per worker, every muscle group
+        p.groups[g].strength_z = z
     arm = lib.arm(p)
     inputs = lib.inputs_default()
     inputs.load_mass = load

@@ -22,13 +22,32 @@ AF_OK = 0
 AF_STRENGTH_FIXED = 0
 AF_STRENGTH_POSTURE = 1
 AF_RECOVERY_PAPER = 0
-AF_JOINT_SHOULDER_BIT = 1
-AF_JOINT_ELBOW_BIT = 2
-JOINT_BITS = (("shoulder", AF_JOINT_SHOULDER_BIT), ("elbow", AF_JOINT_ELBOW_BIT))
+AF_LOAD_ARM = 0
+AF_LOAD_EXTERNAL = 1
+
+# The muscle groups, by AF_GROUP_ index: for each degree of freedom (AF_DOF_ index d) the group a positive
+# moment (OpenSim's sign) loads, 2d, then the one a negative moment loads, 2d + 1.
+GROUPS = ("shoulder_flexion", "shoulder_extension", "shoulder_adduction", "shoulder_abduction",
+          "shoulder_internal_rotation", "shoulder_external_rotation", "elbow_flexion", "elbow_extension",
+          "forearm_pronation", "forearm_supination")
+AF_N_GROUPS = len(GROUPS)
+AF_N_DOFS = AF_N_GROUPS // 2
+AF_GROUP_SHOULDER_FLEXION = GROUPS.index("shoulder_flexion")
+AF_GROUP_ELBOW_FLEXION = GROUPS.index("elbow_flexion")
 
 
 class CapiError(CommandError):
     """A C API call returned an error status."""
+
+
+class AfGroupParameters(ctypes.Structure):
+    _fields_ = [
+        ("fatigue_rate_per_min", c_double),
+        ("recovery_rate_per_min", c_double),
+        ("strength_mean", c_double),
+        ("strength_sd", c_double),
+        ("strength_z", c_double),
+    ]
 
 
 class AfArmParameters(ctypes.Structure):
@@ -38,19 +57,10 @@ class AfArmParameters(ctypes.Structure):
         ("gravity", c_double),
         ("tool_offset", c_double),
         ("load_source", c_int),
-        ("shoulder_fatigue_rate_per_min", c_double),
-        ("shoulder_recovery_rate_per_min", c_double),
-        ("elbow_fatigue_rate_per_min", c_double),
-        ("elbow_recovery_rate_per_min", c_double),
-        ("shoulder_strength_z", c_double),
-        ("elbow_strength_z", c_double),
         ("strength_mode", c_int),
-        ("shoulder_mean", c_double),
-        ("shoulder_sd", c_double),
-        ("elbow_mean", c_double),
-        ("elbow_sd", c_double),
         ("recovery_mode", c_int),
         ("endurance_cap", c_double),
+        ("groups", AfGroupParameters * AF_N_GROUPS),
     ]
 
 
@@ -62,8 +72,7 @@ class AfArmInputs(ctypes.Structure):
         ("load_mass", c_double),
         ("thrust", c_double),
         ("hand_force", c_double * 3),
-        ("shoulder_torque", c_double),
-        ("elbow_torque", c_double),
+        ("moments", c_double * AF_N_DOFS),
         ("resting", c_int),
     ]
 
@@ -89,8 +98,7 @@ class AfArmOutputs(ctypes.Structure):
         ("hand", c_double * 3),
         ("stress_index", c_double),
         ("discomfort", c_double),
-        ("shoulder", AfJointOutputs),
-        ("elbow", AfJointOutputs),
+        ("groups", AfJointOutputs * AF_N_GROUPS),
     ]
 
 
@@ -102,15 +110,16 @@ class AfShiftResult(ctypes.Structure):
     _fields_ = [
         ("completed", c_int),
         ("exhausted_at", c_double),
-        ("exhausted_joints", c_int),
+        ("exhausted_groups", c_int),
         ("holes_planned", c_uint64),
         ("holes_completed", c_uint64),
     ]
 
 
-def joint_names(bits: int) -> str:
-    """'shoulder', 'elbow', 'shoulder+elbow' or '' for an exhausted_joints mask."""
-    return "+".join(name for name, bit in JOINT_BITS if bits & bit)
+def group_names(bits: int) -> str:
+    """The groups of an exhausted_groups mask (bit 1 << g for group g), joined by '+'
+    ('shoulder_flexion', 'shoulder_flexion+elbow_flexion'); '' for none."""
+    return "+".join(name for g, name in enumerate(GROUPS) if bits >> g & 1)
 
 
 _SIGNATURES = {
@@ -174,7 +183,7 @@ class Library:
         return out.value
 
 
-_FRESH = (AfJointState * 2)(AfJointState(1.0, 0.0), AfJointState(1.0, 0.0))
+_FRESH = (AfJointState * AF_N_GROUPS)(*[AfJointState(1.0, 0.0)] * AF_N_GROUPS)
 
 
 class Arm:
@@ -192,7 +201,7 @@ class Arm:
         self.lib.check(self._dll.af_arm_set_inputs(self.handle, byref(inputs)))
 
     def rest_fully(self) -> None:
-        """Back to rested joints (Γcem = Γmax, U = 0)."""
+        """Back to rested muscle groups (Γcem = Γmax, U = 0), all ten."""
         self.lib.check(self._dll.af_arm_set_state(self.handle, _FRESH))
 
     def step(self, dt: float, stop_at_exhaustion: bool) -> float:

@@ -6,6 +6,11 @@
 - With body size fixed and one z per worker, the share completing equals
   1 − Φ(z*), z* the lowest position that completes by the closed-form shortest
   rest of src/muscle/schedule.rs (af_shortest_rest), bisected on z.
+- The ten muscle groups' z correlate by --z-correlation, pair by pair (the
+  Cholesky factor against the equicorrelation matrix; sample correlations
+  within 4 standard errors); the flexion groups' z are the two-joint draws.
+- The paper's drilling posture loads the two flexion groups only, so the group
+  that binds is one of them and the study's outcomes are those of two joints.
 - 1 and 2 Dask workers, other chunk sizes, and an existing scheduler that the
   test starts on loopback give identical tables.
 - Bad input exits with code 2 and one message, and writes nothing; a failed
@@ -81,20 +86,75 @@ def test_the_sample_follows_the_population_file():
             assert abs(values.std() - sd) < 4 * sd / math.sqrt(2 * k), sex
         # within a group, stature and mass are drawn independently (no source gives a correlation)
         assert abs(np.corrcoef(w["body_height"][mask], w["body_mass"][mask])[0, 1]) < 4 / math.sqrt(k), sex
-    r = np.corrcoef(w["z_shoulder"], w["z_elbow"])[0, 1]
-    assert abs(r - 0.5) < 4 * (1 - 0.5 ** 2) / math.sqrt(n)
+    # any two of the ten groups' z correlate by 0.5 (SE of a sample correlation (1 − ρ²)/√n)
+    r = np.corrcoef(w["z"].T)
+    assert w["z"].shape == (n, capi.AF_N_GROUPS)
+    off = r[~np.eye(capi.AF_N_GROUPS, dtype=bool)]
+    assert np.all(np.abs(off - 0.5) < 4 * (1 - 0.5 ** 2) / math.sqrt(n)), r
+    assert np.all(np.abs(w["z"].mean(axis=0)) < 4 / math.sqrt(n)) and np.all(np.abs(w["z"].std(axis=0) - 1) < 4 / math.sqrt(2 * n))
+
+
+@pytest.mark.parametrize("rho", [1.0, 0.6, 0.0, -0.05, -1.0 / 9])
+def test_the_ten_z_have_one_common_correlation(rho):
+    """L Lᵀ is the equicorrelation matrix (1 − ρ) I + ρ J to 1e-12 (computed by numpy, independently of the
+    recurrence), L is lower triangular, and the flexion groups' rows are the two-joint pairing (1), (ρ, √(1 − ρ²))."""
+    L = np.array(sample.equicorrelation_factor(rho))
+    n = capi.AF_N_GROUPS
+    want = (1 - rho) * np.eye(n) + rho * np.ones((n, n))
+    assert np.allclose(L @ L.T, want, rtol=0, atol=1e-12)
+    assert np.array_equal(L, np.tril(L))
+    assert L[0, 0] == 1.0 and L[1, 0] == rho and L[1, 1] == math.sqrt(1 - rho * rho)
+    if rho == 1.0:
+        assert np.array_equal(L[:, 0], np.ones(n)) and not L[:, 1:].any()  # one z for every group
+
+
+def test_a_weak_group_keeps_a_strength(lib):
+    """Shoulder adduction's default mean is 3.33 SD (89.6 ± 26.9 N·m): its z is clipped from below where Γmax keeps
+    1 % of the mean, so that every sampled worker has an arm (af_arm_new refuses Γmax ≤ 0); the other groups keep
+    the ±4 clip, and the clip is counted."""
+    p = lib.parameters_default()
+    means, sds = [g.strength_mean for g in p.groups], [g.strength_sd for g in p.groups]
+    floors = sample.z_floors(means, sds)
+    a = capi.GROUPS.index("shoulder_adduction")
+    assert floors[a] == -0.99 * 89.6 / 26.9
+    assert all(f == -4.0 for g, f in enumerate(floors) if g != a)
+    w = sample.sample_workers(ansur(z_correlation=0.0, z_floor=floors), 20_000, seed=2)
+    z = w["z"][:, a]
+    assert z.min() == floors[a] and means[a] + z.min() * sds[a] == pytest.approx(0.01 * 89.6, rel=1e-12)
+    # the count reported is the draws below the floor: P(Z < −3.298) = 4.9e-4, within 4 binomial SDs
+    q = NormalDist().cdf(floors[a])
+    assert abs(w["clipped"]["z_shoulder_adduction"] - 20_000 * q) <= 4 * math.sqrt(20_000 * q * (1 - q)) + 1
+    worst = lib.parameters_default()
+    worst.groups[a].strength_z = z.min()
+    with lib.arm(worst):
+        pass
+
+
+def test_no_ten_z_correlate_below_minus_one_ninth():
+    with pytest.raises(ValueError, match=r"must be in \[-1/9, 1\]"):
+        sample.equicorrelation_factor(-0.2)
+    # and the smallest eigenvalue of the matrix at −1/9 is 1 + 9ρ = 0
+    rho = -1.0 / 9
+    n = capi.AF_N_GROUPS
+    assert abs(np.linalg.eigvalsh((1 - rho) * np.eye(n) + rho * np.ones((n, n)))[0]) < 1e-12
 
 
 def test_the_sample_depends_on_the_seed_alone():
     s = ansur(z_correlation=1.0)
     a, b = sample.sample_workers(s, 100, seed=5), sample.sample_workers(s, 300, seed=5)
-    for k in ("body_height", "body_mass", "z_shoulder", "z_elbow"):
+    for k in ("body_height", "body_mass", "z"):
         assert np.array_equal(a[k], b[k][:100]), k  # the first 100 of 300 are the same workers
-    assert np.array_equal(a["z_shoulder"], a["z_elbow"])  # one z per worker
+    assert np.array_equal(a["z"], np.repeat(a["z"][:, :1], capi.AF_N_GROUPS, axis=1))  # one z per worker
     fixed = ansur(stature=sample.Normal(1.70, 0.0), mass=sample.Normal(70.0, 0.0))
     w = sample.sample_workers(fixed, 50, seed=5)
     assert set(w["body_height"]) == {1.70} and set(w["body_mass"]) == {70.0} and set(w["sex"]) == {"any"}
-    assert not np.array_equal(w["z_shoulder"], sample.sample_workers(fixed, 50, seed=6)["z_shoulder"])
+    assert not np.array_equal(w["z"], sample.sample_workers(fixed, 50, seed=6)["z"])
+    # the flexion groups' z are the two-joint draws: normals 3 and 4 of the seed's (n, 5) draw, paired by ρ
+    g = np.random.default_rng(5).standard_normal((100, 5))
+    c = sample.sample_workers(ansur(z_correlation=0.3), 100, seed=5)["z"]
+    assert np.array_equal(c[:, capi.AF_GROUP_SHOULDER_FLEXION], np.clip(g[:, 3], -4, 4))
+    assert np.array_equal(c[:, capi.AF_GROUP_ELBOW_FLEXION],
+                          np.clip(0.3 * g[:, 3] + math.sqrt(1 - 0.09) * g[:, 4], -4, 4))
 
 
 # ---------------------------------------------------------------- the C API binding
@@ -104,19 +164,61 @@ def test_the_ctypes_structs_follow_the_header():
     header = (REPO / "include" / "arm_fatigue.h").read_text()
     ctype = {"double": "c_double", "int": "c_int", "uint64_t": "c_ulong", "AfLoadSource": "c_int",
              "AfStrengthMode": "c_int", "AfRecoveryMode": "c_int"}
-    for cls in (capi.AfArmParameters, capi.AfArmInputs, capi.AfJointOutputs, capi.AfArmOutputs, capi.AfJointState,
-                capi.AfShiftResult):
+    defines = {k: int(v) for k, v in re.findall(r"^#define (AF_\w+) (-?\d+)$", header, re.M)}
+    assert defines["AF_N_GROUPS"] == capi.AF_N_GROUPS and defines["AF_N_DOFS"] == capi.AF_N_DOFS
+    # the group names and their indices, as the header's AF_GROUP_ constants
+    assert {f"AF_GROUP_{name.upper()}": g for g, name in enumerate(capi.GROUPS)} == \
+        {k: v for k, v in defines.items() if k.startswith("AF_GROUP_")}
+    for name in ("AF_LOAD_ARM", "AF_LOAD_EXTERNAL", "AF_STRENGTH_FIXED", "AF_STRENGTH_POSTURE", "AF_RECOVERY_PAPER",
+                 "AF_GROUP_SHOULDER_FLEXION", "AF_GROUP_ELBOW_FLEXION"):
+        assert getattr(capi, name) == defines[name], name
+    for cls in (capi.AfGroupParameters, capi.AfArmParameters, capi.AfArmInputs, capi.AfJointOutputs,
+                capi.AfArmOutputs, capi.AfJointState, capi.AfShiftResult):
         name = cls.__name__
         body = re.search(r"typedef struct %s \{(.*?)\} %s;" % (name, name), header, re.S).group(1)
         body = re.sub(r"/\*.*?\*/", "", body, flags=re.S)
-        fields = re.findall(r"^\s*(?:struct )?(\w+) (\w+)(?:\[(\d+)\])?;", body, re.M)
+        fields = re.findall(r"^\s*(?:struct )?(\w+) (\w+)(?:\[(\w+)\])?;", body, re.M)
         assert [f[1] for f in fields] == [f[0] for f in cls._fields_], name
         for (c_type, field, n), (_, py_type) in zip(fields, cls._fields_):
             want = getattr(capi, c_type, None) or getattr(__import__("ctypes"), ctype[c_type])
             if n:
-                assert py_type._length_ == int(n) and py_type._type_ is want, (name, field)
+                assert py_type._length_ == (defines[n] if n in defines else int(n)), (name, field)
+                assert py_type._type_ is want, (name, field)
             else:
                 assert py_type is want, (name, field)
+
+
+def test_the_drilling_posture_loads_the_flexion_groups_only(lib):
+    """At the paper's posture (q1 = −30°, q4 = −90°, q2 = q3 = q5 = 0) every force lies in the sagittal plane, and
+    so do the adduction, rotation and pronation axes: their moments vanish, and the two flexion groups alone are
+    loaded (Table 5: 23.043 and 7.394 N·m at 2.5 kg, 26.873 and 9.672 N·m at 3.5 kg, 70 kg and 1.70 m). What the
+    chain leaves of them is rounding (cos(π/2) = 6e-17 in its frames), at most 1e-16 of the shoulder's load, and
+    never exhausts (endurance = the cap). For every body size of a sample, both tools and both strength modes."""
+    p = lib.parameters_default()
+    floors = sample.z_floors([g.strength_mean for g in p.groups], [g.strength_sd for g in p.groups])
+    w = sample.sample_workers(ansur(z_correlation=0.3, z_floor=floors), 300, seed=4)
+    flexion = (capi.AF_GROUP_SHOULDER_FLEXION, capi.AF_GROUP_ELBOW_FLEXION)
+    table5 = {2.5: (23.043, 7.394), 3.5: (26.873, 9.672)}
+    for i in range(-1, 300):
+        p = lib.parameters_default()
+        if i >= 0:
+            p.body_mass, p.body_height = float(w["body_mass"][i]), float(w["body_height"][i])
+            p.strength_mode = capi.AF_STRENGTH_POSTURE if i % 2 else capi.AF_STRENGTH_FIXED
+            for g in range(capi.AF_N_GROUPS):
+                p.groups[g].strength_z = w["z"][i, g]
+        inputs = lib.inputs_default()
+        with lib.arm(p) as arm:
+            for load in (2.5, 3.5):
+                inputs.load_mass = load
+                arm.set_inputs(inputs)
+                o = arm.outputs()
+                loads = [o.groups[g].load for g in range(capi.AF_N_GROUPS)]
+                if i < 0:  # the paper's worker
+                    assert [round(loads[g], 3) for g in flexion] == list(table5[load])
+                for g in range(capi.AF_N_GROUPS):
+                    if g not in flexion:
+                        assert loads[g] <= 1e-16 * loads[capi.AF_GROUP_SHOULDER_FLEXION], (i, load, capi.GROUPS[g])
+                        assert o.groups[g].endurance == p.endurance_cap, (i, load, capi.GROUPS[g])
 
 
 # ---------------------------------------------------------------- FMU vs C API
@@ -125,7 +227,9 @@ def test_fmu_and_c_api_give_the_same_shifts(fmu_path, lib):
     """40 ANSUR workers × 2 loads × 4 rests, in both strength modes: the FMU
     through fmpy (armfatigue.drilling.cycles.run_shift: resting switched and one doStep per
     phase with stop_at_exhaustion) against af_arm_run_shift."""
-    w = sample.sample_workers(ansur(z_correlation=0.3), 40, seed=21)
+    p = lib.parameters_default()
+    floors = sample.z_floors([g.strength_mean for g in p.groups], [g.strength_sd for g in p.groups])
+    w = sample.sample_workers(ansur(z_correlation=0.3, z_floor=floors), 40, seed=21)
     outcomes = set()
     with Fmu(fmu_path) as fmu:
         inst = fmu.instance("population")
@@ -136,7 +240,9 @@ def test_fmu_and_c_api_give_the_same_shifts(fmu_path, lib):
                               extra={"strength_mode": case.STRENGTH_POSTURE} if posture else {})
             params = lib.parameters_default()
             params.body_mass, params.body_height = cfg.body_mass, cfg.body_height
-            params.shoulder_strength_z, params.elbow_strength_z = w["z_shoulder"][i], w["z_elbow"][i]
+            for g in range(capi.AF_N_GROUPS):
+                params.groups[g].strength_z = w["z"][i, g]
+            z_joints = (w["z"][i, capi.AF_GROUP_SHOULDER_FLEXION], w["z"][i, capi.AF_GROUP_ELBOW_FLEXION])
             params.strength_mode = capi.AF_STRENGTH_POSTURE if posture else capi.AF_STRENGTH_FIXED
             inputs = lib.inputs_default()
             with lib.arm(params) as arm:
@@ -144,7 +250,7 @@ def test_fmu_and_c_api_give_the_same_shifts(fmu_path, lib):
                     inputs.load_mass = load
                     arm.set_inputs(inputs)
                     for rest in (0.0, 3.0, 10.0, 30.0):
-                        ref = cycles.run_shift(inst, cfg, load, (w["z_shoulder"][i], w["z_elbow"][i]), rest)
+                        ref = cycles.run_shift(inst, cfg, load, z_joints, rest)
                         arm.rest_fully()
                         r = arm.run_shift(cfg.work, rest, SHIFT)
                         where = f"worker {i} load {load} rest {rest}"
@@ -154,10 +260,13 @@ def test_fmu_and_c_api_give_the_same_shifts(fmu_path, lib):
                             assert math.isnan(r.exhausted_at), where
                         else:
                             assert r.exhausted_at == pytest.approx(ref.exhausted_at, rel=1e-9, abs=1e-9), where
-                            assert capi.joint_names(r.exhausted_joints) == ref.joint, where
-                        outcomes.add((bool(r.completed), capi.joint_names(r.exhausted_joints), posture))
+                            # the FMU's shoulder.* and elbow.* are its flexion groups
+                            assert capi.group_names(r.exhausted_groups) == "+".join(
+                                f"{j}_flexion" for j in ref.joint.split("+")), where
+                        outcomes.add((bool(r.completed), capi.group_names(r.exhausted_groups), posture))
     # both outcomes, in both strength modes, were compared
-    assert {(True, "", False), (True, "", True), (False, "shoulder", False), (False, "shoulder", True)} <= outcomes
+    assert {(True, "", False), (True, "", True), (False, "shoulder_flexion", False),
+            (False, "shoulder_flexion", True)} <= outcomes
 
 
 # ---------------------------------------------------------------- the closed form
@@ -172,7 +281,8 @@ def z_star(lib, load: float, rest: float, body=(70.0, 1.70)) -> float:
     with lib.arm(p) as arm:
         arm.set_inputs(inputs)
         o = arm.outputs()
-    joints = ((o.shoulder.load, p.shoulder_mean, p.shoulder_sd), (o.elbow.load, p.elbow_mean, p.elbow_sd))
+    joints = [(o.groups[g].load, p.groups[g].strength_mean, p.groups[g].strength_sd)
+              for g in (capi.AF_GROUP_SHOULDER_FLEXION, capi.AF_GROUP_ELBOW_FLEXION)]
 
     def needed(z):  # the rest the worker at z needs: the larger of the joints'
         return max(lib.shortest_rest(30.0, g / (mean + z * sd), case.K_PER_S, case.R_PER_S, SHIFT)
@@ -217,13 +327,15 @@ def test_the_outputs(one_worker):
         [".armfatigue", "results.parquet", "summary.csv", "summary.md", "share_completing.png",
          "exhaustion_times_continuous.png"])
     t = pq.read_table(out / "results.parquet")
-    for c in ("worker", "load_mass", "rest_s", "z_shoulder", "z_elbow", "body_height", "body_mass", "completed",
-              "exhausted_at_s", "limiting_joint"):
+    for c in ("worker", "load_mass", "rest_s", *[f"z_{g}" for g in capi.GROUPS], "body_height", "body_mass",
+              "completed", "exhausted_at_s", "limiting_group"):
         assert c in t.column_names, c
     assert t.num_rows == 150 * 2 * 4
     c = {k: t.column(k).to_numpy(zero_copy_only=False) for k in t.column_names}
     assert np.array_equal(np.isnan(c["exhausted_at_s"]), c["completed"])
-    assert all((j is None) == d for j, d in zip(c["limiting_joint"], c["completed"]))
+    assert all((j is None) == d for j, d in zip(c["limiting_group"], c["completed"]))
+    # the paper's posture loads the flexion groups only: one of them binds
+    assert {j for j in c["limiting_group"] if j} <= {"shoulder_flexion", "elbow_flexion", "shoulder_flexion+elbow_flexion"}
     # each worker's shortest rest is the boundary of the grid's outcomes (tolerance 0.01 s)
     clear = np.abs(c["rest_s"] - c["shortest_rest_s"]) > shifts.REST_TOLERANCE
     assert np.array_equal(c["completed"][clear], (c["rest_s"] >= c["shortest_rest_s"])[clear])
@@ -235,6 +347,9 @@ def test_the_outputs(one_worker):
     for r in rows:
         m = (c["load_mass"] == float(r["load_kg"])) & (c["rest_s"] == float(r["rest_s"]))
         assert int(r["completed"]) == c["completed"][m].sum() and int(r["workers"]) == 150
+        for g in capi.GROUPS:  # per group, the workers it stopped (alone or at the same instant as another)
+            stopped = sum(g in (j or "").split("+") for j in c["limiting_group"][m])
+            assert int(r[f"exhausted_{g}"]) == stopped, g
         first = (c["load_mass"] == float(r["load_kg"])) & (c["rest_s"] == 0.0)
         for q in summary.PROTECT:
             want = np.quantile(c["shortest_rest_s"][first], q, method="inverted_cdf")
@@ -320,10 +435,11 @@ def test_share_completing_is_one_minus_phi_of_z_star(lib, scheduler, tmp_path):
     run_study(tmp_path, "--workers", str(n), "--seed", "7", "--stature", "1.70:0", "--mass", "70:0",
               "--z-correlation", "1", "--loads", str(load), "--rests", str(rest), "--scheduler", scheduler)
     t = pq.read_table(tmp_path / "results.parquet")
-    cols = {c: t.column(c).to_numpy(zero_copy_only=False) for c in ("rest_s", "completed", "z_shoulder", "z_elbow")}
+    zs_cols = [f"z_{g}" for g in capi.GROUPS]
+    cols = {c: t.column(c).to_numpy(zero_copy_only=False) for c in ("rest_s", "completed", *zs_cols)}
     m = cols["rest_s"] == rest
-    done, z = cols["completed"][m], cols["z_shoulder"][m]
-    assert len(done) == n and np.array_equal(z, cols["z_elbow"][m])
+    done, z = cols["completed"][m], cols["z_shoulder_flexion"][m]
+    assert len(done) == n and all(np.array_equal(z, cols[c][m]) for c in zs_cols)  # one z per worker
     share = done.mean()
     sd = math.sqrt(expected * (1 - expected) / n)  # binomial SD of the sampled share
     assert abs(share - expected) <= 4 * sd, f"share {share:.4f}, 1 − Φ(z* = {zs:.5f}) = {expected:.4f} ± {sd:.4f}"
@@ -343,8 +459,9 @@ def free_port() -> int:
 BAD = [
     (["--stature", "1.7:-0.1"], "--stature: the SD cannot be negative"),
     (["--mass", "70:-1"], "--mass: the SD cannot be negative"),
-    (["--z-correlation", "1.5"], "--z-correlation must be in [-1, 1]"),
-    (["--z-correlation", "-1.01"], "--z-correlation must be in [-1, 1]"),
+    (["--z-correlation", "1.5"], "--z-correlation must be in [-1/9, 1]"),
+    (["--z-correlation", "-1.01"], "--z-correlation must be in [-1/9, 1]"),
+    (["--z-correlation", "-0.2"], "no ten groups' z have a common correlation below -1/9"),
     (["--stature-mass-correlation", "2"], "--stature-mass-correlation must be in [-1, 1]"),
     (["--rests", "0,-5"], "--rests cannot be negative"),
     (["--loads", ""], "--loads: no loads given"),

@@ -14,7 +14,7 @@ from ..drilling.case import K_PER_S, R_PER_S
 from ..errors import UsageError, number
 from ..outputs import ResultDirectory
 from . import engine, summary
-from .sample import CLIP, Normal, Sampling, read_population, sample_workers
+from .sample import CLIP, MIN_Z_CORRELATION, STRENGTH_FLOOR, Normal, Sampling, read_population, sample_workers, z_floors
 from .shifts import REST_TOLERANCE, ShiftSpec
 
 DEFAULT_POPULATION = Path(__file__).resolve().parent / "data" / "ansur2.json"
@@ -67,8 +67,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     g.add_argument("--stature-mass-correlation", type=float, metavar="RHO",
                    help="correlation of stature and body mass (default: the file's, 0: no source gives one)")
     g.add_argument("--z-correlation", type=float, default=1.0, metavar="RHO",
-                   help="correlation of the shoulder's and the elbow's strength positions z ~ N(0, 1) "
-                        "(1: one z per worker, the paper's convention in Table 6)")
+                   help="correlation of any two of the ten muscle groups' strength positions z ~ N(0, 1), in "
+                        "[-1/9, 1] (1: one z per worker, the paper's convention in Table 6)")
     t = p.add_argument_group("tasks")
     t.add_argument("--loads", type=_list, default=list(paper.LOADS), metavar="KG,...", help="tool masses [kg]")
     t.add_argument("--rests", type=_list, default=[0.0, 2.0, 5.0, 10.0, 30.0, 60.0], metavar="S,...",
@@ -81,7 +81,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="posture: elbow flexion [deg] (the paper's, Table 5)")
     t.add_argument("--thrust", type=float, default=paper.THRUST, metavar="N", help="drilling thrust on one arm [N]")
     t.add_argument("--strength-mode", choices=("fixed", "posture"), default="fixed",
-                   help="fixed: Table 5's mean + z SD; posture: the posture regression (an assumption, docs/model.md)")
+                   help="fixed: each group's mean + z SD (Table 5 for the two flexion groups); posture: the flexion "
+                        "groups' posture regression (an assumption, docs/model.md), the other groups fixed")
     e = p.add_argument_group("engine")
     e.add_argument("--library", type=Path, default=artefacts.LIBRARY, help="libarmfatigue (built by `make build`)")
     e.add_argument("--dask-workers", type=int, metavar="N",
@@ -128,9 +129,12 @@ def validate(a: argparse.Namespace) -> None:
         raise UsageError("the posture must lie in the joint ranges: shoulder flexion -60..180 deg, elbow flexion 0..150 deg")
     if a.thrust < 0:
         raise UsageError(f"--thrust must be >= 0 N, got {number(a.thrust)}")
-    for name, rho in (("--z-correlation", a.z_correlation), ("--stature-mass-correlation", a.stature_mass_correlation)):
-        if rho is not None and not -1.0 <= rho <= 1.0:
-            raise UsageError(f"{name} must be in [-1, 1], got {number(rho)}")
+    if not MIN_Z_CORRELATION <= a.z_correlation <= 1.0:
+        raise UsageError(f"--z-correlation must be in [-1/9, 1] (no ten groups' z have a common correlation below "
+                         f"-1/9), got {number(a.z_correlation)}")
+    rho = a.stature_mass_correlation
+    if rho is not None and not -1.0 <= rho <= 1.0:
+        raise UsageError(f"--stature-mass-correlation must be in [-1, 1], got {number(rho)}")
     if a.share_men is not None and not 0.0 <= a.share_men <= 1.0:
         raise UsageError(f"--share-men must be in [0, 1], got {number(a.share_men)}")
     for name, value in (("--stature", a.stature), ("--mass", a.mass)):
@@ -165,9 +169,11 @@ def check_size(what: str, n: Normal, upper: float, unit: str) -> None:
 
 def sampling(a: argparse.Namespace) -> Sampling:
     data = read_population(a.population)
+    groups = capi.load(a.library).parameters_default().groups  # the library's strengths, for the z floors
     s = Sampling(data, stature=Normal(*a.stature) if a.stature else None, mass=Normal(*a.mass) if a.mass else None,
                  share_men=a.share_men, stature_mass_correlation=a.stature_mass_correlation,
-                 z_correlation=a.z_correlation)
+                 z_correlation=a.z_correlation,
+                 z_floor=z_floors([g.strength_mean for g in groups], [g.strength_sd for g in groups]))
     for sex, grp in data.groups.items():
         if s.stature is None:
             check_size(f"{a.population.name}: {sex}' stature", grp.stature, MAX_STATURE, "m")
@@ -202,22 +208,28 @@ def describe(a, s: Sampling, spec: ShiftSpec, clipped: dict) -> tuple[list[str],
         *size,
         *([f"share of men: {men}"] if s.uses_data else []),
         f"stature–body mass correlation: {rho}",
-        f"strength positions z ~ N(0, 1) per joint, shoulder–elbow correlation {s.z_correlation:g}",
+        f"strength positions z ~ N(0, 1) per muscle group (ten), correlation {s.z_correlation:g} between any two "
+        f"groups",
         f"tasks: tool {', '.join(f'{m:g}' for m in spec.loads)} kg × rest per hole "
         f"{', '.join(f'{r:g}' for r in spec.rests)} s; {spec.work:g} s per hole, shift {spec.shift / 3600:g} h "
         f"(the holes whose drilling fits in it)",
         f"posture: shoulder flexion {a.shoulder_flexion:g}°, elbow flexion {a.elbow_flexion:g}°; thrust {spec.thrust:g} N; "
-        f"strength mode {a.strength_mode}; k = {K_PER_S * 60:g}/min, R = {R_PER_S * 60:g}/min at both joints",
+        f"strength mode {a.strength_mode}; k = {K_PER_S * 60:g}/min, R = {R_PER_S * 60:g}/min for every group",
     ]
     clip = ", ".join(f"{k} {v}" for k, v in clipped.items() if v) or "none"
     notes = [
         "Each worker-shift is run by the ArmFatigue library (C API `af_arm_run_shift`): one exact step per work "
-        "and per rest phase, stopping at the first exhaustion (Γcem = Γ at a joint). A worker who is never "
+        "and per rest phase, stopping at the first exhaustion (Γcem = Γ in a muscle group). A worker who is never "
         "exhausted in the shift completes it.",
         "Body size changes the segments (Eq. 7–8) and so the joint loads; strength does not change with body size "
-        f"(strength mode {a.strength_mode}: " + ("Table 5's mean + z·SD" if a.strength_mode == "fixed" else
-                                                 "the posture regression, in the joint angles only") + ").",
-        f"Standard scores are clipped to ±{CLIP:g} SD (the library's domain for z); clipped here: {clip}.",
+        f"(strength mode {a.strength_mode}: "
+        + ("each group's mean + z·SD, Table 5's for the flexion groups" if a.strength_mode == "fixed" else
+           "the flexion groups' posture regression, in the joint angles only; the other groups' mean + z·SD")
+        + ").",
+        f"Standard scores are clipped to ±{CLIP:g} SD (the library's domain for z), and a group's z from below where "
+        f"its Γmax keeps {STRENGTH_FLOOR:.0%} of its mean (a group with a mean under {CLIP:g} SD: "
+        + (", ".join(f"{name} z ≥ {f:.3f}" for name, f in zip(capi.GROUPS, s.z_floor) if f > -CLIP) or "none")
+        + f"); clipped here: {clip}.",
         f"A worker's shortest rest is found to {REST_TOLERANCE:g} s; `inf` (no rest suffices) when a single hole "
         "outlasts the worker's endurance.",
     ]

@@ -143,7 +143,7 @@ def run_on(client, spec: ShiftSpec, workers: dict, chunk: int | None = None, pro
         live = len(client.scheduler_info(n_workers=-1)["workers"])
     size = chunk or auto_chunk(n, live)
     bounds = chunk_bounds(n, size)
-    fields = ("body_mass", "body_height", "z_shoulder", "z_elbow")
+    fields = ("body_mass", "body_height", "z")
     futures = [client.submit(run_chunk, spec, {f: workers[f][a:b] for f in fields}, pure=False) for a, b in bounds]
     index = {f.key: i for i, f in enumerate(futures)}
     with tqdm(total=n, unit="worker", desc="population", disable=None if progress else True,

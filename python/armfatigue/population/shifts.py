@@ -5,7 +5,7 @@ A chunk is a plain function of its inputs (the task grid and the workers'
 body sizes and strength positions), so the table does not depend on how the
 workers are cut into chunks nor on which process runs them. Each process
 loads the library once (:func:`armfatigue.capi.load`); each worker gets its own
-AfArm (body size and strength positions are parameters of an arm), rested
+AfArm (body size and the ten groups' strength positions are parameters of an arm), rested
 with af_arm_set_state before each of its shifts; each shift is one
 af_arm_run_shift (one exact step per work or rest phase, stop at exhaustion).
 """
@@ -95,11 +95,12 @@ def shortest_rest(run, known: dict[float, bool], shift: float, tol: float = REST
 def run_chunk(spec: ShiftSpec, workers: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
     """Every task for the workers of one chunk.
 
-    `workers` holds equal-length arrays ``body_mass``, ``body_height``,
-    ``z_shoulder``, ``z_elbow``. Returns arrays in row order (worker, load,
-    rest): ``completed`` (bool), ``exhausted_at_s`` (NaN when completed),
-    ``exhausted_joints`` (capi bit mask), ``holes_completed``, ``holes_planned``,
-    and per (worker, load) ``shortest_rest_s``.
+    `workers` holds equal-length arrays ``body_mass``, ``body_height`` and
+    ``z`` (one row of AF_N_GROUPS strength positions per worker, by AF_GROUP_
+    index). Returns arrays in row order (worker, load, rest): ``completed``
+    (bool), ``exhausted_at_s`` (NaN when completed), ``exhausted_groups`` (the
+    capi bit mask of the groups that gave out first), ``holes_completed``,
+    ``holes_planned``, and per (worker, load) ``shortest_rest_s``.
     """
     lib = capi.load(_library_path(spec))
     n = len(workers["body_mass"])
@@ -107,7 +108,7 @@ def run_chunk(spec: ShiftSpec, workers: dict[str, np.ndarray]) -> dict[str, np.n
     rows = n * n_loads * n_rests
     completed = np.zeros(rows, dtype=bool)
     exhausted_at = np.full(rows, math.nan)
-    joints = np.zeros(rows, dtype=np.int8)
+    groups = np.zeros(rows, dtype=np.int16)
     holes_completed = np.zeros(rows, dtype=np.int64)
     holes_planned = np.zeros(rows, dtype=np.int64)
     shortest = np.zeros(n * n_loads)
@@ -121,8 +122,8 @@ def run_chunk(spec: ShiftSpec, workers: dict[str, np.ndarray]) -> dict[str, np.n
     for i in range(n):
         params.body_mass = float(workers["body_mass"][i])
         params.body_height = float(workers["body_height"][i])
-        params.shoulder_strength_z = float(workers["z_shoulder"][i])
-        params.elbow_strength_z = float(workers["z_elbow"][i])
+        for g in range(capi.AF_N_GROUPS):
+            params.groups[g].strength_z = float(workers["z"][i, g])
         with lib.arm(params) as arm:
             for k, load in enumerate(spec.loads):
                 inputs.load_mass = load
@@ -137,7 +138,7 @@ def run_chunk(spec: ShiftSpec, workers: dict[str, np.ndarray]) -> dict[str, np.n
                     r = run(rest)
                     completed[row] = known[rest] = bool(r.completed)
                     exhausted_at[row] = r.exhausted_at
-                    joints[row] = r.exhausted_joints
+                    groups[row] = r.exhausted_groups
                     holes_completed[row] = r.holes_completed
                     holes_planned[row] = r.holes_planned
                     row += 1
@@ -146,7 +147,7 @@ def run_chunk(spec: ShiftSpec, workers: dict[str, np.ndarray]) -> dict[str, np.n
     return {
         "completed": completed,
         "exhausted_at_s": exhausted_at,
-        "exhausted_joints": joints,
+        "exhausted_groups": groups,
         "holes_completed": holes_completed,
         "holes_planned": holes_planned,
         "shortest_rest_s": shortest,

@@ -1,6 +1,7 @@
 """The population study's tables: one row per worker and task
-(results.parquet), and per task the share completing with, per load, the
-shortest rests that protect 90, 95 and 99 % of the sampled workers
+(results.parquet, with the muscle group that gave out first), and per task
+the share completing, how many workers each group stopped, and, per load,
+the shortest rests that protect 90, 95 and 99 % of the sampled workers
 (summary.csv, summary.md)."""
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..capi import joint_names
+from ..capi import GROUPS, group_names
 from .shifts import REST_TOLERANCE, ShiftSpec
 
 PROTECT = (0.90, 0.95, 0.99)
@@ -24,19 +25,18 @@ def results_table(workers: dict, spec: ShiftSpec, res: dict):
 
     n, n_loads, n_rests = len(workers["worker"]), len(spec.loads), len(spec.rests)
     per_worker = n_loads * n_rests
-    names = {b: joint_names(int(b)) or None for b in np.unique(res["exhausted_joints"])}
+    names = {b: group_names(int(b)) or None for b in np.unique(res["exhausted_groups"])}
     return pa.table({
         "worker": pa.array(np.repeat(workers["worker"], per_worker), pa.int64()),
         "sex": pa.array(np.repeat(workers["sex"], per_worker).tolist(), pa.string()),
         "load_mass": np.tile(np.repeat(np.asarray(spec.loads, float), n_rests), n),
         "rest_s": np.tile(np.asarray(spec.rests, float), n * n_loads),
-        "z_shoulder": np.repeat(workers["z_shoulder"], per_worker),
-        "z_elbow": np.repeat(workers["z_elbow"], per_worker),
+        **{f"z_{name}": np.repeat(workers["z"][:, g], per_worker) for g, name in enumerate(GROUPS)},
         "body_height": np.repeat(workers["body_height"], per_worker),
         "body_mass": np.repeat(workers["body_mass"], per_worker),
         "completed": res["completed"],
         "exhausted_at_s": res["exhausted_at_s"],
-        "limiting_joint": pa.array([names[b] for b in res["exhausted_joints"]], pa.string()),
+        "limiting_group": pa.array([names[b] for b in res["exhausted_groups"]], pa.string()),
         "holes_completed": res["holes_completed"],
         "holes_planned": res["holes_planned"],
         "shortest_rest_s": np.repeat(res["shortest_rest_s"], n_rests),
@@ -52,8 +52,7 @@ class TaskRow:
     share: float
     share_se: float  # binomial SD of the share, √(p(1 − p)/n)
     median_exhaustion_s: float  # among those exhausted; NaN if none
-    by_shoulder: int  # exhausted with the shoulder giving out (alone or with the elbow)
-    by_elbow: int
+    by_group: dict  # group name -> workers exhausted with that group giving out first (alone or with others)
 
 
 def protecting_rest(shortest: np.ndarray, p: float) -> float:
@@ -67,7 +66,7 @@ def protecting_rest(shortest: np.ndarray, p: float) -> float:
 def summarize(table) -> tuple[list[TaskRow], dict]:
     """Per task rows, and per load {p: protecting rest}."""
     cols = {c: table.column(c).to_numpy(zero_copy_only=False) for c in
-            ("worker", "load_mass", "rest_s", "completed", "exhausted_at_s", "limiting_joint", "shortest_rest_s")}
+            ("worker", "load_mass", "rest_s", "completed", "exhausted_at_s", "limiting_group", "shortest_rest_s")}
     rows, protect = [], {}
     for load in np.unique(cols["load_mass"]):
         at_load = cols["load_mass"] == load
@@ -75,11 +74,11 @@ def summarize(table) -> tuple[list[TaskRow], dict]:
             m = at_load & (cols["rest_s"] == rest)
             n, done = int(m.sum()), int(cols["completed"][m].sum())
             t = cols["exhausted_at_s"][m & ~cols["completed"]]
-            joint = cols["limiting_joint"][m & ~cols["completed"]]
+            limiting = [set(j.split("+")) for j in cols["limiting_group"][m & ~cols["completed"]]]
             p = done / n
             rows.append(TaskRow(float(load), float(rest), n, done, p, math.sqrt(p * (1 - p) / n),
                                 float(np.median(t)) if len(t) else math.nan,
-                                sum("shoulder" in j for j in joint), sum("elbow" in j for j in joint)))
+                                {g: sum(g in j for j in limiting) for g in GROUPS}))
         first_rest = at_load & (cols["rest_s"] == cols["rest_s"][at_load].min())
         protect[float(load)] = {q: protecting_rest(cols["shortest_rest_s"][first_rest], q) for q in PROTECT}
     return rows, protect
@@ -93,10 +92,10 @@ def summary_csv(rows: list[TaskRow], protect: dict) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(["load_kg", "rest_s", "workers", "completed", "share_completed", "share_se", "median_exhaustion_s",
-                "exhausted_shoulder", "exhausted_elbow"] + [f"rest_protecting_{round(q * 100)}_s" for q in PROTECT])
+                *[f"exhausted_{g}" for g in GROUPS]] + [f"rest_protecting_{round(q * 100)}_s" for q in PROTECT])
     for r in rows:
         w.writerow([f"{r.load:g}", f"{r.rest:g}", r.workers, r.completed, f"{r.share:.6f}", f"{r.share_se:.6f}",
-                    _num(r.median_exhaustion_s, ".3f"), r.by_shoulder, r.by_elbow]
+                    _num(r.median_exhaustion_s, ".3f"), *[r.by_group[g] for g in GROUPS]]
                    + [_num(protect[r.load][q], ".3f") for q in PROTECT])
     return buf.getvalue()
 
@@ -127,11 +126,14 @@ def summary_md(rows: list[TaskRow], protect: dict, settings: list[str], notes: l
     for m in loads:
         md.append(f"| {m:g} kg | " + " | ".join(_rest_md(protect[m][q]) for q in PROTECT) + " |")
     md += ["", "## Continuous work (no rest)", "",
-           "| load | completed | median exhaustion time | exhausted: shoulder | elbow |", "|---|---|---|---|---|"]
+           "The group that binds: for each worker exhausted, the muscle group that gave out first (two when they "
+           "gave out at the same instant); counted per group, groups that stopped nobody left out.", "",
+           "| load | completed | median exhaustion time | exhausted first (workers) |", "|---|---|---|---|"]
     for m in loads:
         r = cell[(m, rests[0])]
         med = "" if math.isnan(r.median_exhaustion_s) else f"{r.median_exhaustion_s / 60:.2f} min"
-        md.append(f"| {m:g} kg | {r.completed} of {r.workers} | {med} | {r.by_shoulder} | {r.by_elbow} |")
+        binding = ", ".join(f"{g} {k}" for g, k in r.by_group.items() if k) or "none"
+        md.append(f"| {m:g} kg | {r.completed} of {r.workers} | {med} | {binding} |")
     md += ["", "## Notes", "", *[f"- {s}" for s in notes], ""]
     if figures:
         md += ["## Figures", "", *[f"![{f}]({f})" for f in figures], ""]
