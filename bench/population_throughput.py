@@ -38,7 +38,7 @@ sys.path.insert(0, str(REPO / "python"))
 
 import numpy as np  # noqa: E402
 
-from armfatigue import artefacts, paper  # noqa: E402
+from armfatigue import artefacts, capi, paper  # noqa: E402
 from armfatigue.population import command, engine, sample, shifts  # noqa: E402
 
 
@@ -63,7 +63,10 @@ def main() -> int:
     spec = shifts.ShiftSpec(library=str(a.library.resolve()), loads=a.loads, rests=a.rests, work=paper.WORK,
                             shift=8 * 3600.0, q1=paper.Q1_DRILL, q4=paper.Q4_DRILL, thrust=paper.THRUST,
                             strength_mode=0, shortest_rest=False)
-    population = sample.Sampling(sample.read_population(command.DEFAULT_POPULATION), z_correlation=1.0)
+    groups = capi.load(a.library).parameters_default().groups  # the z floors, as the study takes them
+    population = sample.Sampling(sample.read_population(command.DEFAULT_POPULATION), z_correlation=1.0,
+                                 z_floor=sample.z_floors([g.strength_mean for g in groups],
+                                                         [g.strength_sd for g in groups]))
     workers = sample.sample_workers(population, a.workers, seed=1)
     n_shifts = a.workers * len(a.loads) * len(a.rests)
     print(f"{a.workers} workers x {len(a.loads) * len(a.rests)} tasks = {n_shifts} worker-shifts "

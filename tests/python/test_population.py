@@ -439,7 +439,10 @@ def test_share_completing_is_one_minus_phi_of_z_star(lib, scheduler, tmp_path):
     cols = {c: t.column(c).to_numpy(zero_copy_only=False) for c in ("rest_s", "completed", *zs_cols)}
     m = cols["rest_s"] == rest
     done, z = cols["completed"][m], cols["z_shoulder_flexion"][m]
-    assert len(done) == n and all(np.array_equal(z, cols[c][m]) for c in zs_cols)  # one z per worker
+    # one z per worker, every group (shoulder adduction's floored where its Γmax keeps 1 % of its mean)
+    p = lib.parameters_default()
+    floors = sample.z_floors([g.strength_mean for g in p.groups], [g.strength_sd for g in p.groups])
+    assert len(done) == n and all(np.array_equal(np.maximum(z, f), cols[c][m]) for c, f in zip(zs_cols, floors))
     share = done.mean()
     sd = math.sqrt(expected * (1 - expected) / n)  # binomial SD of the sampled share
     assert abs(share - expected) <= 4 * sd, f"share {share:.4f}, 1 − Φ(z* = {zs:.5f}) = {expected:.4f} ± {sd:.4f}"

@@ -19,8 +19,8 @@ the Dask workers. Row i holds
 The ten z are those normals times the lower Cholesky factor L of the
 equicorrelation matrix (1 − ρ_z) I + ρ_z J: any two groups' z correlate by
 ρ_z (--z-correlation). Its first two rows are (1) and (ρ_z, √(1 − ρ_z²)), so
-the flexion groups' z are g3 and ρ_z g3 + √(1 − ρ_z²) g4, as they were with
-two joints; at ρ_z = 1 every group has the worker's one z. Ten variables with
+the flexion groups' z are g3 and ρ_z g3 + √(1 − ρ_z²) g4, whatever the other
+eight draw; at ρ_z = 1 every group has the worker's one z. Ten variables with
 one common correlation exist only for ρ_z ≥ −1/9 (the matrix's eigenvalues
 are 1 − ρ_z, nine times, and 1 + 9 ρ_z).
 
