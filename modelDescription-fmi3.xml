@@ -482,10 +482,10 @@
     <Output valueReference="2000009"/>
     <Output valueReference="2000010"/>
     <Output valueReference="2000011"/>
-    <ContinuousStateDerivative valueReference="122" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 117 2000000"/>
-    <ContinuousStateDerivative valueReference="123" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 117 2000000"/>
-    <ContinuousStateDerivative valueReference="131" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 126 2000000"/>
-    <ContinuousStateDerivative valueReference="132" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 28 29 30 31 32 33 34 35 126 2000000"/>
+    <ContinuousStateDerivative valueReference="122" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 29 30 31 32 33 34 35 117 2000000"/>
+    <ContinuousStateDerivative valueReference="123" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 29 30 31 32 33 34 35 117 2000000"/>
+    <ContinuousStateDerivative valueReference="131" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 29 30 31 32 33 34 35 126 2000000"/>
+    <ContinuousStateDerivative valueReference="132" dependencies="0 1 2 3 5 6 7 8 9 10 11 12 13 14 15 16 17 19 20 25 26 27 29 30 31 32 33 34 35 126 2000000"/>
     <ContinuousStateDerivative valueReference="140" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 135 2000000"/>
     <ContinuousStateDerivative valueReference="141" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 135 2000000"/>
     <ContinuousStateDerivative valueReference="149" dependencies="0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 21 25 26 27 28 29 30 31 32 33 34 35 144 2000000"/>
