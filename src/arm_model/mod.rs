@@ -39,6 +39,9 @@ pub use parameters::{ArmParameters, LoadSource, DEFAULT_ENDURANCE_CAP};
 use step_cache::StepCache;
 pub use view::{GroupOutputs, GroupView};
 
+/// No muscle group: the `exhausted` index of a step that stops at none.
+const NO_GROUP: usize = usize::MAX;
+
 /// Index of shoulder flexion in per-group arrays (the paper's shoulder).
 pub const SHOULDER: usize = Group::ShoulderFlexion as usize;
 /// Index of elbow flexion in per-group arrays (the paper's elbow).
@@ -337,7 +340,7 @@ impl ArmModel {
         // no stop to look for.
         if !stop_at_exhaustion && dt > 0.0 && dt <= f64::MAX {
             self.refreshed()?;
-            self.advance(dt, None)?;
+            self.advance(dt, NO_GROUP)?;
             return Ok(StepOutcome::Completed);
         }
         self.step_in_full(dt, stop_at_exhaustion)
@@ -351,7 +354,9 @@ impl ArmModel {
         self.refreshed()?;
         let Some(loading) = self.computed.loading() else { unreachable!("refreshed") };
         let resting = self.inputs.resting;
-        let (mut h, mut outcome) = (dt, StepOutcome::Completed);
+        // `exhausted` is a plain index (NO_GROUP for none), not an Option:
+        // every byte the step compares is initialized (valgrind-clean).
+        let (mut h, mut exhausted) = (dt, NO_GROUP);
         if stop_at_exhaustion && !resting {
             let mode = self.params.recovery_mode;
             for g in set_bits(loading.loaded) {
@@ -360,19 +365,19 @@ impl ArmModel {
                 // exhaustion (t = h) stops too.
                 if let Some(t) = fatigue::time_to_exhaustion(&self.state[g], &self.params.rates[g], mode, &exertion) {
                     if t <= h {
-                        (h, outcome) = (t, StepOutcome::Exhausted { elapsed: t, group: g });
+                        (h, exhausted) = (t, g);
                     }
                 }
             }
         }
         if h > 0.0 {
-            let exhausted = match outcome {
-                StepOutcome::Exhausted { group, .. } => Some(group),
-                StepOutcome::Completed => None,
-            };
             self.advance(h, exhausted)?;
         }
-        Ok(outcome)
+        Ok(if exhausted == NO_GROUP {
+            StepOutcome::Completed
+        } else {
+            StepOutcome::Exhausted { elapsed: h, group: exhausted }
+        })
     }
 
     /// Every group that can change — loaded while working, or not fully
@@ -381,7 +386,7 @@ impl ArmModel {
     /// the exponential). If a group's state would leave the model's domain,
     /// nothing changes.
     #[inline(always)]
-    fn advance(&mut self, h: f64, exhausted: Option<usize>) -> Result<()> {
+    fn advance(&mut self, h: f64, exhausted: usize) -> Result<()> {
         let ArmModel { params, inputs, state, unrecovered, computed, steps, .. } = self;
         let Some(loading) = computed.loading() else { unreachable!("the loading is refreshed before a step") };
         let resting = inputs.resting;
@@ -439,11 +444,11 @@ fn next_state(
     g: usize,
     resting: bool,
     h: f64,
-    exhausted: Option<usize>,
+    exhausted: usize,
 ) -> JointState {
     let ratio = loading.load_ratios[g];
     let next = steps.map(g, &params.rates[g], params.recovery_mode, ratio, resting, h).apply(state);
-    if exhausted == Some(g) {
+    if exhausted == g {
         JointState { capacity: ratio, ..next }
     } else {
         next
