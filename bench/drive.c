@@ -118,8 +118,9 @@ static const char *const RESTING_NAME = "resting";
 static const fmi2ValueReference RESTING_VR = VR_BOOLEAN(0);
 /* The 10 outputs. */
 static const char *const OUT_NAMES[] = {
-    "tau1", "tau4", "shoulder.strength", "elbow.strength", "shoulder.U", "elbow.U",
-    "shoulder.fatigue_level", "elbow.fatigue_level", "shoulder.endurance", "stress_index",
+    "tau1", "tau4", "shoulder_flexion.strength", "elbow_flexion.strength", "shoulder_flexion.U",
+    "elbow_flexion.U", "shoulder_flexion.fatigue_level", "elbow_flexion.fatigue_level",
+    "shoulder_flexion.endurance", "stress_index",
 };
 static const fmi2ValueReference OUT_VR[] = {110, 113, 117, 171, 118, 172, 119, 173, 121, 207};
 #define N_OUT 10

@@ -46,6 +46,10 @@ fn variables() -> &'static HashMap<String, (String, u32)> {
 }
 
 /// The FMI 3.0 value reference of `name`, checked to be of element `kind`.
+/// Continuous states (Γcem and U of the ten muscle groups) and event indicators (one per group).
+const NX: usize = 20;
+const NZ: usize = 10;
+
 fn vr(name: &str, kind: &str) -> u32 {
     let (k, v) = variables().get(name).unwrap_or_else(|| panic!("{name} not in modelDescription-fmi3.xml"));
     assert_eq!(k, kind, "{name}");
@@ -82,10 +86,10 @@ impl Fmu3 {
     fn time(&self) -> f64 {
         self.get_f(vr("time", "Float64")).1
     }
-    /// The continuous states (4 zeros where they cannot be read: co-simulation, Instantiated).
+    /// The continuous states (NX zeros where they cannot be read: co-simulation, Instantiated).
     fn states(&self) -> Vec<f64> {
-        let mut x = vec![0.0; 4];
-        unsafe { fmi3GetContinuousStates(self.c, x.as_mut_ptr(), 4) };
+        let mut x = vec![0.0; NX];
+        unsafe { fmi3GetContinuousStates(self.c, x.as_mut_ptr(), NX) };
         x
     }
 }
@@ -127,12 +131,12 @@ fn calls() -> Vec<Row> {
         ("fmi3ExitInitializationMode", vec![Init], vec![Init], |f| unsafe { fmi3ExitInitializationMode(f.c) }),
         ("fmi3Terminate", vec![Run], vec![Run, Cont], |f| unsafe { fmi3Terminate(f.c) }),
         ("fmi3DoStep", vec![Run], vec![], |f| f.step(f.time(), 0.5).0),
-        ("fmi3GetFloat64", gets.clone(), gets_me.clone(), |f| f.get_f(vr("shoulder.strength", "Float64")).0),
+        ("fmi3GetFloat64", gets.clone(), gets_me.clone(), |f| f.get_f(vr("shoulder_flexion.strength", "Float64")).0),
         ("fmi3GetInt64", gets.clone(), gets_me.clone(), |f| unsafe {
             let mut x = 0i64;
             fmi3GetInt64(f.c, &vr("strength_mode", "Enumeration"), 1, &mut x, 1)
         }),
-        ("fmi3GetBoolean", gets.clone(), gets_me.clone(), |f| f.get_b(vr("shoulder.exhausted", "Boolean")).0),
+        ("fmi3GetBoolean", gets.clone(), gets_me.clone(), |f| f.get_b(vr("shoulder_flexion.exhausted", "Boolean")).0),
         ("fmi3SetFloat64", vec![Inst, Init, Run], vec![Inst, Init, Run, Cont], |f| {
             f.set_f(vr("load_mass", "Float64"), 3.0)
         }),
@@ -161,20 +165,20 @@ fn calls() -> Vec<Row> {
             fmi3CompletedIntegratorStep(f.c, true, &mut e, &mut t)
         }),
         ("fmi3GetContinuousStateDerivatives", vec![], vec![Run, Cont, Term], |f| unsafe {
-            let mut d = [0.0; 4];
-            fmi3GetContinuousStateDerivatives(f.c, d.as_mut_ptr(), 4)
+            let mut d = [0.0; NX];
+            fmi3GetContinuousStateDerivatives(f.c, d.as_mut_ptr(), NX)
         }),
         ("fmi3GetEventIndicators", vec![], gets_me.clone(), |f| unsafe {
-            let mut z = [0.0; 2];
-            fmi3GetEventIndicators(f.c, z.as_mut_ptr(), 2)
+            let mut z = [0.0; NZ];
+            fmi3GetEventIndicators(f.c, z.as_mut_ptr(), NZ)
         }),
         ("fmi3GetNominalsOfContinuousStates", vec![], vec![Inst, Run, Cont, Term], |f| unsafe {
-            let mut n = [0.0; 4];
-            fmi3GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), 4)
+            let mut n = [0.0; NX];
+            fmi3GetNominalsOfContinuousStates(f.c, n.as_mut_ptr(), NX)
         }),
         ("fmi3GetContinuousStates", vec![], vec![Init, Run, Cont, Term], |f| unsafe {
-            let mut x = [0.0; 4];
-            fmi3GetContinuousStates(f.c, x.as_mut_ptr(), 4)
+            let mut x = [0.0; NX];
+            fmi3GetContinuousStates(f.c, x.as_mut_ptr(), NX)
         }),
     ]
 }
@@ -246,7 +250,7 @@ fn null_instance_is_refused() {
 #[test]
 fn null_pointers_unknown_references_and_wrong_types() {
     let f = reach(false, S::Run);
-    let strength = vr("shoulder.strength", "Float64");
+    let strength = vr("shoulder_flexion.strength", "Float64");
     let mode = vr("strength_mode", "Enumeration");
     let resting = vr("resting", "Boolean");
     let max_vr = variables().values().map(|v| v.1).max().unwrap();
@@ -322,16 +326,16 @@ fn null_pointers_unknown_references_and_wrong_types() {
     unsafe {
         let mut x = [0.0; 5];
         assert_refused(&g, "fmi3GetContinuousStateDerivatives", || {
-            fmi3GetContinuousStateDerivatives(g.c, null_mut(), 4)
+            fmi3GetContinuousStateDerivatives(g.c, null_mut(), NX)
         });
         assert_refused(&g, "fmi3GetContinuousStateDerivatives", || {
             fmi3GetContinuousStateDerivatives(g.c, x.as_mut_ptr(), 5)
         });
-        assert_refused(&g, "fmi3SetContinuousStates", || fmi3SetContinuousStates(g.c, null(), 4));
+        assert_refused(&g, "fmi3SetContinuousStates", || fmi3SetContinuousStates(g.c, null(), NX));
         assert_refused(&g, "fmi3SetContinuousStates", || fmi3SetContinuousStates(g.c, x.as_ptr(), 3));
         assert_refused(&g, "fmi3GetEventIndicators", || fmi3GetEventIndicators(g.c, x.as_mut_ptr(), 3));
         assert_refused(&g, "fmi3GetNominalsOfContinuousStates", || {
-            fmi3GetNominalsOfContinuousStates(g.c, null_mut(), 4)
+            fmi3GetNominalsOfContinuousStates(g.c, null_mut(), NX)
         });
         assert_refused(&g, "fmi3SetTime", || fmi3SetTime(g.c, f64::NAN));
         let mut e = false;
@@ -398,11 +402,11 @@ fn exhaustion_ends_the_simulation_with_terminate_simulation() {
             assert_eq!(fmi3EnterInitializationMode(f.c, false, 0.0, 0.0, false, 0.0), Status::Ok);
             assert_eq!(fmi3ExitInitializationMode(f.c), Status::Ok);
         }
-        let (_, endurance) = f.get_f(vr("shoulder.endurance", "Float64"));
+        let (_, endurance) = f.get_f(vr("shoulder_flexion.endurance", "Float64"));
         let (s, [event, terminate, early], last) = f.step(0.0, 1000.0);
         assert_eq!((s, event, terminate, early), (Status::Ok, false, true, true));
         assert!((last / endurance - 1.0).abs() < 1e-9, "stopped at {last}, endurance {endurance}");
-        assert_eq!(f.get_b(vr("shoulder.exhausted", "Boolean")), (Status::Ok, true));
+        assert_eq!(f.get_b(vr("shoulder_flexion.exhausted", "Boolean")), (Status::Ok, true));
         assert_refused(&f, "fmi3DoStep", || f.step(last, 1.0).0);
         assert_eq!(unsafe { fmi3Terminate(f.c) }, Status::Ok);
     }

@@ -18,6 +18,11 @@ use std::ptr::null;
 
 const ME: i32 = 0;
 
+/// Continuous states: Γcem and U of each of the ten muscle groups.
+const NX: usize = 20;
+/// The positions of shoulder flexion's Γcem and U and elbow flexion's (group 6).
+const FLEXION: [usize; 4] = [0, 1, 12, 13];
+
 struct Me {
     c: Component,
     _cb: Box<CallbackFunctions>,
@@ -82,18 +87,28 @@ impl Me {
         }
         info
     }
-    fn states(&self) -> [f64; 4] {
-        let mut x = [0.0; 4];
-        assert_eq!(unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), 4) }, Status::Ok);
+    /// Every state (Γcem and U of the ten groups, in group order).
+    fn all_states(&self) -> [f64; NX] {
+        let mut x = [0.0; NX];
+        assert_eq!(unsafe { fmi2GetContinuousStates(self.c, x.as_mut_ptr(), NX) }, Status::Ok);
         x
     }
+    /// Γcem and U of shoulder and elbow flexion (the paper's two joints).
+    fn states(&self) -> [f64; 4] {
+        FLEXION.map(|k| self.all_states()[k])
+    }
+    /// The flexion groups' Γcem and U set to `x`, every other state as it is.
     fn set_states(&self, x: &[f64; 4]) -> Status {
-        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), 4) }
+        let mut all = self.all_states();
+        for (k, v) in FLEXION.iter().zip(x) {
+            all[*k] = *v;
+        }
+        unsafe { fmi2SetContinuousStates(self.c, all.as_ptr(), NX) }
     }
     fn derivatives(&self) -> [f64; 4] {
-        let mut dx = [0.0; 4];
-        assert_eq!(unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), 4) }, Status::Ok);
-        dx
+        let mut dx = [0.0; NX];
+        assert_eq!(unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), NX) }, Status::Ok);
+        FLEXION.map(|k| dx[k])
     }
     /// Sets an input where the standard allows it: a discrete one in event mode.
     fn set_input(&self, name: &str, value: f64) {

@@ -21,6 +21,6 @@ fn committed_model_descriptions_are_current() {
 fn description_is_valid() {
     let d = armfatigue::fmu::model_description();
     d.validate().expect("valid model description");
-    // The four continuous states have der() variables.
-    assert_eq!(d.derivatives().len(), 4);
+    // The 20 continuous states (Γcem and U of ten muscle groups) have der() variables.
+    assert_eq!(d.derivatives().len(), 20);
 }

@@ -12,7 +12,7 @@
 //! with the arm hanging, a sideways force F at the wrist needs the moment
 //! F·(l_u + l_f) about the shoulder's adduction axis; with the elbow at 90°
 //! and the forearm forward, the same force needs F·l_f about the humerus
-//! (rotation); an angular acceleration α of the forearm about its own axis
+//! (rotation) and F·l_u about the adduction axis; an angular acceleration α of the forearm about its own axis
 //! needs I_axial·α (pronation). The base frame has x forward, y to the left
 //! of the right arm, z up; positive q2, q3 and q5 are adduction, internal
 //! rotation and pronation (OpenSim's `arm_add`, `arm_rot`, `pro_sup`).
@@ -119,10 +119,14 @@ fn a_sideways_force_on_the_forward_forearm_loads_the_rotators() {
     ] {
         assert!(rel(l[g as usize], expected) < 1e-12, "{g:?}: {} vs {expected}", l[g as usize]);
         assert_eq!(l[opposite as usize], 0.0);
-        // The forearm's weight loads the flexors; nothing loads the ab/adductors.
-        for other in [Group::ShoulderAdduction, Group::ShoulderAbduction, Group::ForearmPronation] {
-            assert!(l[other as usize].abs() < 1e-9, "{g:?}: {other:?} = {}", l[other as usize]);
-        }
+        // The same force acts on the upper arm's length about the shoulder's
+        // ab/adduction axis (x): out to the right the adductors hold it,
+        // across the body the abductors. The forearm's weight loads the flexors.
+        let (adduction, abduction) = (l[Group::ShoulderAdduction as usize], l[Group::ShoulderAbduction as usize]);
+        let expected_side = if g == Group::ShoulderInternalRotation { (f * UPPER, 0.0) } else { (0.0, f * UPPER) };
+        assert!(rel(adduction.max(abduction), f * UPPER) < 1e-12 && adduction.min(abduction) == 0.0);
+        assert_eq!((adduction > 0.0, abduction > 0.0), (expected_side.0 > 0.0, expected_side.1 > 0.0), "{g:?}");
+        assert_eq!(l[Group::ForearmPronation as usize] + l[Group::ForearmSupination as usize], 0.0);
         assert!(l[Group::ElbowFlexion as usize] > 0.0 && l[Group::ElbowExtension as usize] == 0.0);
     }
 }

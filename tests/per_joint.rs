@@ -26,17 +26,18 @@ fn each_joint_fatigues_and_recovers_at_its_own_rates() {
     rates[SHOULDER] = shoulder;
     rates[ELBOW] = elbow;
     let mut m = model(ArmParameters { rates, ..ArmParameters::default() });
-    let f = [m.instant().unwrap().load_ratio(SHOULDER), m.instant().unwrap().load_ratio(ELBOW)];
+    let i = m.instant().unwrap();
+    let f = |j: usize| i.load_ratio(j);
     for j in [SHOULDER, ELBOW] {
         // Endurance from rest: −ln f / (k f).
-        let et = -f[j].ln() / (rates[j].fatigue * f[j]);
+        let et = -f(j).ln() / (rates[j].fatigue * f(j));
         assert!(rel(m.group_outputs(j).unwrap().endurance, et) < 1e-12, "joint {j}");
     }
     m.step(30.0, false).unwrap();
     let worked = m.state();
     for j in [SHOULDER, ELBOW] {
         // Eq. 2 from rest: x = e^{−k f t}.
-        assert!(rel(worked[j].capacity, (-rates[j].fatigue * f[j] * 30.0).exp()) < 1e-12, "joint {j}");
+        assert!(rel(worked[j].capacity, (-rates[j].fatigue * f(j) * 30.0).exp()) < 1e-12, "joint {j}");
     }
     m.set_resting(true);
     m.step(40.0, false).unwrap();

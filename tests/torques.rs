@@ -163,9 +163,13 @@ fn joint_trig_updates_only_what_changed_and_equals_a_fresh_one() {
         trig.update(&q);
         assert!(same(&trig, &JointTrig::new(&q)), "update {i}: {trig:?}");
     }
-    // By definition: θ_j = q_j + θ_ini,j of Table 3.
+    // By definition: θ_j = q_j + θ_ini,j of Table 3, the quarter turns exact:
+    // sin(q − π/2) = −cos q, cos(q − π/2) = sin q (cos(−π/2) in floating
+    // point would be 6.1e-17).
     let t = JointTrig::new(&[0.0, 0.0, 0.0, 0.5, -0.25]);
-    assert_eq!(t.sin_cos(0), (-1.0, 6.123233995736766e-17));
+    assert_eq!(t.sin_cos(0), (-1.0, 0.0));
+    let (s, c) = 0.3f64.sin_cos();
+    assert_eq!(JointTrig::new(&[0.3, 0.0, 0.0, 0.0, 0.0]).sin_cos(0), (-c, s));
     assert_eq!(t.sin_cos(3), 0.5f64.sin_cos());
     assert_eq!(t.sin_cos(4), (-0.25f64).sin_cos());
 }

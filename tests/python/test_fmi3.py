@@ -90,7 +90,12 @@ def test_fmpy_validates_the_fmi3_fmu(model, model3):
     assert md3.fmiVersion == "3.0" and md3.guid == md2.guid
     assert md3.coSimulation is not None and md3.modelExchange is not None
     v2, v3 = md2.modelVariables, {v.name: v for v in md3.modelVariables}
-    # every FMI 2.0 variable, with its unit, display unit, start, causality and variability
+    # every FMI 2.0 variable, with its unit, display unit, start, causality and variability (an FMI 2.0
+    # alias, a second variable of the same value reference, is an <Alias> of its variable in FMI 3.0)
+    first = {}
+    for v in v2:
+        first.setdefault((v.type == "Boolean", v.type in ("Integer", "Enumeration"), v.valueReference), v.name)
+    v2 = [v for v in v2 if first[(v.type == "Boolean", v.type in ("Integer", "Enumeration"), v.valueReference)] == v.name]
     for v in v2:
         w = v3[v.name]
         assert w.type == FMI3_TYPES[v.type], v.name
@@ -107,9 +112,9 @@ def test_fmpy_validates_the_fmi3_fmu(model, model3):
             assert display3 == display2, v.name
     # FMI 3.0's own: the independent variable and the event indicators as variables
     extra = sorted(set(v3) - {v.name for v in v2})
-    assert extra == ["eventIndicator_1", "eventIndicator_2", "time"]
+    assert extra == sorted([f"eventIndicator_{k}" for k in range(1, 11)] + ["time"])
     assert v3["time"].causality == "independent"
-    assert md3.numberOfEventIndicators == md2.numberOfEventIndicators == 2
+    assert md3.numberOfEventIndicators == md2.numberOfEventIndicators == 10
     assert [d.variable.name for d in md3.derivatives] == [d.variable.name for d in md2.derivatives]
     assert [o.variable.name for o in md3.outputs] == [o.variable.name for o in md2.outputs]
     assert [u.variable.name for u in md3.initialUnknowns] == [u.variable.name for u in md2.initialUnknowns]
@@ -160,7 +165,7 @@ def test_work_rest_cycle_equals_fmi2(pair, model, h):
             assert_same(a.snapshot(), b.snapshot(), names, f"cycle {c}, resting {resting}")
     assert b.time == a.time == 240.0
     # the run did fatigue the shoulder (so the equality is of something that moved)
-    assert b.get("shoulder.strength") < 0.95 * b.get("shoulder.strength_max")
+    assert b.get("shoulder_flexion.strength") < 0.95 * b.get("shoulder_flexion.strength_max")
 
 
 def test_moving_posture_equals_fmi2(pair, model):
@@ -194,7 +199,7 @@ def test_moving_posture_equals_fmi2(pair, model):
     assert r2.shape == (steps, len(reals))
     assert r3.tobytes() == r2.tobytes(), "FMI 3.0 and FMI 2.0 differ in the moving-posture run"
     names = [v.name for v in reals]
-    load, strength = r3[:, names.index("shoulder.load")], r3[:, names.index("shoulder.strength")]
+    load, strength = r3[:, names.index("shoulder_flexion.load")], r3[:, names.index("shoulder_flexion.strength")]
     assert load.max() - load.min() > 0.2 * load.max(), "the posture did move the load"
     assert strength[int(WORK / DT) - 1] < 0.9 * strength[0]
 
@@ -222,7 +227,7 @@ def test_table6_exhaustion_stop_equals_fmi2(pair, model, case, early_return_allo
     assert (event, terminate, early) == (False, True, early_return_allowed)
     assert t3.hex() == t2.hex(), f"lastSuccessfulTime {t3!r} (FMI 3.0), {t2!r} (FMI 2.0)"
     assert_same(a.snapshot(), b.snapshot(), names, "at the exhaustion stop")
-    assert b.get("shoulder.exhausted") is True and b.get("elbow.exhausted") is False
+    assert b.get("shoulder_flexion.exhausted") is True and b.get("elbow_flexion.exhausted") is False
     assert any("terminateSimulation" in m[2] for m in b.messages)
     # the simulation has ended: a further step is refused with a message, nothing changes
     before, n = b.snapshot(), len(b.messages)
@@ -238,7 +243,7 @@ def test_table6_through_simulate_fmu(model, model3):
     import fmpy
 
     start = paper_case(3.5, 0, stop_at_exhaustion=True)
-    out = ["shoulder.strength", "elbow.strength", "shoulder.U", "shoulder.endurance", "shoulder.exhausted"]
+    out = ["shoulder_flexion.strength", "elbow_flexion.strength", "shoulder_flexion.U", "shoulder_flexion.endurance", "shoulder_flexion.exhausted"]
     kw = dict(start_values=start, stop_time=400.0, output_interval=10.0, output=out)
     r2 = fmpy.simulate_fmu(model.unzipdir, model_description=model.md, **kw)
     r3 = fmpy.simulate_fmu(model3.unzipdir, model_description=model3.md, early_return_allowed=True, **kw)
@@ -246,7 +251,7 @@ def test_table6_through_simulate_fmu(model, model3):
     assert r3["time"].tobytes() == r2["time"].tobytes()
     for name in out:
         assert r3[name].tobytes() == r2[name].tobytes(), name
-    assert bool(r3["shoulder.exhausted"][-1]) and not bool(r3["shoulder.exhausted"][0])
+    assert bool(r3["shoulder_flexion.exhausted"][-1]) and not bool(r3["shoulder_flexion.exhausted"][0])
 
 
 # --------------------------------------------------------------------------
@@ -305,7 +310,7 @@ def test_redo_the_step_that_ended_the_simulation(pair):
     inst.time = 170.0
     assert same_bits(inst.snapshot(), at_170) == []
     assert inst.step(t_exhausted - 170.0 - 0.5) == fmi3OK and inst.last_step[1] is False
-    assert inst.get("shoulder.exhausted") is False
+    assert inst.get("shoulder_flexion.exhausted") is False
     assert inst.step(10.0) == fmi3OK and inst.last_step[1:3] == (True, True)
     assert inst.last_successful_time() == pytest.approx(t_exhausted, rel=1e-14)
     inst.slave.freeFMUState(state)
@@ -315,7 +320,7 @@ def test_redo_the_step_that_ended_the_simulation(pair):
 # Model Exchange under CVode
 # --------------------------------------------------------------------------
 
-STATES = ("shoulder.strength", "shoulder.U", "elbow.strength", "elbow.U")
+STATES = ("shoulder_flexion.strength", "shoulder_flexion.U", "elbow_flexion.strength", "elbow_flexion.U")
 
 
 class Log:
@@ -399,7 +404,7 @@ def test_model_exchange_moving_posture_matches_cosimulation(make_instance, model
         for s in STATES:
             assert me[s] == pytest.approx(cs[s], rel=1e-6), f"{s} at {t} s"
     # the posture did move the load: the strengths' decline differs between postures
-    assert len({round(cs["shoulder.strength"], 9) for cs in expected}) == len(expected)
+    assert len({round(cs["shoulder_flexion.strength"], 9) for cs in expected}) == len(expected)
 
 
 @pytest.mark.filterwarnings("ignore::pytest.PytestUnraisableExceptionWarning")
@@ -465,7 +470,7 @@ def test_model_exchange_stops_at_the_cosimulation_exhaustion_time(make_instance,
 # read from the FMU, so it is compared with fmpy's at tolerance 0. Its
 # communication step is the output interval (--output-interval, else the
 # DefaultExperiment's stepSize).
-OUT = ["shoulder.strength", "elbow.strength", "shoulder.U", "elbow.U", "tau1", "tau4", "shoulder.endurance"]
+OUT = ["shoulder_flexion.strength", "elbow_flexion.strength", "shoulder_flexion.U", "elbow_flexion.U", "tau1", "tau4", "shoulder_flexion.endurance"]
 
 
 def run_fmi_sim(tmp_path, start: dict, stop: float, interval: float, *options: str) -> dict:
@@ -503,7 +508,7 @@ def test_fmi_sim_co_simulation_agrees_with_fmpy(tmp_path, model3):
     for name in ["time", *OUT]:
         assert got[name].tobytes() == res[name].tobytes(), name
     # the shoulder fatigued (Eq. 2): Γcem(120 s) below Γmax
-    assert got["shoulder.strength"][-1] < 0.9 * got["shoulder.strength"][0]
+    assert got["shoulder_flexion.strength"][-1] < 0.9 * got["shoulder_flexion.strength"][0]
 
 
 @pytest.mark.parametrize("early", [False, True])
