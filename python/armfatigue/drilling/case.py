@@ -15,7 +15,9 @@ STRENGTH_FIXED = 2
 RECOVERY_PAPER = 1
 PENALTY_VANISHING = 1
 PENALTY_AS_PRINTED = 2
-ISOLATED_STRENGTH = 1.0e6  # N.m: a joint that cannot become exhausted
+# 1/s: the fatigue rate of a joint that cannot become exhausted within any shift (at the drilling loads,
+# load ratios of 0.1-0.2, its endurance -ln f/(k f) is above 10^9 s); the smallest the FMU takes is > 0
+ISOLATED_FATIGUE_RATE = 1.0e-9
 
 
 @dataclass
@@ -77,7 +79,8 @@ def values(cfg: Config, load: float, z: float | tuple[float, float], *, q1: floa
     (one number for both joints, or the pair (z_shoulder, z_elbow)).
 
     `isolate` = "shoulder" or "elbow" makes the *other* joint unexhaustible (its
-    strength 10^6 N.m) so that stop_at_exhaustion reports this joint's endurance.
+    fatigue rate 10^-9 /s, ISOLATED_FATIGUE_RATE) so that stop_at_exhaustion reports this joint's
+    endurance; its strength, and so every other output, is as without isolation.
     """
     v = {f"{p}{i}": 0.0 for p in ("q", "qd", "qdd") for i in range(1, 6)}
     v.update(
@@ -105,10 +108,8 @@ def values(cfg: Config, load: float, z: float | tuple[float, float], *, q1: floa
         mean, sd = paper.STRENGTH[j]
         v[f"{j}.strength_mean"] = mean
         v[f"{j}.strength_sd"] = sd
-    if isolate is not None:
-        other = "elbow" if isolate == "shoulder" else "shoulder"
-        v[f"{other}.strength_mean"] = ISOLATED_STRENGTH
-        v[f"{other}.strength_sd"] = 0.0
     v.update(cfg.extra)
     v.update(extra)
+    if isolate is not None:
+        v[f"{'elbow' if isolate == 'shoulder' else 'shoulder'}.fatigue_rate"] = ISOLATED_FATIGUE_RATE
     return v

@@ -94,8 +94,8 @@ docs/model.md):
   is floor(ET/30 s) with ET the worker's (first joint to give out: the shoulder); cells where the paper differs
   from the floor are marked ≠.
 * Endurance by simulation: stop_at_exhaustion = true and one doStep of 1000 s repeated until fmi2Discard;
-  fmi2LastSuccessfulTime is the exact exhaustion time. For one joint's endurance the *other* joint's strength
-  is set to 10⁶ N·m so it cannot give out first. `J.endurance` is the FMU's closed-form output at t = 0."""
+  fmi2LastSuccessfulTime is the exact exhaustion time. For one joint's endurance the *other* joint's fatigue
+  rate is set to 10⁻⁹ /s so it cannot give out first. `J.endurance` is the FMU's closed-form output at t = 0."""
 
 
 def _cell(cells, load, joint, z):
