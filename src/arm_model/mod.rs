@@ -143,16 +143,21 @@ impl Loading {
 
     /// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]).
     pub fn strength(&self, j: usize) -> f64 {
-        if j == SHOULDER {
-            self.strengths.shoulder
-        } else {
-            self.strengths.elbow
-        }
+        strength_of(&self.strengths, j)
     }
 
     /// Γ/Γmax of joint `j`.
     pub fn load_ratio(&self, j: usize) -> f64 {
         self.load_ratios[j]
+    }
+}
+
+/// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]) in `s`.
+fn strength_of(s: &JointStrengths, j: usize) -> f64 {
+    if j == SHOULDER {
+        s.shoulder
+    } else {
+        s.elbow
     }
 }
 
@@ -189,11 +194,7 @@ pub struct Evaluation {
 impl Evaluation {
     /// Γmax of joint `j` ([`SHOULDER`] or [`ELBOW`]).
     pub fn strength(&self, j: usize) -> f64 {
-        if j == SHOULDER {
-            self.strengths.shoulder
-        } else {
-            self.strengths.elbow
-        }
+        strength_of(&self.strengths, j)
     }
 
     /// Γ/Γmax of joint `j`.
