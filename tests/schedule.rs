@@ -305,7 +305,7 @@ mod shift {
         let e = run_shift(&mut m, &Schedule::new(30.0, 30.0).unwrap(), 1e12).unwrap_err();
         assert_eq!(
             e.to_string(),
-            "invalid holes in the shift = 16666666667: expected at most 1000000 holes (MAX_SHIFT_HOLES)"
+            "invalid holes in the shift = 16666666667.0: expected at most 1000000 holes (MAX_SHIFT_HOLES)"
         );
         assert_eq!(m.state(), tired);
         let one_second = Schedule::new(1.0, 0.0).unwrap();
