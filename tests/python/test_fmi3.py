@@ -409,10 +409,10 @@ def test_model_exchange_posture_regression_matches_cosimulation(make_instance, m
     fmpy 0.3.32's CVode root function sets every input again in Continuous-Time
     Mode (fmpy/sundials/__init__.py, `g` calls `input.apply(t)`), which FMI 3.0
     allows for continuous inputs only; once after the posture event it sets the
-    value from before the event, at the event time. In this mode that change
-    would move Γcem with Γmax, so the FMU refuses it (fmi3Error, logged; the
-    event-mode value holds) and fmpy ignores the exception in its root
-    function. That refusal is the only message of status Warning or worse."""
+    value from before the event, at the event time. The FMU passes that stale
+    value over (the time is the event's and the value the one the event began
+    with: logEvents only, the event-mode value holds), so no message of status
+    Warning or worse is logged (as for FMI 2.0, test_model_exchange.py)."""
     from test_model_exchange import at
 
     values = paper_case(3.5, 0, strength_mode=1)
@@ -421,12 +421,7 @@ def test_model_exchange_posture_regression_matches_cosimulation(make_instance, m
     expected = cosim_ends(make_instance, values, plan)
     log = Log()
     result = simulate_me3(model3, values, plan, log, output_interval=1.0)
-    bad = log.warnings_or_worse()
-    assert len(bad) == 1, bad
-    status, _, message = bad[0]
-    assert status == fmi3Error
-    assert "fmi3SetFloat64" in message and "'q1'" in message and "Continuous-Time Mode" in message
-    assert "nothing was set" in message
+    assert log.warnings_or_worse() == []
     for t, cs in zip((40.0, 70.0, 100.0), expected):
         me = at(result, t, before_event=True)
         for s in STATES:
