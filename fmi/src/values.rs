@@ -531,6 +531,7 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    #[inline(always)]
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         set_values!(
             self,

@@ -303,7 +303,7 @@ impl Model for ArmFmu {
         self.model.loading().map(|_| ()).map_err(|e| e.to_string())
     }
 
-    #[inline]
+    #[inline(always)]
     fn do_step(&mut self, current_time: f64, step: f64, _log: &Log) -> StepOutcome {
         match self.model.step(step, self.settings.stop_at_exhaustion) {
             Ok(ArmStep::Completed) => StepOutcome::Ok,
