@@ -347,14 +347,18 @@ def paper_case(load_mass: float, z: float, **overrides) -> dict:
         force_z=0.0,
         resting=False,
     )
-    for j in ("shoulder", "elbow"):
-        values[f"{j}.strength_z"] = float(z)
+    # the flexion groups by their names (parameters); shoulder.strength_z and
+    # elbow.strength_z are their aliases, local variables an importer such as
+    # fmpy's simulate_fmu does not set
+    for g in ("shoulder_flexion", "elbow_flexion"):
+        values[f"{g}.strength_z"] = float(z)
     values.update(overrides)
     return values
 
 
-def rate_values(model: "Model", k_per_min: float, r_per_min: float, joints=("shoulder", "elbow")) -> dict:
-    """J.fatigue_rate and J.recovery_rate of each joint J in `joints` for k and R
+def rate_values(model: "Model", k_per_min: float, r_per_min: float,
+                joints=("shoulder_flexion", "elbow_flexion")) -> dict:
+    """J.fatigue_rate and J.recovery_rate of each muscle group J in `joints` for k and R
     given per minute, in the unit the model description declares for them
     (1/min, or 1/s)."""
     out = {}

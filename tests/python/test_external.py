@@ -49,9 +49,16 @@ def test_load_source_enumeration(model):
     assert v.causality == "parameter" and v.variability == "fixed"
     assert int(v.start) == ARM
     assert {int(item.value): item.name for item in v.declaredType.items} == {ARM: "arm", EXTERNAL: "external"}
-    for j in ref.JOINTS:
-        t = model.variables[f"{j}.torque"]
+    for d in ("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion",
+              "forearm_pronation"):
+        t = model.variables[f"moment.{d}"]
         assert (t.causality, t.variability, t.unit, float(t.start)) == ("input", "continuous", "N.m", 0.0)
+    # the earlier names of the two flexion moments are their aliases: the same value
+    # reference, local (FMI 2.0: at most one input in an alias set), no start of their own
+    for j in ref.JOINTS:
+        t, m = model.variables[f"{j}.torque"], model.variables[f"moment.{j}_flexion"]
+        assert t.valueReference == m.valueReference
+        assert (t.causality, t.variability, t.unit, t.start) == ("local", "continuous", "N.m", None)
 
 
 def test_external_mode_integrates_eq_2_and_3_exactly(make_instance):

@@ -32,7 +32,20 @@ fmi2GetNominalsOfContinuousStates
 """.split()
 ALL_FUNCTIONS = COMMON_FUNCTIONS + CS_FUNCTIONS + ME_FUNCTIONS
 
-JOINTS = ("shoulder", "elbow")
+# the ten muscle groups: per degree of freedom, the group a positive moment
+# (OpenSim's sign) loads and the one a negative moment loads
+DOFS = ("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion", "forearm_pronation")
+OPPOSITE = {"shoulder_flexion": "shoulder_extension", "shoulder_adduction": "shoulder_abduction",
+            "shoulder_internal_rotation": "shoulder_external_rotation", "elbow_flexion": "elbow_extension",
+            "forearm_pronation": "forearm_supination"}
+GROUPS = tuple(g for d in DOFS for g in (d, OPPOSITE[d]))
+GROUP_PARAMETERS = ("fatigue_rate", "recovery_rate", "strength_z", "strength_mean", "strength_sd")
+GROUP_OUTPUTS = ("load", "strength_max", "strength", "U", "fatigue_level", "load_ratio", "endurance", "exhausted")
+
+# the earlier names of the two flexion groups: FMI aliases (the same value reference)
+ALIASES = {"shoulder.torque": "moment.shoulder_flexion", "elbow.torque": "moment.elbow_flexion"}
+for old, group in (("shoulder", "shoulder_flexion"), ("elbow", "elbow_flexion")):
+    ALIASES.update({f"{old}.{q}": f"{group}.{q}" for q in GROUP_PARAMETERS + GROUP_OUTPUTS})
 
 # ---- the contract: name -> (type, causality, unit or None for "any/none")
 EXPECTED = {}
@@ -62,23 +75,24 @@ EXPECTED.update(
     hand_y=("Real", "output", "m"),
     hand_z=("Real", "output", "m"),
 )
-for j in JOINTS:
+for d in DOFS:
+    EXPECTED[f"moment.{d}"] = ("Real", "input", "N.m")
+for g in GROUPS:
     EXPECTED.update(
         {
-            f"{j}.torque": ("Real", "input", "N.m"),
-            f"{j}.fatigue_rate": ("Real", "parameter", None),  # 1/min, or 1/s with display unit 1/min: see test_rates
-            f"{j}.recovery_rate": ("Real", "parameter", None),
-            f"{j}.strength_z": ("Real", "parameter", None),
-            f"{j}.strength_mean": ("Real", "parameter", "N.m"),
-            f"{j}.strength_sd": ("Real", "parameter", "N.m"),
-            f"{j}.load": ("Real", "output", "N.m"),
-            f"{j}.strength_max": ("Real", "output", "N.m"),
-            f"{j}.strength": ("Real", "output", "N.m"),
-            f"{j}.U": ("Real", "output", "s"),
-            f"{j}.fatigue_level": ("Real", "output", None),
-            f"{j}.load_ratio": ("Real", "output", None),
-            f"{j}.endurance": ("Real", "output", "s"),
-            f"{j}.exhausted": ("Boolean", "output", None),
+            f"{g}.fatigue_rate": ("Real", "parameter", None),  # 1/min, or 1/s with display unit 1/min: see test_rates
+            f"{g}.recovery_rate": ("Real", "parameter", None),
+            f"{g}.strength_z": ("Real", "parameter", None),
+            f"{g}.strength_mean": ("Real", "parameter", "N.m"),
+            f"{g}.strength_sd": ("Real", "parameter", "N.m"),
+            f"{g}.load": ("Real", "output", "N.m"),
+            f"{g}.strength_max": ("Real", "output", "N.m"),
+            f"{g}.strength": ("Real", "output", "N.m"),
+            f"{g}.U": ("Real", "output", "s"),
+            f"{g}.fatigue_level": ("Real", "output", None),
+            f"{g}.load_ratio": ("Real", "output", None),
+            f"{g}.endurance": ("Real", "output", "s"),
+            f"{g}.exhausted": ("Boolean", "output", None),
         }
     )
 
@@ -88,13 +102,15 @@ DEFAULT_STARTS = {
     "body_height": 1.70,
     "gravity": 9.81,
     "tool_offset": 0.02,
-    "shoulder.strength_z": 0.0,
-    "elbow.strength_z": 0.0,
-    "shoulder.strength_mean": 75.620,
-    "shoulder.strength_sd": 17.476,
-    "elbow.strength_mean": 75.141,
-    "elbow.strength_sd": 18.470,
+    "shoulder_flexion.strength_z": 0.0,
+    "elbow_flexion.strength_z": 0.0,
+    "shoulder_flexion.strength_mean": 75.620,
+    "shoulder_flexion.strength_sd": 17.476,
+    "elbow_flexion.strength_mean": 75.141,
+    "elbow_flexion.strength_sd": 18.470,
 }
+# every group starts at the population mean (z = 0)
+DEFAULT_STARTS.update({f"{g}.strength_z": 0.0 for g in GROUPS})
 
 
 def unit_of(v):
@@ -258,10 +274,10 @@ def test_contract_variable(model, name):
 
 
 @pytest.mark.parametrize(
-    "name,per_minute", [(f"{j}.{rate}", value) for j in JOINTS for rate, value in (("fatigue_rate", 1.0), ("recovery_rate", 2.4))]
+    "name,per_minute", [(f"{g}.{rate}", value) for g in GROUPS for rate, value in (("fatigue_rate", 1.0), ("recovery_rate", 2.4))]
 )
 def test_rates(model, name, per_minute):
-    """k = 1/min and R = 2.4/min (Table 1) by default, at both joints. The contract
+    """k = 1/min and R = 2.4/min (Table 1) by default, in every muscle group. The contract
     states them in 1/min; an SI declaration (1/s) must then offer 1/min as its
     display unit."""
     v = model.variables[name]
@@ -290,12 +306,14 @@ def test_enumerations(model, mode):
 def test_states_and_derivatives(model):
     md = model.md
     derivative_of = {u.variable.derivative.name for u in md.derivatives if u.variable.derivative is not None}
-    for j in JOINTS:
-        for state in (f"{j}.strength", f"{j}.U"):
-            assert state in derivative_of, f"der({state}) missing from ModelStructure/Derivatives"
-            der = model.variables.get(f"der({state})")
-            assert der is not None, f"der({state}) is not a model variable"
-            assert der.derivative is not None and der.derivative.name == state
+    states = [f"{g}.{s}" for g in GROUPS for s in ("strength", "U")]
+    # two states per muscle group, nothing else
+    assert sorted(derivative_of) == sorted(states)
+    assert len(md.derivatives) == 2 * len(GROUPS)
+    for state in states:
+        der = model.variables.get(f"der({state})")
+        assert der is not None, f"der({state}) is not a model variable"
+        assert der.derivative is not None and der.derivative.name == state
 
 
 def test_outputs_in_model_structure(model):
@@ -305,11 +323,56 @@ def test_outputs_in_model_structure(model):
 
 
 def test_value_references_unique_per_type(model):
-    seen = {}
+    """Two variables share a value reference only as a declared alias set: a
+    canonical variable and its earlier names (ALIASES), nothing else."""
+    by_key = {}
     for v in model.md.modelVariables:
         key = ("Integer" if v.type in ("Integer", "Enumeration") else v.type, v.valueReference)
-        assert key not in seen, f"{v.name} and {seen[key]} share value reference {key}"
-        seen[key] = v.name
+        by_key.setdefault(key, []).append(v.name)
+    shared = {key: names for key, names in by_key.items() if len(names) > 1}
+    expected = {}
+    for alias, canonical in ALIASES.items():
+        v = model.variables[canonical]
+        key = ("Integer" if v.type in ("Integer", "Enumeration") else v.type, v.valueReference)
+        expected.setdefault(key, {canonical}).add(alias)
+    assert {key: set(names) for key, names in shared.items()} == expected
+
+
+@pytest.mark.parametrize("alias", sorted(ALIASES))
+def test_earlier_name_is_an_alias(model, alias):
+    """An earlier name is an alias of its canonical variable: the same value
+    reference, type and unit. FMI 2.0 allows at most one parameter or input in an
+    alias set, so the alias of a parameter or input is a local variable of the
+    same variability, calculated (no start value of its own); the alias of an
+    output is an output."""
+    a, c = model.variables[alias], model.variables[ALIASES[alias]]
+    assert (a.valueReference, a.type, unit_of(a)) == (c.valueReference, c.type, unit_of(c))
+    assert a.variability == c.variability
+    assert a.causality == ("local" if c.causality in ("parameter", "input") else c.causality)
+    if a.causality == "local":
+        assert a.initial == "calculated" and a.start is None
+
+
+def test_a_value_set_through_the_canonical_name_is_read_through_the_alias(make_instance):
+    """Setting moment.shoulder_flexion, elbow_flexion's parameters, and reading
+    back through shoulder.torque, elbow.strength_mean...: one variable, two names.
+    After a step, the alias outputs are the canonical outputs."""
+    values = {
+        "moment.shoulder_flexion": 12.5, "moment.elbow_flexion": -3.25,
+        "shoulder_flexion.strength_mean": 70.5, "shoulder_flexion.strength_sd": 15.25,
+        "elbow_flexion.strength_z": 0.75, "elbow_flexion.fatigue_rate": 0.03, "elbow_flexion.recovery_rate": 0.05,
+    }
+    inst = make_instance()
+    inst.initialize(values={"load_source": 2, **values})
+    for name, value in values.items():
+        alias = next(a for a, c in ALIASES.items() if c == name)
+        assert inst.get(alias) == value, alias
+    inst.advance(10.0, 1.0)
+    for alias, canonical in ALIASES.items():
+        assert inst.get(alias) == inst.get(canonical), alias
+    # the step loaded the flexion group through the value set by the new name
+    assert inst.get("shoulder.load") == 12.5
+    assert inst.get("shoulder.strength") < 70.5
 
 
 # --------------------------------------------------------------------------

@@ -272,7 +272,7 @@ def test_rates_per_joint(make_instance, model):
 
     own = {"shoulder": (2.0 / 60.0, 1.2 / 60.0), "elbow": (ref.K, ref.R)}
     inst = make_instance()
-    inst.initialize(paper_case(3.5, 0, **rate_values(model, 2.0, 1.2, joints=("shoulder",))))
+    inst.initialize(paper_case(3.5, 0, **rate_values(model, 2.0, 1.2, joints=("shoulder_flexion",))))
     assert inst.get("elbow.fatigue_rate") == pytest.approx(ref.K, rel=1e-15)
     assert inst.get("shoulder.endurance") == pytest.approx(ref.ENDURANCE[(3.5, "shoulder")][2] / 2, rel=5e-4)
     assert inst.get("elbow.endurance") == pytest.approx(ref.ENDURANCE[(3.5, "elbow")][2], rel=5e-4)
