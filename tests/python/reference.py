@@ -63,6 +63,21 @@ RECOVERY = {
 
 JOINTS = ("shoulder", "elbow")
 
+# the ten muscle groups: per degree of freedom (named by the group a positive
+# moment, OpenSim's sign, loads) the group a negative moment loads
+DOFS = ("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion", "forearm_pronation")
+OPPOSITE = {"shoulder_flexion": "shoulder_extension", "shoulder_adduction": "shoulder_abduction",
+            "shoulder_internal_rotation": "shoulder_external_rotation", "elbow_flexion": "elbow_extension",
+            "forearm_pronation": "forearm_supination"}
+GROUPS = tuple(g for d in DOFS for g in (d, OPPOSITE[d]))
+# each group's parameters and outputs (G.name)
+GROUP_PARAMETERS = ("fatigue_rate", "recovery_rate", "strength_z", "strength_mean", "strength_sd")
+GROUP_OUTPUTS = ("load", "strength_max", "strength", "U", "fatigue_level", "load_ratio", "endurance", "exhausted")
+# the earlier names of the two flexion groups, FMI aliases: alias -> variable
+FLEXION = {"shoulder": "shoulder_flexion", "elbow": "elbow_flexion"}
+ALIASES = {f"{j}.torque": f"moment.{g}" for j, g in FLEXION.items()}
+ALIASES.update({f"{j}.{q}": f"{g}.{q}" for j, g in FLEXION.items() for q in GROUP_PARAMETERS + GROUP_OUTPUTS})
+
 
 def strength_max(joint: str, z: float) -> float:
     """Γmax = mean + z·SD (fixed strength mode)."""

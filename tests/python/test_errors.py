@@ -11,6 +11,7 @@ from fmpy.fmi1 import FMICallException
 
 import raw_calls
 from armfmu import declared_variables, paper_case, same_bits
+from reference import ALIASES, GROUP_PARAMETERS, GROUPS
 
 fmi2Error = 3
 NAN, INF = math.nan, math.inf
@@ -71,12 +72,17 @@ def test_only_stop_at_exhaustion_is_tunable(model):
 
 
 @pytest.mark.parametrize(
-    "name", ["body_height", "gravity", "tool_offset", "shoulder.strength_z", "elbow.strength_z", "shoulder.strength_mean"]
+    "name", ["body_height", "gravity", "tool_offset", "shoulder_flexion.strength_z", "elbow_flexion.strength_z",
+             "shoulder_flexion.strength_mean", "forearm_supination.strength_z", "shoulder_abduction.strength_sd",
+             "elbow_extension.fatigue_rate",
+             # the earlier names: aliases of the flexion groups' parameters, refused the same
+             "shoulder.strength_z", "elbow.strength_z", "shoulder.strength_mean"]
 )
 def test_set_other_fixed_parameters_after_initialization(stepping, model, name):
     v = model.variables[name]
     assert v.variability == "fixed", name
-    refused(stepping, stepping.slave.setReal, [v.valueReference], [float(v.start) * 1.1 + 0.1])
+    start = float(model.variables[ALIASES.get(name, name)].start)  # an alias has no start of its own
+    refused(stepping, stepping.slave.setReal, [v.valueReference], [start * 1.1 + 0.1])
 
 
 @pytest.mark.parametrize("name", ["strength_mode", "recovery_mode", "load_source"])
@@ -142,10 +148,8 @@ def real_parameters(model):
     return [v.name for v in model.md.modelVariables if v.causality == "parameter" and v.type == "Real"]
 
 
-CONTRACT_PARAMETERS = [
-    "body_mass", "body_height", "gravity", "tool_offset", "shoulder.strength_z", "elbow.strength_z",
-    "shoulder.fatigue_rate", "shoulder.recovery_rate", "elbow.fatigue_rate", "elbow.recovery_rate",
-    "shoulder.strength_mean", "shoulder.strength_sd", "elbow.strength_mean", "elbow.strength_sd",
+CONTRACT_PARAMETERS = ["body_mass", "body_height", "gravity", "tool_offset"] + [
+    f"{g}.{p}" for g in GROUPS for p in GROUP_PARAMETERS
 ]
 # every Real parameter the model declares (the contract's at least)
 PARAMETERS = sorted(

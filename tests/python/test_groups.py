@@ -18,13 +18,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-DOFS = ("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion",
-        "forearm_pronation")
-# the group a positive and a negative moment about each degree of freedom loads
-OPPOSITE = {"shoulder_flexion": "shoulder_extension", "shoulder_adduction": "shoulder_abduction",
-            "shoulder_internal_rotation": "shoulder_external_rotation", "elbow_flexion": "elbow_extension",
-            "forearm_pronation": "forearm_supination"}
-GROUPS = [g for d in DOFS for g in (d, OPPOSITE[d])]
+from reference import ALIASES, DOFS, GROUPS, OPPOSITE
+
 STATES = [f"{g}.{s}" for g in GROUPS for s in ("strength", "U")]
 
 # 20 s phases; each moment changes sign at least once, at different phases
@@ -39,13 +34,11 @@ PHASES = [
 
 def test_earlier_names_are_aliases(model):
     v = model.variables
-    for old, new in [("shoulder", "shoulder_flexion"), ("elbow", "elbow_flexion")]:
-        for q in ("strength", "U", "load", "strength_max", "load_ratio", "endurance", "fatigue_level", "exhausted",
-                  "strength_mean", "strength_sd", "strength_z", "fatigue_rate", "recovery_rate"):
-            assert v[f"{old}.{q}"].valueReference == v[f"{new}.{q}"].valueReference, f"{old}.{q}"
-            assert v[f"{old}.{q}"].type == v[f"{new}.{q}"].type
-    assert v["shoulder.torque"].valueReference == v["moment.shoulder_flexion"].valueReference
-    assert v["elbow.torque"].valueReference == v["moment.elbow_flexion"].valueReference
+    assert len(ALIASES) == 2 * 13 + 2
+    for old, new in ALIASES.items():
+        assert v[old].valueReference == v[new].valueReference, old
+        assert v[old].type == v[new].type, old
+    assert ALIASES["shoulder.torque"] == "moment.shoulder_flexion" and ALIASES["elbow.torque"] == "moment.elbow_flexion"
     for g in GROUPS:
         assert f"{g}.strength" in v and f"{g}.U" in v, g
     assert len(model.md.derivatives) == 20
@@ -101,12 +94,16 @@ def _enum(model, name, item):
 
 
 def test_cosimulation_is_the_closed_form(model, cosim):
-    for p, (cs, exact) in enumerate(zip(cosim, _closed_form(model))):
+    ends = _closed_form(model)
+    for p, (cs, exact) in enumerate(zip(cosim, ends)):
         for g in GROUPS:
             s, u = exact[g]
             assert cs[f"{g}.strength"] == pytest.approx(s, rel=1e-12), f"{g} after phase {p}"
             assert cs[f"{g}.U"] == pytest.approx(u, rel=1e-12, abs=1e-300), f"{g} after phase {p}"
-            assert u > 0, f"{g} is loaded in some phase"
+    # every moment changes sign, so by the end every group has been loaded (and a
+    # group not loaded yet has not moved: U = 0 and Gamma_cem = Gamma_max, above)
+    for g in GROUPS:
+        assert ends[-1][g][1] > 0 and ends[-1][g][0] < float(model.variables[f"{g}.strength_mean"].start), g
 
 
 def test_model_exchange_with_twenty_states_matches_cosimulation(model, cosim):

@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from armfmu import REPO
+from reference import ALIASES, DOFS, GROUPS
 
 # ---- the FMI 2.0 C API: 25 common, 9 co-simulation, 10 model-exchange functions
 COMMON_FUNCTIONS = """
@@ -31,21 +32,6 @@ fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives fmi2GetEventIndicators fm
 fmi2GetNominalsOfContinuousStates
 """.split()
 ALL_FUNCTIONS = COMMON_FUNCTIONS + CS_FUNCTIONS + ME_FUNCTIONS
-
-# the ten muscle groups: per degree of freedom, the group a positive moment
-# (OpenSim's sign) loads and the one a negative moment loads
-DOFS = ("shoulder_flexion", "shoulder_adduction", "shoulder_internal_rotation", "elbow_flexion", "forearm_pronation")
-OPPOSITE = {"shoulder_flexion": "shoulder_extension", "shoulder_adduction": "shoulder_abduction",
-            "shoulder_internal_rotation": "shoulder_external_rotation", "elbow_flexion": "elbow_extension",
-            "forearm_pronation": "forearm_supination"}
-GROUPS = tuple(g for d in DOFS for g in (d, OPPOSITE[d]))
-GROUP_PARAMETERS = ("fatigue_rate", "recovery_rate", "strength_z", "strength_mean", "strength_sd")
-GROUP_OUTPUTS = ("load", "strength_max", "strength", "U", "fatigue_level", "load_ratio", "endurance", "exhausted")
-
-# the earlier names of the two flexion groups: FMI aliases (the same value reference)
-ALIASES = {"shoulder.torque": "moment.shoulder_flexion", "elbow.torque": "moment.elbow_flexion"}
-for old, group in (("shoulder", "shoulder_flexion"), ("elbow", "elbow_flexion")):
-    ALIASES.update({f"{old}.{q}": f"{group}.{q}" for q in GROUP_PARAMETERS + GROUP_OUTPUTS})
 
 # ---- the contract: name -> (type, causality, unit or None for "any/none")
 EXPECTED = {}
