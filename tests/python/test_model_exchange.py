@@ -275,13 +275,21 @@ def test_a_posture_stream_reaches_model_exchange(make_instance, model, watch, mo
 def test_validate_and_declarations(model):
     md = model.md
     assert md.modelExchange is not None and md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier
-    assert md.numberOfEventIndicators == 2
-    assert [u.variable.derivative.name for u in md.derivatives] == list(STATES)
+    # two states per muscle group (Γcem, U), an event indicator per group
+    assert md.numberOfEventIndicators == len(ref.GROUPS) == 10
+    assert [u.variable.derivative.name for u in md.derivatives] == [
+        f"{g}.{s}" for g in ref.GROUPS for s in ("strength", "U")
+    ]
+    dof_of = {g: d for d in ref.DOFS for g in (d, ref.OPPOSITE[d])}
     for u in md.derivatives:
         assert u.dependencies, u.variable.name
         names = {v.name for v in u.dependencies}
-        joint = u.variable.name[4:].split(".")[0]
-        assert f"{joint}.strength" in names and f"{joint}.U" not in names
+        group = u.variable.name[4:].split(".")[0]
+        # Eq. 1-3: a group's rates depend on its own Γcem (not on U) and on its own
+        # degree of freedom's moment, on no other group's state or moment
+        assert f"{group}.strength" in names and f"{group}.U" not in names
+        assert {n for n in names if n.endswith((".strength", ".U"))} == {f"{group}.strength"}
+        assert {n for n in names if n.startswith("moment.")} == {f"moment.{dof_of[group]}"}
     for name in ("q1", "q4", "resting"):
         assert model.variables[name].variability == "discrete"
 
