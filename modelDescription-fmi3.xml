@@ -78,8 +78,8 @@
       <Item name="given" value="2" description="the upper_arm.* and forearm.* parameters (a human model&apos;s own)"/>
     </EnumerationType>
     <EnumerationType name="LoadSource" description="what drives the fatigue">
-      <Item name="arm" value="1" description="the built-in arm: load = max(0, -tau) of its inverse dynamics"/>
-      <Item name="external" value="2" description="the inputs shoulder.torque, elbow.torque: load = max(0, torque)"/>
+      <Item name="arm" value="1" description="the built-in arm: each of tau1..tau5 loads the muscle group it pulls on by its magnitude"/>
+      <Item name="external" value="2" description="the inputs moment.*: each loads the muscle group it pulls on by its magnitude"/>
     </EnumerationType>
   </TypeDefinitions>
   <LogCategories>

@@ -49,9 +49,8 @@ pub struct Brief(pub f64);
 impl fmt::Display for Brief {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         // Debug of f64 is the shortest round-trip form, with an exponent
-        // outside 1e-5..1e16; a whole number is written without ".0".
-        let text = format!("{:?}", self.0);
-        f.write_str(text.strip_suffix(".0").unwrap_or(&text))
+        // outside 1e-5..1e16.
+        write!(f, "{:?}", self.0)
     }
 }
 

@@ -107,7 +107,7 @@ pub fn fixed_strengths(params: &ArmParameters) -> Result<[f64; N_GROUPS]> {
         }
         let value = mean + z * sd;
         if !(value.is_finite() && value > 0.0) {
-            return Err(group_error(g, "strength mean + z·SD", value, "a positive strength"));
+            return Err(group_error(g, "strength mean + z·SD", value, "a positive strength (mean + z·SD > 0)"));
         }
         s[k] = value;
     }

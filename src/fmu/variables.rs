@@ -513,8 +513,8 @@ fn header() -> ModelDescription {
             .item("body_fractions", SEGMENTS_BODY_FRACTIONS, "Eq. 7-9: fractions of body_mass and body_height, uniform cylinders")
             .item("given", SEGMENTS_GIVEN, "the upper_arm.* and forearm.* parameters (a human model's own)"),
         EnumType::new("LoadSource", "what drives the fatigue")
-            .item("arm", LOAD_ARM, "the built-in arm: load = max(0, -tau) of its inverse dynamics")
-            .item("external", LOAD_EXTERNAL, "the inputs shoulder.torque, elbow.torque: load = max(0, torque)"),
+            .item("arm", LOAD_ARM, "the built-in arm: each of tau1..tau5 loads the muscle group it pulls on by its magnitude")
+            .item("external", LOAD_EXTERNAL, "the inputs moment.*: each loads the muscle group it pulls on by its magnitude"),
     ];
     d.default_experiment = Some(fmi2::DefaultExperiment::new(0.0, 600.0, 1.0));
     d.model_exchange = true;

@@ -1013,7 +1013,7 @@ static void test_hostile_values(void)
     x = SENTINEL;
     REFUSED(af_arm_step(arm, 1e308, 0, &x), "af_arm_step", "invalid dt = 1e308: expected 0 < dt <= 1e7 s");
     REFUSED(af_arm_step(arm, 8e4, 0, &x), "af_arm_step",
-            "the shoulder_flexion fatigue index U = inf is outside [0, 1.7976931348623157e308]");
+            "the shoulder_flexion fatigue index U = inf is outside [0.0, 1.7976931348623157e308]");
     CHECK(x == SENTINEL);
     OK(af_arm_outputs(arm, &out), "af_arm_outputs");
     CHECK(same_outputs(&out, &before));

@@ -84,7 +84,27 @@ def test_fmpy_validates_the_fmi3_fmu(model, model3):
     from fmpy import read_model_description
     from fmpy.validation import validate_fmu
 
-    assert validate_fmu(str(FMU3_PATH)) == []
+    # fmpy 0.3.32 reads each <Alias> as a variable of its own (`alias` set) and leaves
+    # those out of its Outputs check but not out of its InitialUnknowns check; an
+    # InitialUnknown names a value reference, so an FMU with an aliased output
+    # cannot pass that one. Every other check passes; that one, done here with the
+    # aliases left out, passes too, and fmpy's complaint is exactly the aliases.
+    problems = validate_fmu(str(FMU3_PATH))
+    unknowns = "ModelStructure/InitialUnknowns does not contain the expected set of variables."
+    assert [p for p in problems if not p.startswith(unknowns)] == []
+    md3 = read_model_description(str(FMU3_PATH), validate=False)
+    initial = ("approx", "calculated")
+    expected = {v.name for v in md3.modelVariables if v.alias is None and (
+        (v.causality == "output" and v.initial in initial) or v.causality == "calculatedParameter")}
+    expected |= {x.name for u in md3.derivatives for x in (u.variable, u.variable.derivative) if x.initial in initial}
+    actual = {u.variable.name for u in md3.initialUnknowns}
+    assert actual == expected
+    aliased_outputs = {v.name for v in md3.modelVariables
+                       if v.alias is not None and v.causality == "output" and v.initial in initial}
+    assert aliased_outputs == {n for n in ref.ALIASES if model.variables[n].causality == "output"}
+    [complaint] = [p for p in problems if p.startswith(unknowns)]
+    assert complaint == (f"{unknowns} Expected {{{', '.join(sorted(actual | aliased_outputs))}}} "
+                         f"but was {{{', '.join(sorted(actual))}}}.")
     md3 = read_model_description(str(FMU3_PATH), validate=True)
     md2 = model.md
     assert md3.fmiVersion == "3.0" and md3.guid == md2.guid
@@ -110,14 +130,21 @@ def test_fmpy_validates_the_fmi3_fmu(model, model3):
             display2 = v.displayUnit or getattr(v.declaredType, "displayUnit", None)
             display3 = w.displayUnit or getattr(w.declaredType, "displayUnit", None)
             assert display3 == display2, v.name
+    # the FMI 2.0 aliases (the earlier names), each an <Alias> of its variable
+    for alias, variable in ref.ALIASES.items():
+        assert v3[alias].alias is not None and v3[alias].alias.name == variable, alias
+        assert v3[alias].valueReference == v3[variable].valueReference, alias
     # FMI 3.0's own: the independent variable and the event indicators as variables
-    extra = sorted(set(v3) - {v.name for v in v2})
+    extra = sorted(set(v3) - {v.name for v in v2} - set(ref.ALIASES))
     assert extra == sorted([f"eventIndicator_{k}" for k in range(1, 11)] + ["time"])
     assert v3["time"].causality == "independent"
     assert md3.numberOfEventIndicators == md2.numberOfEventIndicators == 10
     assert [d.variable.name for d in md3.derivatives] == [d.variable.name for d in md2.derivatives]
-    assert [o.variable.name for o in md3.outputs] == [o.variable.name for o in md2.outputs]
-    assert [u.variable.name for u in md3.initialUnknowns] == [u.variable.name for u in md2.initialUnknowns]
+    # FMI 3.0's structure names value references: an aliased variable once (FMI 2.0 lists each alias)
+    assert [o.variable.name for o in md3.outputs] == [
+        o.variable.name for o in md2.outputs if o.variable.name not in ref.ALIASES]
+    assert [u.variable.name for u in md3.initialUnknowns] == [
+        u.variable.name for u in md2.initialUnknowns if u.variable.name not in ref.ALIASES]
     # the exhaustion stop ends a step early, which the FMU declares
     import xml.etree.ElementTree as ET
     import zipfile

@@ -19,6 +19,7 @@ from fmpy.fmi1 import FMICallException
 
 import raw_calls
 from armfmu import paper_case, same_bits
+from reference import ALIASES, GROUPS
 
 fmi2OK, fmi2Error = 0, 3
 K, R = 1.0 / 60.0, 2.4 / 60.0  # the paper's rates per second (Table 1)
@@ -32,9 +33,11 @@ def rust(x: float) -> str:
 
 
 def outside(model, name: str, value: float) -> str:
-    """fmi2SetReal's message for a value outside the declared range."""
+    """fmi2SetReal's message for a value outside the declared range. It names the
+    variable of the value reference: an earlier name's, the variable it is an alias of."""
     v = model.variables[name]
-    return (f"fmi2SetReal: variable '{name}' (valueReference {v.valueReference}): {rust(value)} is outside "
+    return (f"fmi2SetReal: variable '{ALIASES.get(name, name)}' (valueReference {v.valueReference}): "
+            f"{rust(value)} is outside "
             f"[min, max] = [{rust(v.min)}, {rust(v.max)}]; nothing was set")
 
 
@@ -91,11 +94,15 @@ def test_an_input_that_overflowed_is_refused(make_instance, model, interface, na
     inst.initialize(paper_case(3.5, 0, strength_mode=1))
     refused(inst, inst.slave.setReal, [model.vr(name)], [value], message=outside(model, name, value))
     if me:
-        # the states and derivatives are finite, and the loaded shoulder tires
-        x, dx = (ctypes.c_double * 4)(), (ctypes.c_double * 4)()
-        inst.slave.getContinuousStates(x, 4)
-        inst.slave.getDerivatives(dx, 4)
-        assert all(math.isfinite(a) for a in [*x, *dx]) and dx[0] < 0, (list(x), list(dx))
+        # the states and derivatives are finite, and the loaded shoulder flexors tire
+        states = [u.variable.derivative.name for u in model.md.derivatives]
+        nx = len(states)
+        assert nx == 2 * len(GROUPS)
+        x, dx = (ctypes.c_double * nx)(), (ctypes.c_double * nx)()
+        inst.slave.getContinuousStates(x, nx)
+        inst.slave.getDerivatives(dx, nx)
+        assert all(math.isfinite(a) for a in [*x, *dx]), (list(x), list(dx))
+        assert dx[states.index("shoulder_flexion.strength")] < 0, (list(x), list(dx))
     else:
         assert inst.step(600.0) == fmi2OK
         # the 3.5 kg mean worker gives out at Table 6's 174.683 s: after 600 s his
@@ -104,8 +111,13 @@ def test_an_input_that_overflowed_is_refused(make_instance, model, interface, na
 
 
 @pytest.mark.parametrize("name,value", [("gravity", 1e308), ("tool_offset", 1e308), ("body_mass", 501.0),
-                                        ("shoulder.fatigue_rate", 1e308), ("shoulder.strength_mean", 1e-300),
-                                        ("elbow.strength_mean", 1e-300)])
+                                        ("shoulder_flexion.fatigue_rate", 1e308),
+                                        ("shoulder_flexion.strength_mean", 1e-300),
+                                        ("elbow_flexion.strength_mean", 1e-300),
+                                        ("forearm_supination.strength_mean", 1e-300),
+                                        ("shoulder_abduction.fatigue_rate", 1e308),
+                                        # earlier names: refused as the variable they are aliases of
+                                        ("shoulder.fatigue_rate", 1e308), ("elbow.strength_mean", 1e-300)])
 def test_a_parameter_that_overflowed_is_refused(make_instance, model, name, value):
     """gravity or tool_offset = 1e308 made the torques NaN; fatigue_rate = 1e308 and
     strength_mean = 1e-300 made U infinite. The value is shown as given (1e-300,
@@ -150,8 +162,8 @@ def test_a_step_of_1e308_s_is_refused(stepping):
     below the smallest double; the second ends beyond the largest time."""
     t = stepping.time
     refused(stepping, stepping.slave.doStep, t, 1e308,
-            message=f"fmi2DoStep: step from t = {rust(t)} by 1e308 refused: the shoulder capacity Γcem/Γmax = 0.0 is "
-                    "outside [2.2250738585072014e-308, 1.0]; nothing was changed")
+            message=f"fmi2DoStep: step from t = {rust(t)} by 1e308 refused: the shoulder_flexion capacity "
+                    "Γcem/Γmax = 0.0 is outside [2.2250738585072014e-308, 1.0]; nothing was changed")
     stepping.set({"resting": True})  # a resting step moves no state: only the time can overflow
     assert stepping.step(1e308) == fmi2OK
     refused(stepping, stepping.slave.doStep, stepping.time, 1e308,
@@ -168,10 +180,11 @@ def test_an_external_moment_of_1e12_is_refused_and_the_largest_one_leaves_u_fini
     and U unchanged (dU/dt = 0 at rest)."""
     inst = make_instance()
     inst.initialize(paper_case(3.5, 0, load_source=2))
-    v = model.variables["shoulder.torque"]
-    refused(inst, inst.slave.setReal, [v.valueReference], [1e12], message=outside(model, "shoulder.torque", 1e12))
+    v = model.variables["moment.shoulder_flexion"]
+    refused(inst, inst.slave.setReal, [v.valueReference], [1e12],
+            message=outside(model, "moment.shoulder_flexion", 1e12))
     top = float(v.max)
-    inst.set({"shoulder.torque": top})
+    inst.set({"moment.shoulder_flexion": top})
     assert inst.step(1.0) == fmi2OK
     f = top / SHOULDER_MEAN
     x1, u1 = math.exp(-K * f), math.expm1(2 * K * f) / (2 * K)
@@ -279,8 +292,8 @@ def test_a_state_whose_parameters_make_no_model_is_refused(make_instance, model)
     state = inst.slave.getFMUstate()
     inst.slave.setReal([sd], [10.0])
     refused(inst, inst.slave.setFMUstate, state,
-            message=NO_MODEL + f"invalid strength mean + z·SD = {rust(SHOULDER_MEAN - 4 * 20.0)}: expected a positive strength "
-                               "(mean + z·SD > 0); nothing was changed")
+            message=NO_MODEL + f"invalid shoulder_flexion strength mean + z·SD = {rust(SHOULDER_MEAN - 4 * 20.0)}: "
+                               "expected a positive strength (mean + z·SD > 0); nothing was changed")
     assert inst.get("shoulder.strength_sd") == 10.0
     inst.slave.freeFMUstate(state)
     inst.slave.exitInitializationMode()
@@ -321,7 +334,8 @@ def saved(make_instance):
 
 RESTORE = "fmi2SetFMUstate: the FMU state cannot be restored: "
 NO_MODEL = RESTORE + "its parameters, inputs and state make no model: "
-CAPACITY = "the shoulder capacity Γcem/Γmax = {} is outside [2.2250738585072014e-308, 1.0]; nothing was changed"
+CAPACITY = ("the shoulder_flexion capacity Γcem/Γmax = {} is outside [2.2250738585072014e-308, 1.0]; "
+            "nothing was changed")
 CORRUPT = {
     "capacity NaN": ("capacity", math.nan, NO_MODEL + CAPACITY.format("NaN")),
     "capacity -1": ("capacity", -1.0, NO_MODEL + CAPACITY.format("-1.0")),

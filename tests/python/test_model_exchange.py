@@ -36,7 +36,8 @@ import raw_me_calls
 import reference as ref
 from armfmu import paper_case
 
-STATES = ("shoulder.strength", "shoulder.U", "elbow.strength", "elbow.U")
+# the flexion groups' states (their derivatives' names in ModelStructure/Derivatives)
+STATES = ("shoulder_flexion.strength", "shoulder_flexion.U", "elbow_flexion.strength", "elbow_flexion.U")
 WORK = REST = 30.0
 
 
@@ -88,10 +89,10 @@ def simulate_me(model, values, plan, solver="CVode", watch=None, **options):
 
 
 def at(result, t, before_event=False):
-    """The states at time t: after the event there, if there is one (or before it)."""
+    """The recorded variables at time t: after the event there, if there is one (or before it)."""
     i = np.flatnonzero(np.isclose(result["time"], t, rtol=0, atol=1e-9))
     assert i.size, f"no sample at t = {t}"
-    return {s: float(result[s][i[0] if before_event else i[-1]]) for s in STATES}
+    return {s: float(result[s][i[0] if before_event else i[-1]]) for s in result.dtype.names if s != "time"}
 
 
 WARNING = 1
@@ -140,7 +141,7 @@ def test_cvode_agrees_with_cosimulation_over_work_and_rest(make_instance, model,
     # and co-simulation is the closed form (Eq. 2, Eq. 4)
     gmax = ref.strength_max("shoulder", 0)
     g30 = ref.fatigue_strength(gmax, ref.TORQUE[3.5]["shoulder"], gmax, 30.0)
-    assert expected[0]["shoulder.strength"] == pytest.approx(g30, rel=1e-4)
+    assert expected[0]["shoulder_flexion.strength"] == pytest.approx(g30, rel=1e-4)
     # each of the 9 switches: an event that restarts CVode, and fmpy's stale
     # left limit set at its time passed over (not applied: the event's value holds)
     assert len(watch.events("valuesOfContinuousStatesChanged = true")) == 9
@@ -196,7 +197,7 @@ def test_exhaustion_event_at_cosimulation_stop_time(make_instance, model, watch,
     assert len(watch.events("the simulation should end")) == 1
     # the event indicator's zero: Γcem = Γ (the load co-simulation reports)
     load = cs.get("shoulder.load")
-    assert float(result["shoulder.strength"][-1]) == pytest.approx(load, rel=1e-8)
+    assert float(result["shoulder_flexion.strength"][-1]) == pytest.approx(load, rel=1e-8)
 
 
 def test_posture_change_agrees_with_cosimulation(make_instance, model, watch):
@@ -218,8 +219,8 @@ def test_posture_change_agrees_with_cosimulation(make_instance, model, watch):
     inst.advance(40.0, 40.0)
     inst.set(plan[1][1])
     after = at(result, 40.0)
-    assert after["shoulder.strength"] == pytest.approx(inst.get("shoulder.strength"), rel=1e-6)
-    assert abs(after["shoulder.strength"] / expected[0]["shoulder.strength"] - 1.0) > 0.01, "Γmax moved with the posture"
+    assert after["shoulder_flexion.strength"] == pytest.approx(inst.get("shoulder.strength"), rel=1e-6)
+    assert abs(after["shoulder_flexion.strength"] / expected[0]["shoulder_flexion.strength"] - 1.0) > 0.01, "Γmax moved with the posture"
 
 
 SAMPLE = 0.5  # s: the posture stream's sampling interval

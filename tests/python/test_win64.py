@@ -538,9 +538,20 @@ def test_fmi3_moving_posture_matches_linux_and_fmi2(runs3, runs, model, model3):
     assert equal == n, f"only {equal} of {n} Float64s bit-equal (largest relative difference {worst:.3g})"
     # and the FMI 2.0 FMU's run of the same plan, variable by variable
     names2 = moving_reals(model)
-    assert set(names3) - set(names2) == {"eventIndicator_1", "eventIndicator_2"}
+    # FMI 3.0 has its event indicators (one per muscle group) as variables; an
+    # earlier name is an <Alias> with its variable's causality, where in FMI 2.0 the
+    # alias of a parameter or input is a local variable
+    assert set(names3) - set(names2) == {f"eventIndicator_{k}" for k in range(1, 11)}
+    assert set(names2) - set(names3) == {
+        n for n in names2 if n in ref.ALIASES and model.variables[ref.ALIASES[n]].causality in ("parameter", "input")}
     fmi2 = real_rows(runs.native("moving", moving_plan(model)))
-    assert columns(win, names3, names2).tobytes() == fmi2.tobytes()
+    common = [n for n in names2 if n in names3]
+    assert set(common) >= {n for n in names2 if n not in ref.ALIASES}  # every variable of its own
+    assert columns(win, names3, common).tobytes() == columns(fmi2, names2, common).tobytes()
+    # and each alias read the value of its variable
+    for i, n in enumerate(names2):
+        if n in ref.ALIASES and ref.ALIASES[n] in names2:
+            assert fmi2[:, i].tobytes() == fmi2[:, names2.index(ref.ALIASES[n])].tobytes(), n
 
 
 def test_fmi3_table6_through_the_dll(runs3, runs, model, model3):
