@@ -103,12 +103,20 @@ impl Me {
         for (k, v) in FLEXION.iter().zip(x) {
             all[*k] = *v;
         }
-        unsafe { fmi2SetContinuousStates(self.c, all.as_ptr(), NX) }
+        self.set_all_states(&all)
     }
+    fn set_all_states(&self, x: &[f64; NX]) -> Status {
+        unsafe { fmi2SetContinuousStates(self.c, x.as_ptr(), NX) }
+    }
+    /// The derivatives of the flexion groups' states.
     fn derivatives(&self) -> [f64; 4] {
+        let dx = self.all_derivatives();
+        FLEXION.map(|k| dx[k])
+    }
+    fn all_derivatives(&self) -> [f64; NX] {
         let mut dx = [0.0; NX];
         assert_eq!(unsafe { fmi2GetDerivatives(self.c, dx.as_mut_ptr(), NX) }, Status::Ok);
-        FLEXION.map(|k| dx[k])
+        dx
     }
     /// Sets an input where the standard allows it: a discrete one in event mode.
     fn set_input(&self, name: &str, value: f64) {
@@ -152,21 +160,69 @@ fn general_case() -> Vec<(&'static str, f64)> {
     general_case_at(0)
 }
 
+/// The cases of the dependency test: the general postures, where the arm loads
+/// the flexion, adduction or abduction, rotation and pronation groups, and the
+/// first pushed up at the hand (force_z) and turning the forearm back (qdd5),
+/// where it loads the extensors, the abductors, the external rotators and the
+/// supinators: every group is loaded by the arm in some case. Each case's
+/// external moments, by case alternately positive and negative, load every
+/// group in external mode in some case.
+fn dependency_cases() -> Vec<(Vec<(&'static str, f64)>, [f64; 5])> {
+    let mut pushed = general_case_at(0);
+    pushed.extend([("force_z", 60.0), ("qdd5", -5.0)]);
+    let moments = [17.0, 8.0, 5.0, 6.0, 2.0];
+    let mut cases: Vec<Vec<(&'static str, f64)>> = (0..3).map(general_case_at).collect();
+    cases.push(pushed);
+    cases.into_iter().enumerate().map(|(k, c)| (c, moments.map(|m| if k % 2 == 0 { m } else { -m }))).collect()
+}
+
+/// A derivative moves with a known only where the declaration says it depends
+/// on it (in every case). For the two flexions, whose structural zeros the
+/// model states, every declared dependency moves it in some case (the union
+/// over the cases and both load sources: a group the case does not load moves
+/// with none of its load's inputs); for the other degrees of freedom the
+/// declaration claims no zero and may list knowns that move nothing here.
 #[test]
 fn declared_dependencies_are_the_knowns_that_move_each_derivative() {
-    for k in 0..3 {
-        let arm = knowns_that_move(&general_case_at(k));
-        let mut external_case = general_case_at(k);
+    let d = description();
+    let moment_inputs = [
+        "moment.shoulder_flexion",
+        "moment.shoulder_adduction",
+        "moment.shoulder_internal_rotation",
+        "moment.elbow_flexion",
+        "moment.forearm_pronation",
+    ];
+    let mut seen: Vec<Vec<&str>> = vec![Vec::new(); d.states().len()];
+    for (k, (case, moments)) in dependency_cases().into_iter().enumerate() {
+        let arm = knowns_that_move(&case);
+        let mut external_case = case;
+        external_case.extend(moment_inputs.into_iter().zip(moments));
         external_case.push(("load_source", LOAD_EXTERNAL as f64));
         let external = knowns_that_move(&external_case);
-        for (i, &(_, der)) in description().states().iter().enumerate() {
-            let der = &description().variables[der];
-            let mut moving: Vec<&str> = arm[i].iter().chain(&external[i]).copied().collect();
-            moving.sort_unstable();
-            moving.dedup();
-            let mut declared: Vec<&str> = der.dependencies.as_ref().unwrap().iter().map(String::as_str).collect();
-            declared.sort_unstable();
-            assert_eq!(moving, declared, "{} at posture {k}", der.name);
+        for (i, &(_, der)) in d.states().iter().enumerate() {
+            let der = &d.variables[der];
+            let declared: Vec<&str> = der.dependencies.as_ref().unwrap().iter().map(String::as_str).collect();
+            for &known in arm[i].iter().chain(&external[i]) {
+                assert!(declared.contains(&known), "{known} moves {} in case {k}: not declared", der.name);
+                seen[i].push(known);
+            }
+        }
+    }
+    for (i, &(_, der)) in d.states().iter().enumerate() {
+        let der = &d.variables[der];
+        let mut declared: Vec<&str> = der.dependencies.as_ref().unwrap().iter().map(String::as_str).collect();
+        declared.sort_unstable();
+        seen[i].sort_unstable();
+        seen[i].dedup();
+        let flexion = ["shoulder_flexion", "shoulder_extension", "elbow_flexion", "elbow_extension"];
+        if flexion.iter().any(|g| der.name.starts_with(&format!("der({g}."))) {
+            assert_eq!(seen[i], declared, "{}: the knowns that move it in some case", der.name);
+        } else {
+            // its own Γcem, the rest switch and its degree of freedom's moment move it here too
+            let own = format!("{}.strength", der.name[4..].split('.').next().unwrap());
+            for known in declared.iter().filter(|n| n.starts_with("moment.") || **n == "resting" || **n == own) {
+                assert!(seen[i].contains(known), "{}: {known} moves it in no case", der.name);
+            }
         }
     }
 }
@@ -179,15 +235,15 @@ fn knowns_that_move(case: &[(&'static str, f64)]) -> Vec<Vec<&'static str>> {
     let inputs: Vec<&str> =
         d.variables.iter().filter(|v| v.causality == Causality::Input).map(|v| v.name.as_str()).collect();
     let base = Me::new(case);
-    let x0 = base.states().map(|x| x * 0.8); // fatigued: Γcem = 0.8 Γmax
-    assert_eq!(base.set_states(&x0), Status::Ok);
-    let d0 = base.derivatives();
+    let x0 = base.all_states().map(|x| x * 0.8); // fatigued: Γcem = 0.8 Γmax (U = 0 stays 0)
+    assert_eq!(base.set_all_states(&x0), Status::Ok);
+    let d0 = base.all_derivatives();
     let mut knowns: Vec<&'static str> = inputs.clone();
     knowns.extend(states.iter().copied());
     let mut out = vec![Vec::new(); derivatives.len()];
     for known in knowns {
         let f = Me::new(case);
-        assert_eq!(f.set_states(&x0), Status::Ok);
+        assert_eq!(f.set_all_states(&x0), Status::Ok);
         let mut x = x0;
         if let Some(k) = states.iter().position(|s| *s == known) {
             x[k] *= 1.01;
@@ -198,8 +254,8 @@ fn knowns_that_move(case: &[(&'static str, f64)]) -> Vec<Vec<&'static str>> {
             f.set_input(known, v + 0.05);
         }
         // the states as before (a discrete input in event mode rescales Γcem)
-        assert_eq!(f.set_states(&x), Status::Ok);
-        let d1 = f.derivatives();
+        assert_eq!(f.set_all_states(&x), Status::Ok);
+        let d1 = f.all_derivatives();
         for (i, der) in derivatives.iter().enumerate() {
             let moved = (d1[i] - d0[i]).abs() > 1e-10 * d0[i].abs();
             let still = (d1[i] - d0[i]).abs() <= 1e-14 * d0[i].abs();
