@@ -17,6 +17,8 @@ pub(super) struct Computed {
     trig: JointTrig,
     torques: [f64; N_JOINTS],
     loading: Loading,
+    /// The number of the loading: one more at each refill.
+    loading_number: u64,
 }
 
 impl Computed {
@@ -27,6 +29,7 @@ impl Computed {
             trig: JointTrig::new(q),
             torques: [0.0; N_JOINTS],
             loading: Loading::default(),
+            loading_number: 0,
         }
     }
 
@@ -35,6 +38,13 @@ impl Computed {
     pub fn mark_stale(&mut self, parts: Parts) {
         self.stale.torques |= parts.torques;
         self.stale.drivers |= parts.drivers;
+    }
+
+    /// The number of the loading kept: a refilled loading has a new one
+    /// (what a kept step map depends on).
+    #[inline]
+    pub fn loading_number(&self) -> u64 {
+        self.loading_number
     }
 
     /// The torques, if they are the inputs'.
@@ -47,12 +57,6 @@ impl Computed {
     #[inline]
     pub fn loading(&self) -> Option<&Loading> {
         (!self.stale.drivers).then_some(&self.loading)
-    }
-
-    /// The torques last computed, whether or not they are the inputs'.
-    #[inline]
-    pub fn kept_torques(&self) -> &[f64; N_JOINTS] {
-        &self.torques
     }
 
     /// The trigonometry of posture `q`, from the one kept.
@@ -76,7 +80,15 @@ impl Computed {
         (self.torques, self.stale.torques) = (torques, false);
     }
 
-    pub fn keep_loading(&mut self, loading: Loading) {
-        (self.loading, self.stale.drivers) = (loading, false);
+    /// Refills the loading in place with `fill` (given the loading to
+    /// write and the torques last computed); fresh if `fill` succeeds, stale
+    /// otherwise.
+    #[inline(always)]
+    pub fn refill_loading<E>(&mut self, fill: impl FnOnce(&mut Loading, &[f64; N_JOINTS]) -> Result<(), E>) -> Result<(), E> {
+        self.stale.drivers = true;
+        self.loading_number = self.loading_number.wrapping_add(1);
+        fill(&mut self.loading, &self.torques)?;
+        self.stale.drivers = false;
+        Ok(())
     }
 }

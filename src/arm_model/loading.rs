@@ -31,24 +31,41 @@ impl Loading {
     /// The loading of `moments` (about the five degrees of freedom, OpenSim's
     /// signs) against `strengths`. A moment or a ratio that is not finite (a
     /// load beyond what the model represents) is an error.
-    #[inline]
     pub fn new(moments: &[f64; N_DOFS], strengths: [f64; N_GROUPS]) -> Result<Loading> {
+        let mut l = Loading { strengths, ..Loading::default() };
+        l.fill(moments)?;
+        Ok(l)
+    }
+
+    /// The loads, ratios and stress index of `moments` against the
+    /// strengths this loading holds, in place (the step's hot path keeps one
+    /// `Loading` and refills it); see [`Loading::new`]. On error the loading
+    /// is partly written: the caller keeps it stale.
+    #[inline]
+    pub fn fill(&mut self, moments: &[f64; N_DOFS]) -> Result<()> {
         // Degree of freedom k pulls on group 2k when positive, on 2k + 1 when
         // negative (Group::ALL's order); the other group's load is 0.
-        let mut l = Loading { strengths, ..Loading::default() };
+        let l = self;
+        let (mut loaded, mut sum, mut finite) = (0u16, 0.0, true);
         for (k, &m) in moments.iter().enumerate() {
             let (pos, neg) = (2 * k, 2 * k + 1);
-            (l.loads[pos], l.loads[neg]) = (m.max(0.0), (-m).max(0.0));
-            (l.load_ratios[pos], l.load_ratios[neg]) = (l.loads[pos] / strengths[pos], l.loads[neg] / strengths[neg]);
-            l.loaded |= (((m > 0.0) as u16) << pos) | (((m < 0.0) as u16) << neg);
+            let (lp, ln) = (m.max(0.0), (-m).max(0.0));
+            let (rp, rn) = (lp / l.strengths[pos], ln / l.strengths[neg]);
+            (l.loads[pos], l.loads[neg], l.load_ratios[pos], l.load_ratios[neg]) = (lp, ln, rp, rn);
+            loaded |= (((m > 0.0) as u16) << pos) | (((m < 0.0) as u16) << neg);
+            // Eq. 11 in group order, as `stress_index` sums it
+            sum += rp * rp;
+            sum += rn * rn;
+            finite &= m.is_finite();
         }
-        l.stress_index = stress_index(&l.load_ratios);
+        (l.loaded, l.stress_index) = (loaded, sum);
+        debug_assert_eq!(sum.to_bits(), stress_index(&l.load_ratios).to_bits());
         // max(0, NaN) is 0: the moments are checked themselves; every ratio
         // is finite iff the sum of their squares is.
-        if !(moments.iter().all(|m| m.is_finite()) && l.stress_index.is_finite()) {
-            return Err(Loading::not_finite(moments, &l));
+        if !(finite && sum.is_finite()) {
+            return Err(Loading::not_finite(moments, l));
         }
-        Ok(l)
+        Ok(())
     }
 
     /// The error of [`Loading::new`]: the first moment, or else load ratio,
@@ -115,14 +132,27 @@ pub fn fixed_strengths(params: &ArmParameters) -> Result<[f64; N_GROUPS]> {
 }
 
 /// `fixed` with the two flexion groups' Γmax at posture (q1, q4) from the
-/// posture regression, if the parameters have one.
+/// posture regression, if the parameters have one, written to `out`.
 #[inline]
-pub fn posture_strengths(params: &ArmParameters, fixed: &[f64; N_GROUPS], q1: f64, q4: f64) -> Result<[f64; N_GROUPS]> {
-    let Some(c) = &params.posture_strength else { return Ok(*fixed) };
-    let mut s = *fixed;
+pub fn posture_strengths(params: &ArmParameters, fixed: &[f64; N_GROUPS], q1: f64, q4: f64, out: &mut [f64; N_GROUPS]) -> Result<()> {
+    *out = *fixed;
+    if let Some([shoulder, elbow]) = flexion_strengths(params, q1, q4)? {
+        out[Group::ShoulderFlexion as usize] = shoulder;
+        out[Group::ElbowFlexion as usize] = elbow;
+    }
+    Ok(())
+}
+
+/// Γmax of shoulder and elbow flexion at posture (q1, q4) from the posture
+/// regression, `None` without one (their strengths are then fixed). An
+/// error for a posture whose strengths are not positive.
+#[inline]
+pub fn flexion_strengths(params: &ArmParameters, q1: f64, q4: f64) -> Result<Option<[f64; 2]>> {
+    let Some(c) = &params.posture_strength else { return Ok(None) };
     let a = c.angles.angles(q1, q4);
     let (shoulder, elbow) = (Group::ShoulderFlexion as usize, Group::ElbowFlexion as usize);
-    s[shoulder] = c.shoulder.population(a)?.at(params.strength_z[shoulder])?;
-    s[elbow] = c.elbow.population(a)?.at(params.strength_z[elbow])?;
-    Ok(s)
+    Ok(Some([
+        c.shoulder.population(a)?.at(params.strength_z[shoulder])?,
+        c.elbow.population(a)?.at(params.strength_z[elbow])?,
+    ]))
 }

@@ -36,7 +36,7 @@ use computed::Computed;
 pub use inputs::{ArmInputs, Input, InputKind, Parts, N_INPUTS, PAPER_THRUST};
 pub use loading::Loading;
 pub use parameters::{ArmParameters, LoadSource, DEFAULT_ENDURANCE_CAP};
-use step_cache::StepCache;
+use step_cache::{StepCache, StepKey};
 pub use view::{GroupOutputs, GroupView};
 
 /// No muscle group: the `exhausted` index of a step that stops at none.
@@ -102,6 +102,9 @@ pub struct ArmModel {
     /// The torques and the loading of the inputs, with what is stale.
     computed: Computed,
     steps: StepCache,
+    /// Each moving group's state before the step being taken, put back if
+    /// a later group's step is refused.
+    pending: [JointState; N_GROUPS],
 }
 
 impl ArmModel {
@@ -122,6 +125,7 @@ impl ArmModel {
             fixed_strengths,
             computed: Computed::stale(inputs.q()),
             steps: StepCache::default(),
+            pending: [JointState::FRESH; N_GROUPS],
         };
         model.refresh()?;
         Ok(model)
@@ -143,7 +147,7 @@ impl ArmModel {
     /// posture outside the strength regression's domain) nothing changes.
     pub fn set_inputs(&mut self, inputs: ArmInputs) -> Result<()> {
         let inputs = inputs.checked()?;
-        self.strengths_at(&inputs)?;
+        loading::flexion_strengths(&self.params, inputs.get(Input::Q1), inputs.get(Input::Q4))?;
         if inputs != self.inputs {
             self.inputs = inputs;
             self.computed.mark_stale(Parts { torques: true, drivers: true });
@@ -162,8 +166,8 @@ impl ArmModel {
     /// strengths are positive ([`ArmModel::accepts_posture`]). Nothing changes.
     pub fn check_input(&self, input: Input, value: f64) -> Result<()> {
         input.check(value)?;
-        if self.params.posture_strength.is_some() && input.sets_strength() {
-            self.strengths_at(&self.inputs.with(input, value))?;
+        if let Some((q1, q4)) = self.posture_with(input, value) {
+            loading::flexion_strengths(&self.params, q1, q4)?;
         }
         Ok(())
     }
@@ -179,9 +183,25 @@ impl ArmModel {
     /// mode, q1 and q4 must give positive strengths.
     #[inline(always)]
     pub fn accepts_posture(&self, input: Input, value: f64) -> bool {
-        self.params.posture_strength.is_none()
-            || !input.sets_strength()
-            || self.strengths_at(&self.inputs.with(input, value)).is_ok()
+        match self.posture_with(input, value) {
+            Some((q1, q4)) => loading::flexion_strengths(&self.params, q1, q4).is_ok(),
+            None => true,
+        }
+    }
+
+    /// In posture mode, (q1, q4) with `input` set to `value`, if `input` is
+    /// one of them; `None` if `input` sets no strength.
+    #[inline(always)]
+    fn posture_with(&self, input: Input, value: f64) -> Option<(f64, f64)> {
+        if self.params.posture_strength.is_none() {
+            return None;
+        }
+        let (q1, q4) = (self.inputs.get(Input::Q1), self.inputs.get(Input::Q4));
+        match input {
+            Input::Q1 => Some((value, q4)),
+            Input::Q4 => Some((q1, value)),
+            _ => None,
+        }
     }
 
     /// Sets one Real input (an importer setting the inputs one value at a
@@ -308,25 +328,17 @@ impl ArmModel {
             self.computed.keep_torques(tau);
         }
         if self.computed.loading().is_none() {
-            let loading = self.evaluate_loading(self.computed.kept_torques())?;
-            self.computed.keep_loading(loading);
+            let ArmModel { params, inputs, fixed_strengths, computed, .. } = self;
+            computed.refill_loading(|loading, tau| fill_loading(loading, params, fixed_strengths, inputs, tau))?;
         }
         Ok(())
     }
 
     /// The loading at the current inputs, the arm's torques being `tau`.
     fn evaluate_loading(&self, tau: &[f64; 5]) -> Result<Loading> {
-        let moments = match self.params.load_source {
-            LoadSource::Arm => moments_of_torques(tau),
-            LoadSource::External => *self.inputs.moments(),
-        };
-        Loading::new(&moments, self.strengths_at(&self.inputs)?)
-    }
-
-    /// Γmax of every group for `inputs` (their posture, in posture mode).
-    #[inline]
-    fn strengths_at(&self, inputs: &ArmInputs) -> Result<[f64; N_GROUPS]> {
-        loading::posture_strengths(&self.params, &self.fixed_strengths, inputs.get(Input::Q1), inputs.get(Input::Q4))
+        let mut loading = Loading::default();
+        fill_loading(&mut loading, &self.params, &self.fixed_strengths, &self.inputs, tau)?;
+        Ok(loading)
     }
 
     /// Advances every group by `dt` seconds (finite, > 0), exactly. With
@@ -387,24 +399,40 @@ impl ArmModel {
     /// nothing changes.
     #[inline(always)]
     fn advance(&mut self, h: f64, exhausted: usize) -> Result<()> {
-        let ArmModel { params, inputs, state, unrecovered, computed, steps, .. } = self;
+        let ArmModel { params, inputs, state, unrecovered, computed, steps, pending, .. } = self;
         let Some(loading) = computed.loading() else { unreachable!("the loading is refreshed before a step") };
         let resting = inputs.resting;
         let moving = *unrecovered | if resting { 0 } else { loading.loaded };
-        // The state as it was, put back if a group's step is refused.
-        let (before, mask) = (*state, *unrecovered);
+        let key = StepKey {
+            dt: h,
+            resting,
+            loading: computed.loading_number(),
+            load_ratios: &loading.load_ratios,
+            rates: &params.rates,
+            mode: params.recovery_mode,
+        };
+        let maps = steps.maps(&key, moving);
+        // Each group's state as it was is kept in `pending` until the step
+        // is taken; a refused group puts back those changed before it.
+        let (mut done, mut still) = (0u16, 0u16);
         for g in set_bits(moving) {
-            let next = next_state(steps, params, loading, &state[g], g, resting, h, exhausted);
+            let mut next = maps.get(g).apply(&state[g]);
+            if exhausted == g {
+                next.capacity = loading.load_ratios[g];
+            }
             // A step keeps the capacity ≤ 1 and U growing; what it can do is
             // underflow the capacity or overflow U (false for NaN too).
             if !(next.capacity > 0.0 && next.fatigue_index <= f64::MAX) {
-                (*state, *unrecovered) = (before, mask);
+                for k in set_bits(done) {
+                    state[k] = pending[k];
+                }
                 return Err(refusal(g, &next));
             }
-            state[g] = next;
-            let bit = 1 << g;
-            *unrecovered = if next.capacity < 1.0 { *unrecovered | bit } else { *unrecovered & !bit };
+            (pending[g], state[g]) = (state[g], next);
+            done |= 1 << g;
+            still |= ((next.capacity < 1.0) as u16) << g;
         }
+        *unrecovered = (*unrecovered & !moving) | still;
         Ok(())
     }
 
@@ -432,26 +460,21 @@ impl ArmModel {
     }
 }
 
-/// Group `g`'s state after a step of `h` from `state` (see
-/// [`ArmModel::advance`]).
-#[allow(clippy::too_many_arguments)]
+/// `loading` at `inputs`, the arm's torques being `tau`: the strengths
+/// (the flexion groups' at the posture, in posture mode), then the loads of
+/// the moments the load source gives.
 #[inline(always)]
-fn next_state(
-    steps: &mut StepCache,
+fn fill_loading(
+    loading: &mut Loading,
     params: &ArmParameters,
-    loading: &Loading,
-    state: &JointState,
-    g: usize,
-    resting: bool,
-    h: f64,
-    exhausted: usize,
-) -> JointState {
-    let ratio = loading.load_ratios[g];
-    let next = steps.map(g, &params.rates[g], params.recovery_mode, ratio, resting, h).apply(state);
-    if exhausted == g {
-        JointState { capacity: ratio, ..next }
-    } else {
-        next
+    fixed: &[f64; N_GROUPS],
+    inputs: &ArmInputs,
+    tau: &[f64; 5],
+) -> Result<()> {
+    loading::posture_strengths(params, fixed, inputs.get(Input::Q1), inputs.get(Input::Q4), &mut loading.strengths)?;
+    match params.load_source {
+        LoadSource::Arm => loading.fill(&moments_of_torques(tau)),
+        LoadSource::External => loading.fill(inputs.moments()),
     }
 }
 

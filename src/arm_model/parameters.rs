@@ -134,7 +134,9 @@ impl ArmParameters {
     /// flexion groups' from the posture regression if there is one.
     pub fn strengths(&self, q1: f64, q4: f64) -> Result<[f64; N_GROUPS]> {
         let fixed = super::loading::fixed_strengths(self)?;
-        super::loading::posture_strengths(self, &fixed, q1, q4)
+        let mut out = fixed;
+        super::loading::posture_strengths(self, &fixed, q1, q4, &mut out)?;
+        Ok(out)
     }
 }
 

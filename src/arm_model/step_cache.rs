@@ -3,6 +3,10 @@
 //! ratio: an importer's fixed communication step at a constant posture then
 //! evaluates no exponential, and while resting none either (the rest law does
 //! not depend on the load).
+//!
+//! Each phase also remembers the step size and the loading its maps were
+//! last checked against ([`StepCache::maps`]): a step under the same ones
+//! uses them without checking each group again.
 
 use crate::muscle::fatigue::{Exertion, Rates, RecoveryMode, StepMap};
 use crate::muscle::groups::N_GROUPS;
@@ -17,36 +21,89 @@ struct GroupMap {
     map: StepMap,
 }
 
+/// The maps of one phase, and what they were last checked against: every
+/// group in `checked` has its map for a step of `dt` under the loading
+/// numbered `loading` (0 while resting, whose maps depend on no load).
+#[derive(Debug, Clone, Copy)]
+struct Phase {
+    dt: f64,
+    loading: u64,
+    checked: u16,
+    groups: [GroupMap; N_GROUPS],
+}
+
 /// The maps of every group, working (`[0]`) and resting (`[1]`). The rates
 /// and the recovery mode are the model's, fixed for its life.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct StepCache([[GroupMap; N_GROUPS]; 2]);
+pub(super) struct StepCache([Phase; 2]);
 
 impl Default for StepCache {
     fn default() -> Self {
-        StepCache([[GroupMap { dt: f64::NAN, f: 0.0, map: StepMap::IDENTITY }; N_GROUPS]; 2])
+        let group = GroupMap { dt: f64::NAN, f: 0.0, map: StepMap::IDENTITY };
+        StepCache([Phase { dt: f64::NAN, loading: 0, checked: 0, groups: [group; N_GROUPS] }; 2])
+    }
+}
+
+/// What the maps of a step depend on: its size, the phase, the loading (by
+/// its number, [`Computed::loading_number`](super::computed::Computed)) and
+/// every group's load ratio in it, the rates and the recovery mode.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct StepKey<'a> {
+    pub dt: f64,
+    pub resting: bool,
+    pub loading: u64,
+    pub load_ratios: &'a [f64; N_GROUPS],
+    pub rates: &'a [Rates; N_GROUPS],
+    pub mode: RecoveryMode,
+}
+
+/// The maps of one step, by group (only those of the groups asked for are
+/// the step's).
+pub(super) struct StepMaps<'a>(&'a [GroupMap; N_GROUPS]);
+
+impl StepMaps<'_> {
+    #[inline(always)]
+    pub fn get(&self, g: usize) -> &StepMap {
+        &self.0[g].map
     }
 }
 
 impl StepCache {
-    /// Group `g`'s map of a step of `dt` under `load_ratio`, `resting` or
-    /// not: the kept one if it fits, else a new one, kept.
+    /// The maps of the groups in `moving` for a step `key` describes: the
+    /// kept ones if the phase was last checked against the same step size
+    /// and loading for them all, else each group's kept map if it fits and a
+    /// new one if not.
     #[inline(always)]
-    pub fn map(&mut self, g: usize, rates: &Rates, mode: RecoveryMode, load_ratio: f64, resting: bool, dt: f64) -> &StepMap {
-        let exertion = Exertion { load_ratio, resting };
-        let f = exertion.effective_ratio();
-        let kept = &mut self.0[resting as usize][g];
-        if !(kept.dt == dt && kept.f == f) {
-            kept.refill(rates, mode, &exertion, dt);
+    pub fn maps(&mut self, key: &StepKey, moving: u16) -> StepMaps<'_> {
+        let loading = if key.resting { 0 } else { key.loading };
+        let phase = &mut self.0[key.resting as usize];
+        if !(phase.dt == key.dt && phase.loading == loading && moving & !phase.checked == 0) {
+            phase.check(key, loading, moving);
         }
-        &kept.map
+        StepMaps(&phase.groups)
     }
 }
 
-impl GroupMap {
+impl Phase {
+    /// Brings the maps of the groups in `moving` to the step of `key`,
+    /// reusing each group's if its step size and load ratio are the same.
     #[cold]
     #[inline(never)]
-    fn refill(&mut self, rates: &Rates, mode: RecoveryMode, exertion: &Exertion, dt: f64) {
-        *self = GroupMap { dt, f: exertion.effective_ratio(), map: StepMap::new(rates, mode, exertion, dt) };
+    fn check(&mut self, key: &StepKey, loading: u64, moving: u16) {
+        if !(self.dt == key.dt && self.loading == loading) {
+            (self.dt, self.loading, self.checked) = (key.dt, loading, 0);
+        }
+        let mut rest = moving;
+        while rest != 0 {
+            let g = rest.trailing_zeros() as usize;
+            rest &= rest - 1;
+            let exertion = Exertion { load_ratio: key.load_ratios[g], resting: key.resting };
+            let f = exertion.effective_ratio();
+            let kept = &mut self.groups[g];
+            if !(kept.dt == key.dt && kept.f == f) {
+                *kept = GroupMap { dt: key.dt, f, map: StepMap::new(&key.rates[g], key.mode, &exertion, key.dt) };
+            }
+        }
+        self.checked |= moving;
     }
 }
