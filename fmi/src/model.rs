@@ -82,9 +82,10 @@ pub struct EventUpdate {
 ///   methods), set only in a state where the standard allows it, with a finite
 ///   value within the variable's `min`/`max` (and, for an enumeration, one of its
 ///   items);
-/// * a batch `fmi2Set*` calls `check_*` for every element first and `set_*` only if
-///   all were accepted, so a refused call changes nothing; an element the model
-///   says it holds already (`holds_*`) gets neither;
+/// * a batch `fmi2Set*` calls `check_*` for every element first, then (Real)
+///   `check_reals_together` of those to be set, and `set_*` only if all were
+///   accepted, so a refused call changes nothing; an element the model says it
+///   holds already (`holds_*`) gets neither;
 /// * the independent variable (causality `independent`, the time) is answered by
 ///   the wrapper, never asked of the model (and never resolved);
 /// * `set_continuous_states` gets exactly one finite value per state, in the
@@ -134,6 +135,23 @@ pub trait Model: Send + Sized + 'static {
     /// finiteness and `min`/`max`. This is inlined into the wrapper's
     /// `fmi2Set*`: keep message formatting in a `#[cold]` function.
     fn check_real(&self, _var: &Self::Var, _value: f64) -> Result<(), String> {
+        Ok(())
+    }
+    /// Checks together the Real values one `fmi2SetReal` is about to set,
+    /// once each was accepted alone ([`Model::check_real`]): for models whose
+    /// inputs constrain one another, a combination no element shows alone.
+    /// `set` gives (position in the call, handle, value) in call order, only
+    /// of the elements to be set. `Err((position, message))` refuses the
+    /// whole call, logged against that element. Inlined into the wrapper's
+    /// `fmi2SetReal` (keep it cheap, messages in a `#[cold]` function). The
+    /// default accepts.
+    fn check_reals_together<'v>(
+        &self,
+        _set: impl Iterator<Item = (usize, &'v Self::Var, f64)> + Clone,
+    ) -> Result<(), (usize, String)>
+    where
+        Self::Var: 'v,
+    {
         Ok(())
     }
     fn check_integer(&self, _var: &Self::Var, _value: i32) -> Result<(), String> {

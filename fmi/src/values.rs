@@ -137,7 +137,12 @@ macro_rules! get_values {
 /// second lookup (a batch keeps up to [`RESOLVED`] of them on the stack).
 macro_rules! set_values {
     ($self:ident, $op:expr, $check:ident::<$($g:tt),*>, $table:ident, ($off:expr, $kind:expr), $vrs:ident,
-     $values:ident, $holds:expr, $apply:expr, $batch:ident) => {{
+     $values:ident, $holds:expr, $apply:expr, $batch:ident) => {
+        set_values!($self, $op, $check::<$($g),*>, $table, ($off, $kind), $vrs, $values, $holds, $apply, $batch,
+                    none_together)
+    };
+    ($self:ident, $op:expr, $check:ident::<$($g:tt),*>, $table:ident, ($off:expr, $kind:expr), $vrs:ident,
+     $values:ident, $holds:expr, $apply:expr, $batch:ident, $together:ident) => {{
         let state = $self.w.state;
         if !$self.allowed_now($op) {
             return $self.wrong_state($op);
@@ -150,7 +155,12 @@ macro_rules! set_values {
         }
         if let ([vr], [v, ..]) = ($vrs, $values) {
             match $self.$check::<$($g),*>(&$self.vars.$table, bit, *vr, *v) {
-                Ok(Checked::Set(var)) => $apply(&mut $self.model, var, *v),
+                Ok(Checked::Set(var)) => {
+                    if let Err(status) = $self.$together($op, $vrs, $values, std::iter::once((0, var, *v))) {
+                        return status;
+                    }
+                    $apply(&mut $self.model, var, *v)
+                }
                 Ok(Checked::PassOver) => {}
                 Err(status) => return status,
             }
@@ -163,7 +173,11 @@ macro_rules! set_values {
 /// The batch part of [`set_values`], in the function `$batch` (state `bit`).
 macro_rules! set_batch {
     ($self:ident, $check:ident::<$($g:tt),*>, $table:ident, $off:expr, $bit:ident, $vrs:ident, $values:ident,
-     $apply:expr) => {{
+     $apply:expr) => {
+        set_batch!($self, $check::<$($g),*>, $table, $off, $bit, $vrs, $values, $apply, (Op::SetReal, none_together))
+    };
+    ($self:ident, $check:ident::<$($g:tt),*>, $table:ident, $off:expr, $bit:ident, $vrs:ident, $values:ident,
+     $apply:expr, ($op:expr, $together:ident)) => {{
         let (bit, apply, table) = ($bit, $apply, &$self.vars.$table);
         let (vrs, values) = ($vrs, &$values[..$vrs.len()]);
         // the first `kept` elements' handles are kept for applying them
@@ -184,6 +198,15 @@ macro_rules! set_batch {
                 Ok(Checked::PassOver) => passed.insert(i),
                 Err(status) => return status,
             }
+        }
+        // SAFETY: the first loop wrote every one of the first `kept` (it returns on a refusal)
+        let first = resolved[..kept].iter().enumerate().filter_map(|(i, var)| unsafe { var.assume_init() }.map(|var| (i, var)));
+        let rest = (kept..vrs.len())
+            .filter(|&i| !passed.contains(i))
+            .filter_map(|i| table.get(vrs[i].wrapping_sub($off)).map(|info| (i, &info.var)));
+        let set = first.chain(rest).map(|(i, var)| (i, var, values[i]));
+        if let Err(status) = $self.$together($op, vrs, values, set) {
+            return status;
         }
         for (var, &v) in resolved[..kept].iter().zip(values) {
             // SAFETY: the first loop wrote every one of the first `kept` (it returns on a refusal)
@@ -207,6 +230,50 @@ macro_rules! set_batch {
 const RESOLVED: usize = 16;
 
 impl<M: Model> Instance<M> {
+    /// [`Model::check_reals_together`] of the Real values a call is about to
+    /// set (`set`: position in the call, handle, value), each accepted alone;
+    /// a refusal is logged against the element the model names.
+    #[inline(always)]
+    fn real_together<'v>(
+        &self,
+        op: Op,
+        vrs: &[u32],
+        values: &[f64],
+        set: impl Iterator<Item = (usize, &'v M::Var, f64)> + Clone,
+    ) -> Result<(), Status>
+    where
+        M::Var: 'v,
+    {
+        match self.model.check_reals_together(set) {
+            Ok(()) => Ok(()),
+            Err((i, msg)) => Err(self.refuse_together(op, vrs[i], values[i], &msg)),
+        }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn refuse_together(&self, op: Op, vr: u32, v: f64, msg: &str) -> Status {
+        match self.vars.real.get(vr) {
+            Some(info) => self.refuse_var(op, info, format_args!("{v:?} refused: {msg}")),
+            None => self.fail(format_args!("{}: {v:?} refused: {msg}; nothing was set", self.fname(op))),
+        }
+    }
+
+    /// No joint check (Integer and Boolean values).
+    #[inline(always)]
+    fn none_together<'v, T>(
+        &self,
+        _op: Op,
+        _vrs: &[u32],
+        _values: &[T],
+        _set: impl Iterator<Item = (usize, &'v M::Var, T)> + Clone,
+    ) -> Result<(), Status>
+    where
+        M::Var: 'v,
+    {
+        Ok(())
+    }
+
     #[inline(always)]
     fn get_real_one<const OFF: u32>(&self, vr: u32) -> Result<f64, Status> {
         match self.vars.real.get(vr.wrapping_sub(OFF)) {
@@ -543,7 +610,8 @@ impl<M: Model> Instance<M> {
             values,
             M::holds_real,
             M::set_real,
-            set_real_batch
+            set_real_batch,
+            real_together
         )
     }
 
@@ -557,7 +625,10 @@ impl<M: Model> Instance<M> {
     /// inputs more often one at a time, whose path then keeps a small frame.
     #[inline(always)]
     fn set_real_batch<const KIND: u8>(&mut self, bit: u8, vrs: &[u32], values: &[f64]) -> Status {
-        set_batch!(self, check_real_one::<KIND>, real, 0, bit, vrs, values, |m: &mut M, var, v| m.set_real(var, v))
+        set_batch!(self, check_real_one::<KIND>, real, 0, bit, vrs, values, |m: &mut M, var, v| m.set_real(var, v), (
+            Op::SetReal,
+            real_together
+        ))
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[c_int]) -> Status {

@@ -36,7 +36,7 @@ use computed::Computed;
 pub use inputs::{ArmInputs, Input, InputKind, Parts, N_INPUTS, PAPER_THRUST};
 pub use loading::Loading;
 pub use parameters::{ArmParameters, LoadSource, DEFAULT_ENDURANCE_CAP};
-use step_cache::{StepCache, StepKey};
+use step_cache::{MapInputs, StepCache};
 pub use view::{GroupOutputs, GroupView};
 
 /// No muscle group: the `exhausted` index of a step that stops at none.
@@ -212,12 +212,37 @@ impl ArmModel {
         if !self.accepts(input, value) {
             return self.check_input(input, value);
         }
+        self.set_accepted_input(input, value);
+        Ok(())
+    }
+
+    /// Sets one Real input the caller has had accepted: within its range
+    /// ([`Input::accepts`]) and, for q1 and q4 in posture mode, a posture
+    /// whose strengths are positive ([`ArmModel::check_posture`] of the
+    /// posture it makes). If the value changed, what depends on it is marked
+    /// stale.
+    #[inline(always)]
+    pub fn set_accepted_input(&mut self, input: Input, value: f64) {
+        debug_assert!(self.accepts(input, value), "{} = {value:?} not accepted", input.name());
         let slot = &mut self.inputs.values[input.index()];
         if slot.to_bits() != value.to_bits() {
             *slot = value;
             self.computed.mark_stale(input.stale_after_change(self.params.load_source == LoadSource::Arm));
         }
-        Ok(())
+    }
+
+    /// Whether the flexion strengths depend on the posture (posture mode).
+    #[inline(always)]
+    pub fn strengths_follow_posture(&self) -> bool {
+        self.params.posture_strength.is_some()
+    }
+
+    /// The posture (q1, q4) as a pair: in posture mode, the two flexion
+    /// strengths there must be positive (a combination two inputs set
+    /// together may break though neither does alone). Nothing changes.
+    #[inline]
+    pub fn check_posture(&self, q1: f64, q4: f64) -> Result<()> {
+        loading::flexion_strengths(&self.params, q1, q4).map(|_| ())
     }
 
     /// Sets `resting`, which changes the fatigue law, not what the inputs
@@ -403,15 +428,8 @@ impl ArmModel {
         let Some(loading) = computed.loading() else { unreachable!("the loading is refreshed before a step") };
         let resting = inputs.resting;
         let moving = *unrecovered | if resting { 0 } else { loading.loaded };
-        let key = StepKey {
-            dt: h,
-            resting,
-            loading: computed.loading_number(),
-            load_ratios: &loading.load_ratios,
-            rates: &params.rates,
-            mode: params.recovery_mode,
-        };
-        let maps = steps.maps(&key, moving);
+        let inputs = || MapInputs { load_ratios: &loading.load_ratios, rates: &params.rates, mode: params.recovery_mode };
+        let maps = steps.maps(h, resting, computed.loading_number(), moving, inputs);
         // Each group's state as it was is kept in `pending` until the step
         // is taken; a refused group puts back those changed before it.
         let (mut done, mut still) = (0u16, 0u16);

@@ -11,25 +11,17 @@
 use crate::muscle::fatigue::{Exertion, Rates, RecoveryMode, StepMap};
 use crate::muscle::groups::N_GROUPS;
 
-/// One group's map of one phase, for a step of `dt` under the effective load
-/// ratio `f` ([`Exertion::effective_ratio`], 0 while resting).
-#[derive(Debug, Clone, Copy)]
-struct GroupMap {
-    /// NaN until the first step: no step size equals it.
-    dt: f64,
-    f: f64,
-    map: StepMap,
-}
-
 /// The maps of one phase, and what they were last checked against: every
 /// group in `checked` has its map for a step of `dt` under the loading
-/// numbered `loading` (0 while resting, whose maps depend on no load).
+/// numbered `loading` (0 while resting, whose maps depend on no load). Each
+/// group's map holds its own step size and effective load ratio
+/// ([`StepMap::dt`], [`StepMap::f`]): zero at first, which no step has.
 #[derive(Debug, Clone, Copy)]
 struct Phase {
     dt: f64,
     loading: u64,
     checked: u16,
-    groups: [GroupMap; N_GROUPS],
+    groups: [StepMap; N_GROUPS],
 }
 
 /// The maps of every group, working (`[0]`) and resting (`[1]`). The rates
@@ -39,19 +31,14 @@ pub(super) struct StepCache([Phase; 2]);
 
 impl Default for StepCache {
     fn default() -> Self {
-        let group = GroupMap { dt: f64::NAN, f: 0.0, map: StepMap::IDENTITY };
-        StepCache([Phase { dt: f64::NAN, loading: 0, checked: 0, groups: [group; N_GROUPS] }; 2])
+        StepCache([Phase { dt: f64::NAN, loading: 0, checked: 0, groups: [StepMap::IDENTITY; N_GROUPS] }; 2])
     }
 }
 
-/// What the maps of a step depend on: its size, the phase, the loading (by
-/// its number, [`Computed::loading_number`](super::computed::Computed)) and
-/// every group's load ratio in it, the rates and the recovery mode.
+/// What a group's map depends on beyond the step size and the phase: the
+/// load ratios, the rates and the recovery mode.
 #[derive(Debug, Clone, Copy)]
-pub(super) struct StepKey<'a> {
-    pub dt: f64,
-    pub resting: bool,
-    pub loading: u64,
+pub(super) struct MapInputs<'a> {
     pub load_ratios: &'a [f64; N_GROUPS],
     pub rates: &'a [Rates; N_GROUPS],
     pub mode: RecoveryMode,
@@ -59,26 +46,34 @@ pub(super) struct StepKey<'a> {
 
 /// The maps of one step, by group (only those of the groups asked for are
 /// the step's).
-pub(super) struct StepMaps<'a>(&'a [GroupMap; N_GROUPS]);
+pub(super) struct StepMaps<'a>(&'a [StepMap; N_GROUPS]);
 
 impl StepMaps<'_> {
     #[inline(always)]
     pub fn get(&self, g: usize) -> &StepMap {
-        &self.0[g].map
+        &self.0[g]
     }
 }
 
 impl StepCache {
-    /// The maps of the groups in `moving` for a step `key` describes: the
-    /// kept ones if the phase was last checked against the same step size
-    /// and loading for them all, else each group's kept map if it fits and a
-    /// new one if not.
+    /// The maps of the groups in `moving` for a step of `dt`, `resting` or
+    /// not, under the loading numbered `loading` whose ratios (and the
+    /// model's rates and mode) `inputs` gives: the kept ones if the phase was
+    /// last checked against the same step size and loading for them all, else
+    /// each group's kept map if it fits and a new one if not.
     #[inline(always)]
-    pub fn maps(&mut self, key: &StepKey, moving: u16) -> StepMaps<'_> {
-        let loading = if key.resting { 0 } else { key.loading };
-        let phase = &mut self.0[key.resting as usize];
-        if !(phase.dt == key.dt && phase.loading == loading && moving & !phase.checked == 0) {
-            phase.check(key, loading, moving);
+    pub fn maps<'m>(
+        &mut self,
+        dt: f64,
+        resting: bool,
+        loading: u64,
+        moving: u16,
+        inputs: impl FnOnce() -> MapInputs<'m>,
+    ) -> StepMaps<'_> {
+        let loading = if resting { 0 } else { loading };
+        let phase = &mut self.0[resting as usize];
+        if !(phase.dt == dt && phase.loading == loading && moving & !phase.checked == 0) {
+            phase.check(dt, resting, loading, moving, &inputs());
         }
         StepMaps(&phase.groups)
     }
@@ -89,19 +84,19 @@ impl Phase {
     /// reusing each group's if its step size and load ratio are the same.
     #[cold]
     #[inline(never)]
-    fn check(&mut self, key: &StepKey, loading: u64, moving: u16) {
-        if !(self.dt == key.dt && self.loading == loading) {
-            (self.dt, self.loading, self.checked) = (key.dt, loading, 0);
+    fn check(&mut self, dt: f64, resting: bool, loading: u64, moving: u16, key: &MapInputs) {
+        if !(self.dt == dt && self.loading == loading) {
+            (self.dt, self.loading, self.checked) = (dt, loading, 0);
         }
         let mut rest = moving;
         while rest != 0 {
             let g = rest.trailing_zeros() as usize;
             rest &= rest - 1;
-            let exertion = Exertion { load_ratio: key.load_ratios[g], resting: key.resting };
+            let exertion = Exertion { load_ratio: key.load_ratios[g], resting };
             let f = exertion.effective_ratio();
             let kept = &mut self.groups[g];
-            if !(kept.dt == key.dt && kept.f == f) {
-                *kept = GroupMap { dt: key.dt, f, map: StepMap::new(&key.rates[g], key.mode, &exertion, key.dt) };
+            if !(kept.dt() == dt && kept.f() == f) {
+                *kept = StepMap::new(&key.rates[g], key.mode, &exertion, dt);
             }
         }
         self.checked |= moving;

@@ -174,12 +174,6 @@ impl ArmFmu {
         (0..N_GROUPS).fold(0, |m, g| m | (self.model.with_group(g, |o| o.exhausted()).unwrap_or(false) as u16) << g)
     }
 
-    /// Why the model refuses `value` for `input`.
-    #[cold]
-    fn refusal(&self, input: Input, value: f64) -> String {
-        self.model.check_input(input, value).err().map_or_else(String::new, |e| e.to_string())
-    }
-
     /// `f` of group `g`'s outputs; NaN if there are none (the model's loading
     /// failed, which the checks of every input and parameter prevent).
     #[inline]
@@ -195,23 +189,51 @@ impl fmi2::Inputs for ArmFmu {
     fn input(&self, input: Input) -> f64 {
         self.model.input(input)
     }
-    /// The wrapper has checked the declared range, which is [`Input::range`]:
-    /// what is left is the posture's (in posture mode).
+    /// The wrapper has checked the declared range, which is [`Input::range`];
+    /// the posture's strengths (in posture mode) are checked with the other
+    /// inputs the call sets ([`Model::check_reals_together`]).
     #[inline(always)]
-    fn check_input(&self, input: Input, value: f64) -> Result<(), String> {
-        if self.model.accepts_posture(input, value) {
-            Ok(())
-        } else {
-            Err(self.refusal(input, value))
-        }
+    fn check_input(&self, _input: Input, _value: f64) -> Result<(), String> {
+        Ok(())
     }
-    /// An input the wrapper has had checked ([`ArmModel::check_input`]).
+    /// An input the wrapper has had checked, alone and with the call's other
+    /// values.
     #[inline(always)]
     fn set_input(&mut self, input: Input, value: f64) {
-        if let Err(e) = self.model.set_input(input, value) {
-            unreachable!("{} = {value:?} was accepted by its check: {e}", input.name());
+        self.model.set_accepted_input(input, value);
+    }
+}
+
+impl ArmFmu {
+    /// In posture mode, the posture a `fmi2SetReal` leaves (its q1 and q4,
+    /// else the current ones) must give positive strengths; a refusal names
+    /// the call's last q1 or q4.
+    #[inline(always)]
+    fn check_posture_set<'v>(
+        &self,
+        set: impl Iterator<Item = (usize, &'v Access<ArmFmu>, f64)>,
+    ) -> Result<(), (usize, String)> {
+        if !self.model.strengths_follow_posture() {
+            return Ok(());
+        }
+        let (mut q1, mut q4, mut last) = (self.model.input(Input::Q1), self.model.input(Input::Q4), None);
+        for (i, var, v) in set {
+            match var {
+                Access::Input(Input::Q1) => (q1, last) = (v, Some(i)),
+                Access::Input(Input::Q4) => (q4, last) = (v, Some(i)),
+                _ => {}
+            }
+        }
+        match last {
+            Some(i) => self.model.check_posture(q1, q4).map_err(|e| (i, posture_refusal(e))),
+            None => Ok(()),
         }
     }
+}
+
+#[cold]
+fn posture_refusal(e: crate::Error) -> String {
+    e.to_string()
 }
 
 /// A model with these settings, inputs and fatigue state.
@@ -288,6 +310,14 @@ impl Model for ArmFmu {
     }
     fn set_boolean(&mut self, var: &Access<ArmFmu>, value: bool) {
         var.set_boolean(self, value)
+    }
+
+    #[inline(always)]
+    fn check_reals_together<'v>(
+        &self,
+        set: impl Iterator<Item = (usize, &'v Access<ArmFmu>, f64)> + Clone,
+    ) -> Result<(), (usize, String)> {
+        self.check_posture_set(set)
     }
 
     /// Settings that made no model when set are tried again with the inputs

@@ -294,6 +294,18 @@ impl StepMap {
         StepMap { law, f, dt, decay: math::exp(-b * dt), index }
     }
 
+    /// The step's size [s].
+    #[inline(always)]
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// The step's effective load ratio ([`Exertion::effective_ratio`]).
+    #[inline(always)]
+    pub fn f(&self) -> f64 {
+        self.f
+    }
+
     /// The state after the step.
     #[inline(always)]
     pub fn apply(&self, state: &JointState) -> JointState {
