@@ -106,6 +106,7 @@ void make_cases(bool moving) {
 // ---- ArmFatigue ----
 AfArm *af_arm = nullptr;
 AfLoads af_loads;
+const AfTorsoMotion af_still = {};  // the paper's torso, as the other two libraries have it
 
 void armfatigue_setup() {
     AfArmParameters p;
@@ -119,7 +120,7 @@ void armfatigue_setup() {
 }
 
 __attribute__((noinline)) void armfatigue_rnea(const Case &c, double tau[5]) {
-    if (af_arm_joint_torques(af_arm, c.q, c.qd, c.qdd, &af_loads, tau) != AF_OK) std::abort();
+    if (af_arm_joint_torques(af_arm, c.q, c.qd, c.qdd, &af_loads, &af_still, tau) != AF_OK) std::abort();
 }
 
 // ---- MuJoCo ----

@@ -211,6 +211,49 @@ typedef struct AfArmParameters {
 } AfArmParameters;
 
 /**
+ * The torso's motion, where the arm's inverse dynamics starts. Every value
+ * is in the base frame of Table 3, the torso's own: origin at the shoulder's
+ * centre, x forward, y to the left, z up along the trunk. All zero is the
+ * paper's still, upright torso (the torques are then exactly those of a
+ * fixed shoulder). The ranges are the arm model's, the same as the FMU's
+ * `base.*` inputs; a value outside one is refused, the field named
+ * (`base.pitch`, `base.acceleration[0]`, …).
+ *
+ * The torso's orientation to gravity is R = Ry(pitch)·Rx(roll): gravity in
+ * base coordinates is g·(sin pitch, −cos pitch·sin roll, −cos pitch·cos roll).
+ * Yaw (the heading) changes nothing and is not a field. The inverse dynamics
+ * starts from ω₀ = `angular_velocity`, ω̇₀ = `angular_acceleration` and
+ * v̇₀ = `acceleration` − (gravity in base coordinates) (Khalil & Dombre,
+ * 2002, the Newton–Euler formulation, with the base moving).
+ */
+typedef struct AfTorsoMotion {
+  /**
+   * Lean to gravity about the base y axis [rad], |pitch| ≤ π; > 0 leans
+   * forward (the base x axis points below the horizon).
+   */
+  double pitch;
+  /**
+   * Lean to gravity about the base x axis [rad], |roll| ≤ π, applied
+   * before the pitch; > 0 leans to the right (toward the right arm).
+   */
+  double roll;
+  /**
+   * Linear acceleration of the shoulder's centre [m/s²], base frame,
+   * gravity not included, each component |·| ≤ 500 (50 g).
+   */
+  double acceleration[3];
+  /**
+   * The torso's angular velocity [rad/s], base frame, each component |·| ≤ 200.
+   */
+  double angular_velocity[3];
+  /**
+   * The torso's angular acceleration [rad/s²], base frame, each component
+   * |·| ≤ 10⁵.
+   */
+  double angular_acceleration[3];
+} AfTorsoMotion;
+
+/**
  * What the arm does now; held constant over each `af_arm_step`. Each field
  * has its range; `af_arm_set_inputs` refuses a value outside it, naming the
  * field.
@@ -252,6 +295,10 @@ typedef struct AfArmInputs {
    * External elbow flexion moment [N·m], as `shoulder_torque`.
    */
   double elbow_torque;
+  /**
+   * The torso's motion (default: still and upright, every value 0).
+   */
+  struct AfTorsoMotion base;
   /**
    * Nonzero: the arm rests (no fatigue, recovery by Eq. 3).
    */
@@ -495,7 +542,8 @@ enum AfStatus af_arm_parameters_default(struct AfArmParameters *out);
 
 /**
  * Fills `out` with the paper's drilling case (Table 5): q1 = −30°, q4 = −90°,
- * static, 2.5 kg tool, 24.525 N thrust, external torques 0, working.
+ * static, 2.5 kg tool, 24.525 N thrust, external torques 0, the torso still
+ * and upright, working.
  *
  * # Safety
  * `out` is NULL or a valid, aligned pointer.
@@ -527,18 +575,21 @@ void af_arm_free(struct AfArm *arm);
  * torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
  * velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
  * in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
- * arm's `tool_offset`. Robotics convention: flexion loads are −τ1
- * (shoulder) and −τ4 (elbow). The arm's state is not changed.
+ * arm's `tool_offset`, the torso moving as `base` says (ranges in
+ * `AfTorsoMotion`; all zero for the paper's still, upright torso).
+ * Robotics convention: flexion loads are −τ1 (shoulder) and −τ4 (elbow).
+ * The arm's state is not changed.
  *
  * # Safety
  * `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
- * `loads` is NULL or a valid, aligned pointer.
+ * `loads` and `base` are NULL or valid, aligned pointers.
  */
 enum AfStatus af_arm_joint_torques(const struct AfArm *arm,
                                    const double *q,
                                    const double *qd,
                                    const double *qdd,
                                    const struct AfLoads *loads,
+                                   const struct AfTorsoMotion *base,
                                    double *tau_out);
 
 /**

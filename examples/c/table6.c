@@ -36,10 +36,11 @@ int main(void)
 
     for (m = 0; m < 2; m++) {
         AfLoads loads = {0};
+        const AfTorsoMotion still = {0}; /* the paper's torso: still and upright */
         double tau[5];
         loads.tool_mass = masses[m];
         loads.thrust = 24.525;
-        check(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), "af_arm_joint_torques");
+        check(af_arm_joint_torques(arm, q, zero, zero, &loads, &still, tau), "af_arm_joint_torques");
 
         for (joint = 0; joint < 2; joint++) {
             /* Flexion loads are -tau1 (shoulder) and -tau4 (elbow). */

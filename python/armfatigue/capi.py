@@ -54,6 +54,16 @@ class AfArmParameters(ctypes.Structure):
     ]
 
 
+class AfTorsoMotion(ctypes.Structure):
+    _fields_ = [
+        ("pitch", c_double),
+        ("roll", c_double),
+        ("acceleration", c_double * 3),
+        ("angular_velocity", c_double * 3),
+        ("angular_acceleration", c_double * 3),
+    ]
+
+
 class AfArmInputs(ctypes.Structure):
     _fields_ = [
         ("q", c_double * 5),
@@ -64,6 +74,7 @@ class AfArmInputs(ctypes.Structure):
         ("hand_force", c_double * 3),
         ("shoulder_torque", c_double),
         ("elbow_torque", c_double),
+        ("base", AfTorsoMotion),
         ("resting", c_int),
     ]
 

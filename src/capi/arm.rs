@@ -4,7 +4,9 @@
 
 use std::ffi::c_int;
 
-use super::arm_types::{check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths};
+use super::arm_types::{
+    check_motion, AfArmInputs, AfArmOutputs, AfArmParameters, AfLoads, AfShiftResult, AfStrengths, AfTorsoMotion,
+};
 use super::joint::AfJointState;
 use super::ranges::{AF_MAX_SHIFT_HOLES, ANGLE, DURATION, POSITIVE_DURATION};
 use super::{computed_finite, guard, input, input_array, invalid, null, output, show, AfStatus, Failure};
@@ -92,7 +94,8 @@ pub unsafe extern "C" fn af_arm_parameters_default(out: *mut AfArmParameters) ->
 }
 
 /// Fills `out` with the paper's drilling case (Table 5): q1 = −30°, q4 = −90°,
-/// static, 2.5 kg tool, 24.525 N thrust, external torques 0, working.
+/// static, 2.5 kg tool, 24.525 N thrust, external torques 0, the torso still
+/// and upright, working.
 ///
 /// # Safety
 /// `out` is NULL or a valid, aligned pointer.
@@ -140,12 +143,14 @@ pub unsafe extern "C" fn af_arm_free(arm: *mut AfArm) {
 /// torques `tau_out[5]` [N·m] of the arm at joint angles `q[5]` [rad],
 /// velocities `qd[5]` [rad/s] and accelerations `qdd[5]` [rad/s²] (ranges as
 /// in `AfArmInputs`) with `loads` (ranges in `AfLoads`), the tool at the
-/// arm's `tool_offset`. Robotics convention: flexion loads are −τ1
-/// (shoulder) and −τ4 (elbow). The arm's state is not changed.
+/// arm's `tool_offset`, the torso moving as `base` says (ranges in
+/// `AfTorsoMotion`; all zero for the paper's still, upright torso).
+/// Robotics convention: flexion loads are −τ1 (shoulder) and −τ4 (elbow).
+/// The arm's state is not changed.
 ///
 /// # Safety
 /// `arm` is NULL or a live handle; the arrays are NULL or hold 5 `double`;
-/// `loads` is NULL or a valid, aligned pointer.
+/// `loads` and `base` are NULL or valid, aligned pointers.
 #[no_mangle]
 pub unsafe extern "C" fn af_arm_joint_torques(
     arm: *const AfArm,
@@ -153,15 +158,18 @@ pub unsafe extern "C" fn af_arm_joint_torques(
     qd: *const f64,
     qdd: *const f64,
     loads: *const AfLoads,
+    base: *const AfTorsoMotion,
     tau_out: *mut f64,
 ) -> AfStatus {
     guard("af_arm_joint_torques", || {
         let arm = &input(arm, "arm")?.0;
         let (q, qd, qdd) = (input_array::<5>(q, "q")?, input_array::<5>(qd, "qd")?, input_array::<5>(qdd, "qdd")?);
         let loads = input(loads, "loads")?;
+        let base = input(base, "base")?;
         let tau_out = output(tau_out.cast::<[f64; 5]>(), "tau_out")?;
         check_motion(&q, &qd, &qdd)?;
         loads.checked()?;
+        let base = base.checked()?;
         let loads = ExternalLoads {
             tool_mass: loads.tool_mass,
             tool_offset: arm.parameters().tool_offset,
@@ -169,14 +177,7 @@ pub unsafe extern "C" fn af_arm_joint_torques(
             hand_force: loads.hand_force.into(),
         };
         loads.validate()?;
-        let tau = torques::joint_torques(
-            arm.dynamics(),
-            &JointTrig::new(&q),
-            &qd,
-            &qdd,
-            &loads,
-            &crate::arm::base::BaseMotion::default(),
-        );
+        let tau = torques::joint_torques(arm.dynamics(), &JointTrig::new(&q), &qd, &qdd, &loads, &base);
         computed_finite(|k| format!("tau[{k}]"), &tau)?;
         tau_out.write(tau);
         Ok(())

@@ -5,10 +5,11 @@ use std::ffi::c_int;
 
 use super::joint::{recovery_mode, AfRecoveryMode, AF_RECOVERY_PAPER, AF_RECOVERY_SIMULTANEOUS};
 use super::ranges::{
-    ANGLE, ANGULAR_ACCELERATION, ANGULAR_VELOCITY, BODY_HEIGHT, BODY_MASS, FORCE, GRAVITY, MOMENT, POSITIVE_DURATION,
-    RATE_PER_MIN, STRENGTH, STRENGTH_SD, TOOL_MASS, TOOL_OFFSET,
+    Range, ANGLE, ANGULAR_ACCELERATION, ANGULAR_VELOCITY, BODY_HEIGHT, BODY_MASS, FORCE, GRAVITY, MOMENT,
+    POSITIVE_DURATION, RATE_PER_MIN, STRENGTH, STRENGTH_SD, TOOL_MASS, TOOL_OFFSET,
 };
 use super::{invalid, Failure};
+use crate::arm::base::BaseMotion;
 use crate::arm_model::{ArmInputs, ArmParameters, Input, JointOutputs, LoadSource, ELBOW, N_INPUTS, SHOULDER};
 use crate::muscle::fatigue::{Rates, RecoveryMode};
 use crate::muscle::schedule::ShiftOutcome;
@@ -206,6 +207,85 @@ pub(super) fn check_motion(q: &[f64; 5], qd: &[f64; 5], qdd: &[f64; 5]) -> Resul
     ANGULAR_ACCELERATION.check_all("qdd", qdd)
 }
 
+/// The torso's motion, where the arm's inverse dynamics starts. Every value
+/// is in the base frame of Table 3, the torso's own: origin at the shoulder's
+/// centre, x forward, y to the left, z up along the trunk. All zero is the
+/// paper's still, upright torso (the torques are then exactly those of a
+/// fixed shoulder). The ranges are the arm model's, the same as the FMU's
+/// `base.*` inputs; a value outside one is refused, the field named
+/// (`base.pitch`, `base.acceleration[0]`, …).
+///
+/// The torso's orientation to gravity is R = Ry(pitch)·Rx(roll): gravity in
+/// base coordinates is g·(sin pitch, −cos pitch·sin roll, −cos pitch·cos roll).
+/// Yaw (the heading) changes nothing and is not a field. The inverse dynamics
+/// starts from ω₀ = `angular_velocity`, ω̇₀ = `angular_acceleration` and
+/// v̇₀ = `acceleration` − (gravity in base coordinates) (Khalil & Dombre,
+/// 2002, the Newton–Euler formulation, with the base moving).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AfTorsoMotion {
+    /// Lean to gravity about the base y axis [rad], |pitch| ≤ π; > 0 leans
+    /// forward (the base x axis points below the horizon).
+    pub pitch: f64,
+    /// Lean to gravity about the base x axis [rad], |roll| ≤ π, applied
+    /// before the pitch; > 0 leans to the right (toward the right arm).
+    pub roll: f64,
+    /// Linear acceleration of the shoulder's centre [m/s²], base frame,
+    /// gravity not included, each component |·| ≤ 500 (50 g).
+    pub acceleration: [f64; 3],
+    /// The torso's angular velocity [rad/s], base frame, each component |·| ≤ 200.
+    pub angular_velocity: [f64; 3],
+    /// The torso's angular acceleration [rad/s²], base frame, each component
+    /// |·| ≤ 10⁵.
+    pub angular_acceleration: [f64; 3],
+}
+
+/// The values of `AfTorsoMotion` in the order of the model's inputs from
+/// [`Input::BasePitch`] on: each one's name in messages and its unit.
+const TORSO_FIELDS: [(&str, &str); 11] = [
+    ("base.pitch", "rad"),
+    ("base.roll", "rad"),
+    ("base.acceleration[0]", "m/s²"),
+    ("base.acceleration[1]", "m/s²"),
+    ("base.acceleration[2]", "m/s²"),
+    ("base.angular_velocity[0]", "rad/s"),
+    ("base.angular_velocity[1]", "rad/s"),
+    ("base.angular_velocity[2]", "rad/s"),
+    ("base.angular_acceleration[0]", "rad/s²"),
+    ("base.angular_acceleration[1]", "rad/s²"),
+    ("base.angular_acceleration[2]", "rad/s²"),
+];
+
+impl AfTorsoMotion {
+    pub(super) fn from_model(b: &BaseMotion) -> Self {
+        AfTorsoMotion {
+            pitch: b.pitch,
+            roll: b.roll,
+            acceleration: b.acceleration,
+            angular_velocity: b.angular_velocity,
+            angular_acceleration: b.angular_acceleration,
+        }
+    }
+
+    /// The motion, each value checked against the range the arm model
+    /// declares for its input ([`Input::range`]).
+    pub(super) fn checked(&self) -> Result<BaseMotion, Failure> {
+        let motion = BaseMotion {
+            pitch: self.pitch,
+            roll: self.roll,
+            acceleration: self.acceleration,
+            angular_velocity: self.angular_velocity,
+            angular_acceleration: self.angular_acceleration,
+        };
+        let values = ArmInputs::at_rest().with_base(&motion).values;
+        let first = Input::BasePitch.index();
+        for (input, (name, unit)) in Input::ALL[first..].iter().zip(TORSO_FIELDS) {
+            Range::declared(*input, unit).check(name, values[input.index()])?;
+        }
+        Ok(motion)
+    }
+}
+
 /// What the arm does now; held constant over each `af_arm_step`. Each field
 /// has its range; `af_arm_set_inputs` refuses a value outside it, naming the
 /// field.
@@ -232,6 +312,8 @@ pub struct AfArmInputs {
     pub shoulder_torque: f64,
     /// External elbow flexion moment [N·m], as `shoulder_torque`.
     pub elbow_torque: f64,
+    /// The torso's motion (default: still and upright, every value 0).
+    pub base: AfTorsoMotion,
     /// Nonzero: the arm rests (no fatigue, recovery by Eq. 3).
     pub resting: c_int,
 }
@@ -248,6 +330,7 @@ impl AfArmInputs {
             hand_force: *i.hand_force(),
             shoulder_torque,
             elbow_torque,
+            base: AfTorsoMotion::from_model(&i.base()),
             resting: i.resting.into(),
         }
     }
@@ -260,9 +343,11 @@ impl AfArmInputs {
         FORCE.check_all("hand_force", &self.hand_force)?;
         MOMENT.check("shoulder_torque", self.shoulder_torque)?;
         MOMENT.check("elbow_torque", self.elbow_torque)?;
-        Ok(self.to_model())
+        let base = self.base.checked()?;
+        Ok(self.to_model().with_base(&base))
     }
 
+    /// The inputs but the torso's motion.
     fn to_model(self) -> ArmInputs {
         let mut values = [0.0; N_INPUTS];
         let groups: [&[f64]; 6] = [

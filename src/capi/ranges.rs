@@ -8,6 +8,7 @@
 
 use super::{invalid, show, Failure};
 use crate::arm::segments::{MAX_BODY_HEIGHT, MAX_BODY_MASS};
+use crate::arm_model::Input;
 
 /// Longest time span [s] any function accepts: a step, a work or rest phase,
 /// a shift, a horizon, the endurance cap (10⁷ s, about 116 days).
@@ -50,6 +51,17 @@ impl Range {
     /// `|v| <= high`.
     const fn symmetric(high: f64, unit: &'static str) -> Range {
         Range { low: -high, low_open: false, high, symmetric: true, unit }
+    }
+
+    /// The range the arm model declares for `input` ([`Input::range`], which
+    /// the FMU's variables use too), `unit` for the message.
+    pub(crate) const fn declared(input: Input, unit: &'static str) -> Range {
+        let (low, high) = input.range();
+        if low == -high {
+            Range::symmetric(high, unit)
+        } else {
+            Range::closed(low, high, unit)
+        }
     }
 
     /// `value` if it lies in the range (so it is not NaN), else the failure
@@ -146,6 +158,15 @@ mod tests {
         assert_eq!(message(FATIGUE_INDEX.check("U", -1.0)), "invalid U = -1: expected a finite U >= 0 s");
         assert_eq!(message(RATE_PER_MIN.check("k", 61.0)), "invalid k = 61: expected 6e-5 <= k <= 60 1/min");
         assert_eq!(ANGLE.high, 2.0 * std::f64::consts::PI);
+        // A range the model declares, symmetric or not.
+        assert_eq!(
+            message(Range::declared(Input::BaseAx, "m/s²").check("a", -501.0)),
+            "invalid a = -501: expected |a| <= 500 m/s²"
+        );
+        assert_eq!(
+            message(Range::declared(Input::LoadMass, "kg").check("m", f64::NAN)),
+            "invalid m = NaN: expected 0 <= m <= 100 kg"
+        );
         // The per-minute range is the per-second one.
         assert!((RATE_PER_MIN.low / 60.0 - AF_MIN_RATE).abs() < 1e-20 && RATE_PER_MIN.high / 60.0 == AF_MAX_RATE);
     }

@@ -175,35 +175,38 @@ static void test_dynamics(AfArm *arm)
     double hand[3] = {SENTINEL, SENTINEL, SENTINEL};
     AfLoads loads = {0};
     AfLoads bad;
+    const AfTorsoMotion still = {0};
     const char *f = "af_arm_joint_torques";
     int i;
 
     loads.tool_mass = 2.5;
     loads.thrust = 24.525;
     nan_q[3] = NAN;
-    NUL(af_arm_joint_torques(NULL, q, zero, zero, &loads, tau), f);
-    NUL(af_arm_joint_torques(arm, NULL, zero, zero, &loads, tau), f);
-    NUL(af_arm_joint_torques(arm, q, NULL, zero, &loads, tau), f);
-    NUL(af_arm_joint_torques(arm, q, zero, NULL, &loads, tau), f);
-    NUL(af_arm_joint_torques(arm, q, zero, zero, NULL, tau), f);
-    NUL(af_arm_joint_torques(arm, q, zero, zero, &loads, NULL), f);
-    BAD(af_arm_joint_torques(arm, nan_q, zero, zero, &loads, tau), f);
-    BAD(af_arm_joint_torques(arm, q, nan_q, zero, &loads, tau), f);
-    BAD(af_arm_joint_torques(arm, q, zero, nan_q, &loads, tau), f);
+    NUL(af_arm_joint_torques(NULL, q, zero, zero, &loads, &still, tau), f);
+    NUL(af_arm_joint_torques(arm, NULL, zero, zero, &loads, &still, tau), f);
+    NUL(af_arm_joint_torques(arm, q, NULL, zero, &loads, &still, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, NULL, &loads, &still, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, zero, NULL, &still, tau), f);
+    NUL(af_arm_joint_torques(arm, q, zero, zero, &loads, NULL, tau), f);
+    CHECK(strstr(af_last_error_message(), "base is NULL") != NULL);
+    NUL(af_arm_joint_torques(arm, q, zero, zero, &loads, &still, NULL), f);
+    BAD(af_arm_joint_torques(arm, nan_q, zero, zero, &loads, &still, tau), f);
+    BAD(af_arm_joint_torques(arm, q, nan_q, zero, &loads, &still, tau), f);
+    BAD(af_arm_joint_torques(arm, q, zero, nan_q, &loads, &still, tau), f);
     bad = loads;
     bad.tool_mass = -1.0;
-    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, tau), f);
+    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, &still, tau), f);
     bad = loads;
     bad.hand_force[2] = NAN;
-    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, tau), f);
+    BAD(af_arm_joint_torques(arm, q, zero, zero, &bad, &still, tau), f);
     for (i = 0; i < 5; i++)
         CHECK(tau[i] == SENTINEL);
 
     /* Table 5: 23.043 and 7.394 N.m (2.5 kg), 26.873 and 9.672 N.m (3.5 kg). */
-    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), f);
+    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, &still, tau), f);
     CHECK(fabs(-tau[0] - 23.043) < 2e-3 && fabs(-tau[3] - 7.394) < 2e-3);
     loads.tool_mass = 3.5;
-    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, tau), f);
+    OK(af_arm_joint_torques(arm, q, zero, zero, &loads, &still, tau), f);
     CHECK(fabs(-tau[0] - 26.873) < 2e-3 && fabs(-tau[3] - 9.672) < 2e-3);
 
     f = "af_arm_hand_position";
@@ -615,6 +618,143 @@ static void test_external(void)
  * equals stepping phase by phase with af_arm_step; the long-run shortest rest
  * of af_shortest_rest (closed form, Sec. 5.1.2) separates shifts that end in
  * exhaustion from shifts completed; bad arguments change nothing. */
+/* The torso's motion (AfTorsoMotion) against the closed form of a rigid body.
+ * With the arm hanging (q = 0) and still against the torso, arm and tool are
+ * one body that the shoulder carries along with the torso. Its masses and
+ * sizes are those of Eq. 7-8 (M = 70 kg, H = 1.70 m), with the model's
+ * assumptions: each centre of mass at mid-segment, Eq. 9 the uniform solid
+ * cylinder of radius 0.125 h (transverse inertia m (3 r^2 + h^2) / 12); the
+ * tool a point mass tool_offset beyond the wrist. Every mass lies on the
+ * base's -z axis, at depth d below the shoulder. The torso leaning by pitch p
+ * and roll r puts gravity at g (sin p, -cos p sin r, -cos p cos r) in base
+ * coordinates; the shoulder's centre accelerating by a and the torso turning
+ * about its lateral axis y (rate w, acceleration dw), the moment the shoulder
+ * supplies about the base y axis (joint 1's axis at q = 0) is, body by body,
+ * I_c dw + m d (g_x + dw d), with g_x = g sin p - a_x; about the base x axis
+ * (joint 2's), -m d g_y, with g_y = -g cos p sin r - a_y; the elbow (joint 4,
+ * axis y) carries forearm and tool, I_c dw + m (d - h_u) (g_x + dw d). The rate
+ * w only pulls along the arm (its inertia is symmetric about y), a_z only
+ * along the arm, and nothing turns about the arm's axis: tau3 = tau5 = 0. */
+static void test_torso(void)
+{
+    const double M = 70.0, H = 1.70, g = 9.81, tool = 2.5, offset = 0.02;
+    const double m_u = 0.549 * 0.051 * M, m_f = 0.451 * 0.051 * M;
+    const double h_u = 0.186 * H, h_f = 0.146 * H, r_u = 0.125 * h_u, r_f = 0.125 * h_f;
+    const double I_u = m_u * (3.0 * r_u * r_u + h_u * h_u) / 12.0, I_f = m_f * (3.0 * r_f * r_f + h_f * h_f) / 12.0;
+    const double m[3] = {m_u, m_f, tool};                          /* upper arm, forearm, tool */
+    const double d[3] = {h_u / 2.0, h_u + h_f / 2.0, h_u + h_f + offset}; /* depth below the shoulder */
+    const double pitch = 0.35, roll = -0.2, w = 3.0, dw = -1.5, a[3] = {1.5, -0.8, 2.0};
+    const double gx = g * sin(pitch) - a[0], gy = -g * cos(pitch) * sin(roll) - a[1];
+    const double zero[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+    const char *f = "af_arm_joint_torques";
+    double want[5] = {(I_u + I_f) * dw, 0.0, 0.0, I_f * dw, 0.0};
+    double tau[5], again[5];
+    AfTorsoMotion base = {0}, still = {0}, minus_zero, bad;
+    AfLoads loads = {0};
+    AfArmParameters p;
+    AfArmInputs in, hostile;
+    AfArmOutputs out, before;
+    AfArm *arm = NULL;
+    int i;
+
+    af_arm_parameters_default(&p);
+    CHECK(p.body_mass == M && p.body_height == H && p.gravity == g && p.tool_offset == offset);
+    OK(af_arm_new(&p, &arm), "af_arm_new");
+    for (i = 0; i < 3; i++) {
+        want[0] += m[i] * d[i] * (gx + dw * d[i]);
+        want[1] -= m[i] * d[i] * gy;
+        if (i > 0)
+            want[3] += m[i] * (d[i] - h_u) * (gx + dw * d[i]);
+    }
+    base.pitch = pitch;
+    base.roll = roll;
+    for (i = 0; i < 3; i++)
+        base.acceleration[i] = a[i];
+    base.angular_velocity[1] = w;
+    base.angular_acceleration[1] = dw;
+    loads.tool_mass = tool;
+    loads.thrust = 24.525; /* along the hanging arm: no moment */
+
+    OK(af_arm_joint_torques(arm, zero, zero, zero, &loads, &base, tau), f);
+    for (i = 0; i < 5; i++)
+        CHECK(fabs(tau[i] - want[i]) < 1e-9);
+    CHECK(fabs(want[0]) > 1.0 && fabs(want[1]) > 1.0 && fabs(want[3]) > 0.5); /* none of them small */
+
+    /* Leaning forward alone: the first moment times g sin p; extension torques. */
+    still.pitch = pitch;
+    OK(af_arm_joint_torques(arm, zero, zero, zero, &loads, &still, tau), f);
+    CHECK(close_to(tau[0], g * sin(pitch) * (m[0] * d[0] + m[1] * d[1] + m[2] * d[2]), 1e-12) && tau[0] > 0.0);
+    CHECK(close_to(tau[3], g * sin(pitch) * (m[1] * (d[1] - h_u) + m[2] * (d[2] - h_u)), 1e-12));
+
+    /* Still and upright, -0 or +0: the same bits. */
+    memset(&still, 0, sizeof still);
+    minus_zero.pitch = minus_zero.roll = -0.0;
+    for (i = 0; i < 3; i++)
+        minus_zero.acceleration[i] = minus_zero.angular_velocity[i] = minus_zero.angular_acceleration[i] = -0.0;
+    OK(af_arm_joint_torques(arm, zero, zero, zero, &loads, &still, tau), f);
+    OK(af_arm_joint_torques(arm, zero, zero, zero, &loads, &minus_zero, again), f);
+    CHECK(memcmp(tau, again, sizeof tau) == 0 && fabs(tau[0]) < 1e-12 && fabs(tau[3]) < 1e-12);
+
+    /* Out of the model's ranges (the FMU's base.* inputs), or NaN: refused,
+     * the field named, nothing written. */
+    for (i = 0; i < 5; i++)
+        tau[i] = SENTINEL;
+    bad = base;
+    bad.pitch = 4.0;
+    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, &bad, tau), f,
+            "invalid base.pitch = 4: expected |base.pitch| <= 3.141592653589793 rad");
+    bad = base;
+    bad.acceleration[2] = NAN;
+    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, &bad, tau), f,
+            "invalid base.acceleration[2] = NaN: expected |base.acceleration[2]| <= 500 m/s²");
+    bad = base;
+    bad.angular_velocity[0] = -200.5;
+    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, &bad, tau), f,
+            "invalid base.angular_velocity[0] = -200.5: expected |base.angular_velocity[0]| <= 200 rad/s");
+    for (i = 0; i < 5; i++)
+        CHECK(tau[i] == SENTINEL);
+
+    /* The whole arm: its torques and loads follow the torso of its inputs. */
+    af_arm_inputs_default(&in);
+    CHECK(memcmp(&in.base, &still, sizeof still) == 0); /* still and upright */
+    for (i = 0; i < 5; i++)
+        in.q[i] = 0.0;
+    in.load_mass = tool;
+    in.base = base;
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    for (i = 0; i < 5; i++)
+        CHECK(fabs(out.tau[i] - want[i]) < 1e-9);
+    in.q[0] = -30.0 * DEG;
+    in.q[3] = -90.0 * DEG;
+    in.base.pitch = -0.3; /* leaning back: the arm's flexors work harder */
+    OK(af_arm_set_inputs(arm, &in), "af_arm_set_inputs");
+    OK(af_arm_joint_torques(arm, in.q, in.qd, in.qdd, &loads, &in.base, tau), f);
+    OK(af_arm_step(arm, 20.0, 0, NULL), "af_arm_step");
+    OK(af_arm_outputs(arm, &before), "af_arm_outputs");
+    CHECK(memcmp(before.tau, tau, sizeof tau) == 0);
+    CHECK(before.shoulder.load == -tau[0] && before.elbow.load == -tau[3] && before.shoulder.fatigue_index > 0.0);
+
+    /* Refused torso inputs leave the arm as it was. */
+#define REFUSED_TORSO(field, value, text)                                       \
+    do {                                                                        \
+        hostile = in;                                                           \
+        hostile.base.field = (value);                                           \
+        REFUSED(af_arm_set_inputs(arm, &hostile), "af_arm_set_inputs", (text)); \
+    } while (0)
+    REFUSED_TORSO(roll, -INFINITY, "invalid base.roll = -inf: expected |base.roll| <= 3.141592653589793 rad");
+    REFUSED_TORSO(pitch, NAN, "invalid base.pitch = NaN: expected |base.pitch| <= 3.141592653589793 rad");
+    REFUSED_TORSO(acceleration[0], 501.0, "invalid base.acceleration[0] = 501: expected |base.acceleration[0]| <= 500 m/s²");
+    REFUSED_TORSO(angular_velocity[2], NAN,
+                  "invalid base.angular_velocity[2] = NaN: expected |base.angular_velocity[2]| <= 200 rad/s");
+    REFUSED_TORSO(angular_acceleration[1], -1e6,
+                  "invalid base.angular_acceleration[1] = -1000000: expected |base.angular_acceleration[1]| <= 100000 rad/s²");
+#undef REFUSED_TORSO
+    OK(af_arm_outputs(arm, &out), "af_arm_outputs");
+    CHECK(same_outputs(&out, &before));
+    af_arm_free(arm);
+}
+
 static void test_shift(void)
 {
     const double shift = 8 * 3600.0, k = 1.0 / 60, r = 2.4 / 60;
@@ -741,6 +881,7 @@ static void test_hostile_values(void)
     double x = SENTINEL, tau[5], q[5] = {0}, zero[5] = {0}, u, t;
     const double big[1] = {1e200};
     AfLoads loads = {0};
+    const AfTorsoMotion still = {0};
 
     /* A parameter or an input out of its range: refused, the range in the message. */
 #define REFUSED_PARAMETER(field, value, text)                  \
@@ -883,10 +1024,10 @@ static void test_hostile_values(void)
     for (int i = 0; i < 5; i++)
         tau[i] = SENTINEL;
     q[1] = 1e200;
-    REFUSED(af_arm_joint_torques(arm, zero, q, zero, &loads, tau), "af_arm_joint_torques",
+    REFUSED(af_arm_joint_torques(arm, zero, q, zero, &loads, &still, tau), "af_arm_joint_torques",
             "invalid qd[1] = 1e200: expected |qd[1]| <= 1000 rad/s");
     loads.tool_mass = 1e308;
-    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, tau), "af_arm_joint_torques",
+    REFUSED(af_arm_joint_torques(arm, zero, zero, zero, &loads, &still, tau), "af_arm_joint_torques",
             "invalid tool_mass = 1e308: expected 0 <= tool_mass <= 500 kg");
     CHECK(tau[0] == SENTINEL && tau[4] == SENTINEL);
     REFUSED(af_arm_hand_position(arm, q, tau), "af_arm_hand_position",
@@ -1021,6 +1162,7 @@ int main(void)
     test_whole_arm();
     test_per_joint();
     test_external();
+    test_torso();
     test_shift();
     test_hostile_values();
     test_bounded_calls();

@@ -104,8 +104,8 @@ def test_the_ctypes_structs_follow_the_header():
     header = (REPO / "include" / "arm_fatigue.h").read_text()
     ctype = {"double": "c_double", "int": "c_int", "uint64_t": "c_ulong", "AfLoadSource": "c_int",
              "AfStrengthMode": "c_int", "AfRecoveryMode": "c_int"}
-    for cls in (capi.AfArmParameters, capi.AfArmInputs, capi.AfJointOutputs, capi.AfArmOutputs, capi.AfJointState,
-                capi.AfShiftResult):
+    for cls in (capi.AfArmParameters, capi.AfTorsoMotion, capi.AfArmInputs, capi.AfJointOutputs, capi.AfArmOutputs,
+                capi.AfJointState, capi.AfShiftResult):
         name = cls.__name__
         body = re.search(r"typedef struct %s \{(.*?)\} %s;" % (name, name), header, re.S).group(1)
         body = re.sub(r"/\*.*?\*/", "", body, flags=re.S)
@@ -158,6 +158,46 @@ def test_fmu_and_c_api_give_the_same_shifts(fmu_path, lib):
                         outcomes.add((bool(r.completed), capi.joint_names(r.exhausted_joints), posture))
     # both outcomes, in both strength modes, were compared
     assert {(True, "", False), (True, "", True), (False, "shoulder", False), (False, "shoulder", True)} <= outcomes
+
+
+def test_fmu_and_c_api_move_the_torso_alike(fmu_path, lib):
+    """The torso's motion: AfArmInputs.base through capi.py and the FMU's base.* inputs through fmpy give the
+    same torques and loads, bit for bit, in 40 random postures and torso motions (so each field of
+    AfTorsoMotion reaches the model's input of its name); a NaN or out-of-range field is refused, named."""
+    rng = np.random.default_rng(19)
+    fmu_names = ["pitch", "roll", "ax", "ay", "az", "wx", "wy", "wz", "dwx", "dwy", "dwz"]
+    outputs = [f"tau{k}" for k in range(1, 6)] + ["shoulder.load", "elbow.load"]
+    with Fmu(fmu_path) as fmu, lib.arm(lib.parameters_default()) as arm:
+        inst = fmu.instance("torso")
+        inputs = lib.inputs_default()
+        inst.start({"load_mass": inputs.load_mass, "thrust": inputs.thrust})
+        for i in range(40):
+            q = rng.uniform(-1.5, 0.5, 5)
+            # lean, acceleration, angular velocity, angular acceleration: each alone, then all together
+            kinds = np.repeat(np.arange(4) == i % 5 if i % 5 < 4 else np.ones(4, bool), [2, 3, 3, 3])
+            values = np.where(kinds, rng.uniform(-1.0, 1.0, 11) * np.repeat([1.0, 20.0, 5.0, 50.0], [2, 3, 3, 3]), 0.0)
+            inputs.q[:] = q
+            inputs.base.pitch, inputs.base.roll = values[:2]
+            inputs.base.acceleration[:] = values[2:5]
+            inputs.base.angular_velocity[:] = values[5:8]
+            inputs.base.angular_acceleration[:] = values[8:]
+            arm.set_inputs(inputs)
+            o = arm.outputs()
+            inst.set({**{f"q{k + 1}": q[k] for k in range(5)}, **{f"base.{n}": v for n, v in zip(fmu_names, values)}})
+            got = [*o.tau, o.shoulder.load, o.elbow.load]
+            assert got == inst.reals(outputs), f"case {i}: {values}"
+        moved = arm.outputs().tau[0]
+        for field, value, text in [("pitch", math.nan, "invalid base.pitch = NaN"),
+                                   ("roll", 3.2, r"expected \|base.roll\| <= 3.141592653589793 rad"),
+                                   ("acceleration", (0.0, 600.0, 0.0), r"base.acceleration\[1\] = 600")]:
+            bad = capi.AfArmInputs.from_buffer_copy(inputs)
+            if isinstance(value, tuple):
+                getattr(bad.base, field)[:] = value
+            else:
+                setattr(bad.base, field, value)
+            with pytest.raises(capi.CapiError, match=text):
+                arm.set_inputs(bad)
+        assert arm.outputs().tau[0] == moved  # refused inputs changed nothing
 
 
 # ---------------------------------------------------------------- the closed form
