@@ -38,7 +38,12 @@
  *               drilling posture, and shoulder.torque / elbow.torque set with
  *               the 7 inputs (one call, 9 values) from a table of 64 moment
  *               pairs, a new pair every step: the streaming path of a human
- *               model (OpenSim) handing in its joint moments.
+ *               model (OpenSim) handing in its joint moments;
+ *   torso       the drilling posture and load, and the torso's motion (the 11
+ *               base.* inputs: pitch, roll, the shoulder centre's
+ *               acceleration, the angular velocity and acceleration) set with
+ *               the 7 inputs (one call, 18 values) from a 64-step table of a
+ *               swaying, turning torso, new values every step.
  *
  * Build (bench/Makefile-free; see BENCHMARKS.md):
  *   cc -O2 -g -Wall -Wextra -I .venv/lib/python3.11/site-packages/fmpy/c-code \
@@ -89,6 +94,11 @@ static const fmi2ValueReference IN_VR[] = {0, 1, 2, 3, 4, 15, 16};
 /* The external moments (DRIVE_MOVING=external) and the parameter selecting them. */
 static const char *const TORQUE_NAMES[] = {"shoulder.torque", "elbow.torque"};
 static const fmi2ValueReference TORQUE_VR[] = {20, 21};
+/* The torso's motion (DRIVE_MOVING=torso). */
+static const char *const BASE_NAMES[] = {"base.pitch", "base.roll", "base.ax", "base.ay", "base.az", "base.wx",
+                                         "base.wy", "base.wz", "base.dwx", "base.dwy", "base.dwz"};
+static const fmi2ValueReference BASE_VR[] = {22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32};
+#define N_BASE 11
 static const char *const LOAD_SOURCE_NAME = "load_source";
 static const fmi2ValueReference LOAD_SOURCE_VR = VR_INTEGER(3);
 #define LOAD_EXTERNAL 2 /* the enumeration item "external" */
@@ -209,6 +219,7 @@ static void check_references(const char *path) {
     bad += check_one(xml, RESTING_NAME, RESTING_VR, "Boolean");
     for (int i = 0; i < N_OUT; i++) bad += check_one(xml, OUT_NAMES[i], OUT_VR[i], TYPE_REAL);
     for (int i = 0; i < 2; i++) bad += check_one(xml, TORQUE_NAMES[i], TORQUE_VR[i], TYPE_REAL);
+    for (int i = 0; i < N_BASE; i++) bad += check_one(xml, BASE_NAMES[i], BASE_VR[i], TYPE_REAL);
     bad += check_one(xml, LOAD_SOURCE_NAME, LOAD_SOURCE_VR, "Enumeration");
     free(xml);
     if (bad) exit(3);
@@ -303,12 +314,13 @@ int main(int argc, char **argv) {
     }
 #endif
     const char *moving_env = getenv("DRIVE_MOVING");
-    enum { CONSTANT, MOVING, DITHER, EXTERNAL } mode = CONSTANT;
+    enum { CONSTANT, MOVING, DITHER, EXTERNAL, TORSO } mode = CONSTANT;
     if (moving_env && strcmp(moving_env, "1") == 0) mode = MOVING;
     else if (moving_env && strcmp(moving_env, "dither") == 0) mode = DITHER;
     else if (moving_env && strcmp(moving_env, "external") == 0) mode = EXTERNAL;
+    else if (moving_env && strcmp(moving_env, "torso") == 0) mode = TORSO;
     else if (moving_env && moving_env[0] && strcmp(moving_env, "0") != 0) {
-        fprintf(stderr, "DRIVE_MOVING must be 0, 1, dither or external, got %s\n", moving_env);
+        fprintf(stderr, "DRIVE_MOVING must be 0, 1, dither, external or torso, got %s\n", moving_env);
         return 2;
     }
     const fmi2Integer external = LOAD_EXTERNAL;
@@ -326,21 +338,39 @@ int main(int argc, char **argv) {
 
     double table_q1[N_MOVING], table_q4[N_MOVING];
     moving_table(deg, table_q1, table_q4);
-    /* the 7 inputs, then (external mode) the two moments: one fmi2SetReal */
-    fmi2ValueReference vr[N_IN + 2];
-    fmi2Real q[N_IN + 2];
+    /* the 7 inputs, then (external mode) the two moments or (torso mode) the
+       torso's motion: one fmi2SetReal */
+    fmi2ValueReference vr[N_IN + N_BASE];
+    fmi2Real q[N_IN + N_BASE];
     memcpy(vr, IN_VR, sizeof IN_VR);
     memcpy(q, in, sizeof in);
-    const size_t n_set = mode == EXTERNAL ? N_IN + 2 : N_IN;
     double table_ts[N_MOVING], table_te[N_MOVING];
     for (int k = 0; k < N_MOVING; k++) { /* 15..30 N m and 5..12 N m, in different orders */
         table_ts[k] = 15.0 + 15.0 * k / (N_MOVING - 1);
         table_te[k] = 5.0 + 7.0 * ((23 * k) % N_MOVING) / (N_MOVING - 1);
     }
-    vr[N_IN] = TORQUE_VR[0];
-    vr[N_IN + 1] = TORQUE_VR[1];
-    q[N_IN] = table_ts[0];
-    q[N_IN + 1] = table_te[0];
+    /* torso mode: a sway of +-0.2 rad pitch and +-0.1 rad roll, its angular
+       velocity and acceleration, the shoulder accelerating up to 3 m/s^2 */
+    double table_b[N_MOVING][N_BASE];
+    for (int k = 0; k < N_MOVING; k++) {
+        const double w = 2.0 * acos(-1.0) * k / N_MOVING;
+        const double b[N_BASE] = {0.2 * sin(w), 0.1 * cos(w), 3.0 * sin(2 * w), 1.0 * cos(w), 2.0 * sin(w + 1),
+                                  0.1 * cos(w), 0.2 * cos(w), 0.5 * sin(w), -0.1 * sin(w), -0.2 * sin(w),
+                                  0.5 * cos(w)};
+        memcpy(table_b[k], b, sizeof b);
+    }
+    size_t n_set = N_IN;
+    if (mode == EXTERNAL) {
+        vr[n_set] = TORQUE_VR[0];
+        q[n_set++] = table_ts[0];
+        vr[n_set] = TORQUE_VR[1];
+        q[n_set++] = table_te[0];
+    } else if (mode == TORSO) {
+        for (int d = 0; d < N_BASE; d++) {
+            vr[n_set] = BASE_VR[d];
+            q[n_set++] = table_b[0][d];
+        }
+    }
     fmi2Real out[N_OUT] = {0};
     double t0 = now_s();
     for (long i = 0; i < n; i++) {
@@ -354,6 +384,8 @@ int main(int argc, char **argv) {
         } else if (mode == EXTERNAL) {
             q[N_IN] = table_ts[i % N_MOVING];
             q[N_IN + 1] = table_te[i % N_MOVING];
+        } else if (mode == TORSO) {
+            memcpy(q + N_IN, table_b[i % N_MOVING], sizeof table_b[0]);
         }
         if (set_real(c, vr, n_set, q) != fmi2OK || set_boolean(c, &RESTING_VR, 1, &resting) != fmi2OK ||
             do_step(c, t, DT, fmi2True) != fmi2OK || get_real(c, OUT_VR, N_OUT, out) != fmi2OK) {
@@ -370,6 +402,7 @@ int main(int argc, char **argv) {
            mode == MOVING   ? "  (DRIVE_MOVING=1: q1, q4 cycle through 64 postures)"
            : mode == DITHER ? "  (DRIVE_MOVING=dither: q1 changes by 2e-6 every step)"
            : mode == EXTERNAL ? "  (DRIVE_MOVING=external: a new pair of joint moments every step)"
+           : mode == TORSO ? "  (DRIVE_MOVING=torso: the torso's motion new every step)"
                             : "");
     for (int k = 0; k < N_OUT; k++) printf("  %-24s %.17g\n", OUT_NAMES[k], out[k]);
     printf("checksum %.17g\n", checksum);
