@@ -351,8 +351,8 @@ int main(int argc, char **argv) {
 
     double table_q1[N_MOVING], table_q4[N_MOVING];
     moving_table(deg, table_q1, table_q4);
-    /* the 7 inputs, then (external mode) the two flexion moments or (groups
-       mode) all five: one fmi2SetReal */
+    /* the 7 inputs, then (external mode) the two flexion moments, (groups
+       mode) all five or (torso mode) the torso's motion: one fmi2SetReal */
     fmi2ValueReference vr[N_IN + N_BASE];
     fmi2Real q[N_IN + N_BASE];
     memcpy(vr, IN_VR, sizeof IN_VR);

@@ -64,6 +64,16 @@ class AfArmParameters(ctypes.Structure):
     ]
 
 
+class AfTorsoMotion(ctypes.Structure):
+    _fields_ = [
+        ("pitch", c_double),
+        ("roll", c_double),
+        ("acceleration", c_double * 3),
+        ("angular_velocity", c_double * 3),
+        ("angular_acceleration", c_double * 3),
+    ]
+
+
 class AfArmInputs(ctypes.Structure):
     _fields_ = [
         ("q", c_double * 5),
@@ -73,6 +83,7 @@ class AfArmInputs(ctypes.Structure):
         ("thrust", c_double),
         ("hand_force", c_double * 3),
         ("moments", c_double * AF_N_DOFS),
+        ("base", AfTorsoMotion),
         ("resting", c_int),
     ]
 
