@@ -432,7 +432,7 @@ impl ArmModel {
         let maps = steps.maps(h, resting, computed.loading_number(), moving, inputs);
         // Each group's state as it was is kept in `pending` until the step
         // is taken; a refused group puts back those changed before it.
-        let (mut done, mut still) = (0u16, 0u16);
+        let mut still = 0u16;
         for g in set_bits(moving) {
             let mut next = maps.get(g).apply(&state[g]);
             if exhausted == g {
@@ -441,13 +441,13 @@ impl ArmModel {
             // A step keeps the capacity ≤ 1 and U growing; what it can do is
             // underflow the capacity or overflow U (false for NaN too).
             if !(next.capacity > 0.0 && next.fatigue_index <= f64::MAX) {
-                for k in set_bits(done) {
+                // the groups before g, lowest first, have taken their step
+                for k in set_bits(moving & ((1 << g) - 1)) {
                     state[k] = pending[k];
                 }
-                return Err(refusal(g, &next));
+                return Err(refusal(g, next));
             }
             (pending[g], state[g]) = (state[g], next);
-            done |= 1 << g;
             still |= ((next.capacity < 1.0) as u16) << g;
         }
         *unrecovered = (*unrecovered & !moving) | still;
@@ -526,8 +526,8 @@ fn evaluate_torques(dynamics: &ArmDynamics, params: &ArmParameters, inputs: &Arm
 
 /// The error of a step that would leave group `g` at `next`.
 #[cold]
-fn refusal(g: usize, next: &JointState) -> Error {
-    check_state(Group::ALL[g], next).err().unwrap_or_else(|| unreachable!("a state outside the domain"))
+fn refusal(g: usize, next: JointState) -> Error {
+    check_state(Group::ALL[g], &next).err().unwrap_or_else(|| unreachable!("a state outside the domain"))
 }
 
 /// A fatigue state the model represents: capacity in (0, 1], U finite ≥ 0.

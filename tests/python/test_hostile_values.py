@@ -226,6 +226,48 @@ def test_a_posture_without_strength_is_refused_by_the_setter(make_instance, mode
         assert inst.step(1.0) == fmi2OK
 
 
+def _regression(name: str, q1: float, q4: float) -> float:
+    """Chaffin's regression P of `name` ('shoulder' or 'elbow') at posture (q1, q4)
+    [rad] times its mean scale: the mean strength the model checks (Chaffin, Andersson
+    and Martin 1999; the FMU's resources/strength_coefficients.json)."""
+    import json
+    c = json.loads((Path(__file__).parents[2] / "resources" / "strength_coefficients.json").read_text())
+    r, offset = c[name], c["angles"]["shoulder_offset_deg"]
+    e, s = 180.0 + math.degrees(q4), offset - math.degrees(q1)
+    p = r["intercept"] + e * (r["elbow"] + r["elbow_squared"] * e) + s * (r["shoulder"] + r["shoulder_squared"] * s)
+    return r["mean_scale"] * p
+
+
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_a_posture_pair_without_strength_is_refused_as_a_whole(make_instance, model, interface):
+    """q1 and q4 set in one fmi2SetReal, each acceptable with the other as it is,
+    together a posture whose elbow strength is negative: the whole call is refused,
+    against the last of the two, with the pair's strength, and nothing changes
+    (checking each value alone let the pair through, and its setter then failed)."""
+    inst = make_instance(model_exchange=interface == "me")
+    inst.initialize(paper_case(2.5, 0, strength_mode=1))
+    q1, q4 = inst.get("q1"), inst.get("q4")
+    new_q1, new_q4 = -6.2, math.radians(-290.0)
+    # the premise, from the regressions themselves
+    for name in ("shoulder", "elbow"):
+        assert _regression(name, new_q1, q4) > 0 and _regression(name, q1, new_q4) > 0
+    expected = _regression("elbow", new_q1, new_q4)
+    assert expected < 0 < _regression("shoulder", new_q1, new_q4)
+    before = inst.snapshot()
+    n = len(inst.messages)
+    assert status_of(inst.slave.setReal, [model.vr("q1"), model.vr("q4")], [new_q1, new_q4]) == fmi2Error
+    [message] = [m for _, _, m in inst.errors_logged(n)]
+    assert _posture_refusal(message, new_q4) == pytest.approx(expected, rel=1e-12)
+    assert same_bits(before, inst.snapshot()) == []
+    # each alone is accepted, and the second then refused with the same strength
+    assert status_of(inst.slave.setReal, [model.vr("q1")], [new_q1]) == fmi2OK
+    n = len(inst.messages)
+    assert status_of(inst.slave.setReal, [model.vr("q4")], [new_q4]) == fmi2Error
+    [message] = [m for _, _, m in inst.errors_logged(n)]
+    assert _posture_refusal(message, new_q4) == pytest.approx(expected, rel=1e-12)
+    assert inst.get("q1") == new_q1 and inst.get("q4") == q4
+
+
 def test_a_posture_set_before_posture_mode_is_refused_when_initialization_ends(make_instance, model):
     """The same q4 set while the strength is fixed (where it is harmless), then
     posture mode chosen: a combination, refused by fmi2ExitInitializationMode
