@@ -7,6 +7,7 @@
 use super::inputs::Parts;
 use super::loading::Loading;
 use crate::arm::kinematics::{JointTrig, N_JOINTS};
+use crate::muscle::groups::N_GROUPS;
 
 #[derive(Debug, Clone)]
 pub(super) struct Computed {
@@ -22,13 +23,15 @@ pub(super) struct Computed {
 }
 
 impl Computed {
-    /// Nothing computed yet; `q` is a posture to start the trigonometry from.
-    pub fn stale(q: &[f64; N_JOINTS]) -> Computed {
+    /// Nothing computed yet; `q` is a posture to start the trigonometry
+    /// from, `strengths` the groups' Γmax where the posture does not set
+    /// them (kept in the loading, whose refills write only the others).
+    pub fn stale(q: &[f64; N_JOINTS], strengths: &[f64; N_GROUPS]) -> Computed {
         Computed {
             stale: Parts { torques: true, drivers: true },
             trig: JointTrig::new(q),
             torques: [0.0; N_JOINTS],
-            loading: Loading::default(),
+            loading: Loading { strengths: *strengths, ..Loading::default() },
             loading_number: 0,
         }
     }

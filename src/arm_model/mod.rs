@@ -123,7 +123,7 @@ impl ArmModel {
             state: [JointState::FRESH; N_GROUPS],
             unrecovered: 0,
             fixed_strengths,
-            computed: Computed::stale(inputs.q()),
+            computed: Computed::stale(inputs.q(), &fixed_strengths),
             steps: StepCache::default(),
             pending: [JointState::FRESH; N_GROUPS],
         };
@@ -353,16 +353,16 @@ impl ArmModel {
             self.computed.keep_torques(tau);
         }
         if self.computed.loading().is_none() {
-            let ArmModel { params, inputs, fixed_strengths, computed, .. } = self;
-            computed.refill_loading(|loading, tau| fill_loading(loading, params, fixed_strengths, inputs, tau))?;
+            let ArmModel { params, inputs, computed, .. } = self;
+            computed.refill_loading(|loading, tau| fill_loading(loading, params, inputs, tau))?;
         }
         Ok(())
     }
 
     /// The loading at the current inputs, the arm's torques being `tau`.
     fn evaluate_loading(&self, tau: &[f64; 5]) -> Result<Loading> {
-        let mut loading = Loading::default();
-        fill_loading(&mut loading, &self.params, &self.fixed_strengths, &self.inputs, tau)?;
+        let mut loading = Loading { strengths: self.fixed_strengths, ..Loading::default() };
+        fill_loading(&mut loading, &self.params, &self.inputs, tau)?;
         Ok(loading)
     }
 
@@ -478,18 +478,15 @@ impl ArmModel {
     }
 }
 
-/// `loading` at `inputs`, the arm's torques being `tau`: the strengths
-/// (the flexion groups' at the posture, in posture mode), then the loads of
-/// the moments the load source gives.
+/// `loading` at `inputs`, the arm's torques being `tau`: in posture mode the
+/// flexion groups' strengths at the posture (the others', fixed, it holds
+/// already), then the loads of the moments the load source gives.
 #[inline(always)]
-fn fill_loading(
-    loading: &mut Loading,
-    params: &ArmParameters,
-    fixed: &[f64; N_GROUPS],
-    inputs: &ArmInputs,
-    tau: &[f64; 5],
-) -> Result<()> {
-    loading::posture_strengths(params, fixed, inputs.get(Input::Q1), inputs.get(Input::Q4), &mut loading.strengths)?;
+fn fill_loading(loading: &mut Loading, params: &ArmParameters, inputs: &ArmInputs, tau: &[f64; 5]) -> Result<()> {
+    if let Some([shoulder, elbow]) = loading::flexion_strengths(params, inputs.get(Input::Q1), inputs.get(Input::Q4))? {
+        loading.strengths[Group::ShoulderFlexion as usize] = shoulder;
+        loading.strengths[Group::ElbowFlexion as usize] = elbow;
+    }
     match params.load_source {
         LoadSource::Arm => loading.fill(&moments_of_torques(tau)),
         LoadSource::External => loading.fill(inputs.moments()),
