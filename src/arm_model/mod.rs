@@ -123,7 +123,7 @@ impl ArmModel {
             state: [JointState::FRESH; N_GROUPS],
             unrecovered: 0,
             fixed_strengths,
-            computed: Computed::stale(inputs.q()),
+            computed: Computed::stale(inputs.q(), &fixed_strengths),
             steps: StepCache::default(),
             pending: [JointState::FRESH; N_GROUPS],
         };
@@ -353,16 +353,16 @@ impl ArmModel {
             self.computed.keep_torques(tau);
         }
         if self.computed.loading().is_none() {
-            let ArmModel { params, inputs, fixed_strengths, computed, .. } = self;
-            computed.refill_loading(|loading, tau| fill_loading(loading, params, fixed_strengths, inputs, tau))?;
+            let ArmModel { params, inputs, computed, .. } = self;
+            computed.refill_loading(|loading, tau| fill_loading(loading, params, inputs, tau))?;
         }
         Ok(())
     }
 
     /// The loading at the current inputs, the arm's torques being `tau`.
     fn evaluate_loading(&self, tau: &[f64; 5]) -> Result<Loading> {
-        let mut loading = Loading::default();
-        fill_loading(&mut loading, &self.params, &self.fixed_strengths, &self.inputs, tau)?;
+        let mut loading = Loading { strengths: self.fixed_strengths, ..Loading::default() };
+        fill_loading(&mut loading, &self.params, &self.inputs, tau)?;
         Ok(loading)
     }
 
@@ -432,7 +432,7 @@ impl ArmModel {
         let maps = steps.maps(h, resting, computed.loading_number(), moving, inputs);
         // Each group's state as it was is kept in `pending` until the step
         // is taken; a refused group puts back those changed before it.
-        let (mut done, mut still) = (0u16, 0u16);
+        let mut still = 0u16;
         for g in set_bits(moving) {
             let mut next = maps.get(g).apply(&state[g]);
             if exhausted == g {
@@ -441,13 +441,13 @@ impl ArmModel {
             // A step keeps the capacity ≤ 1 and U growing; what it can do is
             // underflow the capacity or overflow U (false for NaN too).
             if !(next.capacity > 0.0 && next.fatigue_index <= f64::MAX) {
-                for k in set_bits(done) {
+                // the groups before g, lowest first, have taken their step
+                for k in set_bits(moving & ((1 << g) - 1)) {
                     state[k] = pending[k];
                 }
-                return Err(refusal(g, &next));
+                return Err(refusal(g, next));
             }
             (pending[g], state[g]) = (state[g], next);
-            done |= 1 << g;
             still |= ((next.capacity < 1.0) as u16) << g;
         }
         *unrecovered = (*unrecovered & !moving) | still;
@@ -478,18 +478,15 @@ impl ArmModel {
     }
 }
 
-/// `loading` at `inputs`, the arm's torques being `tau`: the strengths
-/// (the flexion groups' at the posture, in posture mode), then the loads of
-/// the moments the load source gives.
+/// `loading` at `inputs`, the arm's torques being `tau`: in posture mode the
+/// flexion groups' strengths at the posture (the others', fixed, it holds
+/// already), then the loads of the moments the load source gives.
 #[inline(always)]
-fn fill_loading(
-    loading: &mut Loading,
-    params: &ArmParameters,
-    fixed: &[f64; N_GROUPS],
-    inputs: &ArmInputs,
-    tau: &[f64; 5],
-) -> Result<()> {
-    loading::posture_strengths(params, fixed, inputs.get(Input::Q1), inputs.get(Input::Q4), &mut loading.strengths)?;
+fn fill_loading(loading: &mut Loading, params: &ArmParameters, inputs: &ArmInputs, tau: &[f64; 5]) -> Result<()> {
+    if let Some([shoulder, elbow]) = loading::flexion_strengths(params, inputs.get(Input::Q1), inputs.get(Input::Q4))? {
+        loading.strengths[Group::ShoulderFlexion as usize] = shoulder;
+        loading.strengths[Group::ElbowFlexion as usize] = elbow;
+    }
     match params.load_source {
         LoadSource::Arm => loading.fill(&moments_of_torques(tau)),
         LoadSource::External => loading.fill(inputs.moments()),
@@ -526,8 +523,8 @@ fn evaluate_torques(dynamics: &ArmDynamics, params: &ArmParameters, inputs: &Arm
 
 /// The error of a step that would leave group `g` at `next`.
 #[cold]
-fn refusal(g: usize, next: &JointState) -> Error {
-    check_state(Group::ALL[g], next).err().unwrap_or_else(|| unreachable!("a state outside the domain"))
+fn refusal(g: usize, next: JointState) -> Error {
+    check_state(Group::ALL[g], &next).err().unwrap_or_else(|| unreachable!("a state outside the domain"))
 }
 
 /// A fatigue state the model represents: capacity in (0, 1], U finite ≥ 0.
