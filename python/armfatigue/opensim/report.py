@@ -162,19 +162,35 @@ def remains_md(trial: coupling.Trial, rem: list) -> str:
     return text
 
 
+def fatigue_summary(run: coupling.Run, group: str) -> dict:
+    """What a run left of a muscle group: Γmax at the start and Γcem at the end [N·m], the loss 1 − Γcem/Γmax at
+    the end, the lowest Γcem/Γmax over the run, and the time under load (the holds with Γ > 0) [s] and its share
+    of the run."""
+    hold = np.diff(run.time)
+    ratio = run.strength[group] / run.strength_max[group]
+    under = float(hold[run.load[group][:-1] > 0].sum())
+    return {"gmax": float(run.strength_max[group][0]), "end": float(run.strength[group][-1]),
+            "loss": float(1 - ratio[-1]), "min_ratio": float(ratio.min()), "under_load": under,
+            "under_load_share": under / float(run.time[-1] - run.time[0])}
+
+
 def fatigue_md(trial: coupling.Trial, runs: dict, repeat: int) -> str:
     names = [n for n in coupling.RUNS if n in runs]
-    ext = runs["external"]
     rows = []
-    for g in ext.strength:
-        gmax = ext.strength_max[g][0]
-        row = [g.replace("_", " "), num(gmax, 3)]
-        for n in names:
-            end = runs[n].strength[g][-1]
-            row.append(f"{num(end, 3)} ({100 * (1 - end / runs[n].strength_max[g][-1]):.2f} %)")
-        rows.append(row)
-    return md_table(["muscle group", "Γmax [N·m]"] + [f"Γcem at the end (loss): {n}" for n in names], rows,
-                    "l" + "r" * (1 + len(names)))
+    for g in runs["external"].strength:
+        for k, n in enumerate(names):
+            f = fatigue_summary(runs[n], g)
+            rows.append([g.replace("_", " ") if k == 0 else "", n, num(f["gmax"], 3), num(f["end"], 3),
+                         f"{100 * f['loss']:.2f} %", num(f["min_ratio"], 4),
+                         f"{num(f['under_load'], 1)} s ({100 * f['under_load_share']:.1f} %)"])
+    text = md_table(["muscle group", "run", "Γmax [N·m]", "Γcem at the end [N·m]", "loss", "min Γcem/Γmax",
+                     "time under load"], rows, "llrrrrr")
+    ranked = sorted(((fatigue_summary(runs["external"], g), g) for g in runs["external"].strength),
+                    key=lambda fg: -fg[0]["loss"])
+    text += "\n\nMost fatigued by OpenSim's moments: " + "; ".join(
+        f"{g.replace('_', ' ')} {100 * f['loss']:.1f} % (under load {100 * f['under_load_share']:.0f} % of the time)"
+        for f, g in ranked[:3]) + "."
+    return text
 
 
 def side_md(a, trial: coupling.Trial, runs: dict, computed, given, rem) -> list[str]:
@@ -205,8 +221,9 @@ def side_md(a, trial: coupling.Trial, runs: dict, computed, given, rem) -> list[
         text += ["### What remains, one cause at a time", "", remains_md(trial, rem), ""]
     text += [f"### Fatigue over {a.repeat} repetition{'s' if a.repeat > 1 else ''}", "",
              "Each muscle group is loaded by the moment that pulls on it (OpenSim's sign: flexion, adduction, "
-             "internal rotation, pronation positive), by its magnitude; Γcem at the end of the run, and the loss "
-             "from Γmax:", "", fatigue_md(trial, runs, a.repeat), "",
+             "internal rotation, pronation positive), by its magnitude. Per group and run: Γmax, Γcem at the end of "
+             "the run and the loss from Γmax, the lowest Γcem/Γmax over the run, and the time the group was loaded "
+             "(Γ > 0):", "", fatigue_md(trial, runs, a.repeat), "",
              f"`{fatigue_name(side)}`: the moments and strengths at every communication point, full precision (the "
              f"last row is the end of the run, its inputs the last frame's); `{joints_name(side)}`: the FMU's inputs "
              "over one repetition.", ""]
