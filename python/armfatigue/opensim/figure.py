@@ -1,5 +1,6 @@
 """The OpenSim coupling's figures: the moments per degree of freedom (OpenSim's and the FMU's own, before and
-after), and the strength of each muscle group over the run (loaded by each), one row per side."""
+after), and the strength left of each muscle group over the run (Γcem/Γmax, loaded by each), a panel per group, a
+row of panels per five groups and side."""
 
 from __future__ import annotations
 
@@ -57,10 +58,16 @@ def moments(out: Path, trials: dict, runs: dict) -> Path:
 
 
 def fatigue(out: Path, trials: dict, runs: dict, repeat: int, recovery: str) -> Path:
+    """Γcem/Γmax of each muscle group over the run, one panel per group and the same scale in every panel, so
+    that the groups' losses compare at a glance."""
     groups = list(next(iter(runs.values()))["external"].strength)
     cols = min(MAX_COLUMNS, len(groups))
     per_side = -(-len(groups) // cols)
     fig, axes = _grid(len(trials) * per_side, cols)
+    ratios = {(side, name, g): 100 * runs[side][name].strength[g] / runs[side][name].strength_max[g]
+              for side in trials for name in coupling.RUNS if name in runs[side] for g in groups}
+    low = min(float(r.min()) for r in ratios.values())
+    low = min(99.0, low - 0.05 * (100 - low))
     for row, side in enumerate(trials):
         r = runs[side]
         t = r["external"].time
@@ -74,20 +81,22 @@ def fatigue(out: Path, trials: dict, runs: dict, repeat: int, recovery: str) -> 
             g = groups[k]
             for name in coupling.RUNS:
                 if name in r:
-                    ax.plot(ts, r[name].strength[g], color=COLOURS[name], lw=1.3, label=LABELS[name])
-            ax.plot(ts, r["external"].strength_max[g], color="0.4", lw=0.8, ls="--", label="Γmax")
-            ax.set_title(f"{SIDE_TEXT[side]}: {g.replace('_', ' ')}", fontsize=9)
+                    ax.plot(ts, ratios[(side, name, g)], color=COLOURS[name], lw=1.3, label=LABELS[name])
+            ax.axhline(100, color="0.4", lw=0.8, ls="--")
+            ax.set_title(f"{SIDE_TEXT[side]}: {g.replace('_', ' ')} (Γmax {r['external'].strength_max[g][0]:.1f} N·m)",
+                         fontsize=9)
             ax.set_xlim(ts[0], ts[-1])
+            ax.set_ylim(low, 100.5)
             ax.set_xlabel("time [min]" if minutes else "time [s]", fontsize=8)
-            ax.set_ylabel("strength Γcem [N·m]", fontsize=8)
+            ax.set_ylabel("Γcem / Γmax [%]", fontsize=8)
             ax.tick_params(labelsize=7)
             ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=7, loc="lower left")
-    fig.suptitle(f"Strength over {repeat} repetition{'s' if repeat > 1 else ''}, per muscle group", fontsize=10)
+    fig.suptitle(f"Strength left over {repeat} repetition{'s' if repeat > 1 else ''}, per muscle group", fontsize=10)
     rule = "the paper's recovery rule (no recovery while working)" if recovery == "paper" else \
         "recovery_mode simultaneous"
     note(fig, "Each group loaded by the moment that pulls on it; each frame held until the next (zero-order hold); "
-              f"{rule}; Table 5's fixed strengths for the flexion groups.")
+              f"{rule}; Table 5's fixed strengths for the flexion groups, the FMU's defaults for the others.")
     fig.tight_layout(rect=(0, 0.05, 1, 0.95))
     return save(fig, out / FATIGUE)
 
