@@ -363,7 +363,7 @@
     <Enumeration name="load_source" valueReference="1000003" description="where the joint loads come from" causality="parameter" variability="fixed" initial="exact" declaredType="LoadSource" start="1"/>
     <Enumeration name="segment_model" valueReference="1000004" description="where the segments come from" causality="parameter" variability="fixed" initial="exact" declaredType="SegmentModel" start="1"/>
     <Boolean name="resting" valueReference="2000000" description="the arm rests: no fatigue, recovery by Eq. 3" causality="input" variability="discrete" start="false"/>
-    <Boolean name="stop_at_exhaustion" valueReference="2000001" description="end a step at the exact exhaustion time with fmi2Discard" causality="parameter" variability="tunable" initial="exact" start="false"/>
+    <Boolean name="stop_at_exhaustion" valueReference="2000001" description="end a step at the exact exhaustion time: the step returns early (FMI 2.0: fmi2Discard; FMI 3.0: terminateSimulation)" causality="parameter" variability="tunable" initial="exact" start="false"/>
     <Boolean name="shoulder_flexion.exhausted" valueReference="2000002" description="strength has fallen to the load" causality="output" variability="discrete" initial="calculated">
       <Alias name="shoulder.exhausted"/>
     </Boolean>

@@ -1066,7 +1066,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 245 -->
-    <ScalarVariable name="stop_at_exhaustion" valueReference="1" description="end a step at the exact exhaustion time with fmi2Discard" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="stop_at_exhaustion" valueReference="1" description="end a step at the exact exhaustion time: the step returns early (FMI 2.0: fmi2Discard; FMI 3.0: terminateSimulation)" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- Index 246 -->

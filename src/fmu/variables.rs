@@ -372,7 +372,7 @@ pub fn declarations() -> Decl {
     );
     let v = Variable::boolean("stop_at_exhaustion", 0)
         .parameter(Variability::Tunable, false)
-        .description("end a step at the exact exhaustion time with fmi2Discard");
+        .description("end a step at the exact exhaustion time: the step returns early (FMI 2.0: fmi2Discard; FMI 3.0: terminateSimulation)");
     let stop = Accessor::read_write(
         0,
         |f: &ArmFmu, _| f.settings.stop_at_exhaustion,
