@@ -336,7 +336,8 @@ typedef struct AfArmInputs {
    */
   double q[5];
   /**
-   * Joint velocities [rad/s], each |qd| ≤ 10³.
+   * Joint velocities [rad/s], each |qd| ≤ 200 (the arm model's range, the
+   * FMU's; `af_arm_joint_torques` alone takes up to 10³).
    */
   double qd[5];
   /**
@@ -344,7 +345,8 @@ typedef struct AfArmInputs {
    */
   double qdd[5];
   /**
-   * Tool mass held in the hand [kg], in [0, 500].
+   * Tool mass held in the hand [kg], in [0, 100] (the arm model's range,
+   * the FMU's; `af_arm_joint_torques` alone takes up to 500).
    */
   double load_mass;
   /**

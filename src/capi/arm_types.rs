@@ -325,11 +325,13 @@ pub struct AfArmInputs {
     /// Joint variables [rad] (modified DH; 0 = arm hanging, flexion is
     /// negative q1 (shoulder) and q4 (elbow)), each |q| ≤ 2π.
     pub q: [f64; 5],
-    /// Joint velocities [rad/s], each |qd| ≤ 10³.
+    /// Joint velocities [rad/s], each |qd| ≤ 200 (the arm model's range, the
+    /// FMU's; `af_arm_joint_torques` alone takes up to 10³).
     pub qd: [f64; 5],
     /// Joint accelerations [rad/s²], each |qdd| ≤ 10⁵.
     pub qdd: [f64; 5],
-    /// Tool mass held in the hand [kg], in [0, 500].
+    /// Tool mass held in the hand [kg], in [0, 100] (the arm model's range,
+    /// the FMU's; `af_arm_joint_torques` alone takes up to 500).
     pub load_mass: f64,
     /// Thrust along the forearm axis, pushing the hand toward the elbow [N],
     /// |thrust| ≤ 10⁴.
@@ -362,10 +364,16 @@ impl AfArmInputs {
         }
     }
 
-    /// The inputs, each checked against its range.
+    /// The inputs, each checked against its range: the arm model's
+    /// ([`Input::range`]), so a value is refused here, with the field's name,
+    /// rather than by the model.
     pub(super) fn checked(&self) -> Result<ArmInputs, Failure> {
-        check_motion(&self.q, &self.qd, &self.qdd)?;
-        TOOL_MASS.check("load_mass", self.load_mass)?;
+        const VELOCITY: Range = Range::declared(Input::Qd1, "rad/s");
+        const LOAD_MASS: Range = Range::declared(Input::LoadMass, "kg");
+        ANGLE.check_all("q", &self.q)?;
+        VELOCITY.check_all("qd", &self.qd)?;
+        ANGULAR_ACCELERATION.check_all("qdd", &self.qdd)?;
+        LOAD_MASS.check("load_mass", self.load_mass)?;
         FORCE.check("thrust", self.thrust)?;
         FORCE.check_all("hand_force", &self.hand_force)?;
         MOMENT.check_all("moments", &self.moments)?;

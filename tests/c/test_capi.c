@@ -1114,8 +1114,12 @@ static void test_hostile_values(void)
     OK(af_arm_outputs(arm, &before), "af_arm_outputs");
 
     /* qd2 = 1e200 made every torque NaN, read as no load: a shift "completed". */
-    REFUSED_INPUT(qd[1], 1e200, "invalid qd[1] = 1e200: expected |qd[1]| <= 1000 rad/s");
-    REFUSED_INPUT(load_mass, 1e308, "invalid load_mass = 1e308: expected 0 <= load_mass <= 500 kg");
+    REFUSED_INPUT(qd[1], 1e200, "invalid qd[1] = 1e200: expected |qd[1]| <= 200 rad/s");
+    REFUSED_INPUT(load_mass, 1e308, "invalid load_mass = 1e308: expected 0 <= load_mass <= 100 kg");
+    /* Within the pure function's ranges, beyond the arm model's (the FMU's): refused by
+       the field's own check, as the header says. */
+    REFUSED_INPUT(qd[2], 500.0, "invalid qd[2] = 500: expected |qd[2]| <= 200 rad/s");
+    REFUSED_INPUT(load_mass, 250.0, "invalid load_mass = 250: expected 0 <= load_mass <= 100 kg");
     REFUSED_INPUT(q[0], 1e308, "invalid q[0] = 1e308: expected |q[0]| <= 6.283185307179586 rad");
     REFUSED_INPUT(qdd[4], -1e6, "invalid qdd[4] = -1000000: expected |qdd[4]| <= 100000 rad/s²");
     REFUSED_INPUT(hand_force[2], 2e4, "invalid hand_force[2] = 20000: expected |hand_force[2]| <= 10000 N");
