@@ -28,19 +28,12 @@ impl Default for Loading {
 }
 
 impl Loading {
-    /// The loading of `moments` (about the five degrees of freedom, OpenSim's
-    /// signs) against `strengths`. A moment or a ratio that is not finite (a
-    /// load beyond what the model represents) is an error.
-    pub fn new(moments: &[f64; N_DOFS], strengths: [f64; N_GROUPS]) -> Result<Loading> {
-        let mut l = Loading { strengths, ..Loading::default() };
-        l.fill(moments)?;
-        Ok(l)
-    }
-
-    /// The loads, ratios and stress index of `moments` against the
-    /// strengths this loading holds, in place (the step's hot path keeps one
-    /// `Loading` and refills it); see [`Loading::new`]. On error the loading
-    /// is partly written: the caller keeps it stale.
+    /// The loads, ratios and stress index of `moments` (about the five
+    /// degrees of freedom, OpenSim's signs) against the strengths this
+    /// loading holds, in place (the step's hot path keeps one `Loading` and
+    /// refills it). A moment or a ratio that is not finite (a load beyond what
+    /// the model represents) is an error; the loading is then partly written,
+    /// and the caller keeps it stale.
     #[inline]
     pub fn fill(&mut self, moments: &[f64; N_DOFS]) -> Result<()> {
         // Degree of freedom k pulls on group 2k when positive, on 2k + 1 when
@@ -68,7 +61,7 @@ impl Loading {
         Ok(())
     }
 
-    /// The error of [`Loading::new`]: the first moment, or else load ratio,
+    /// The error of [`Loading::fill`]: the first moment, or else load ratio,
     /// that is not finite.
     #[cold]
     #[inline(never)]
@@ -131,11 +124,12 @@ pub fn fixed_strengths(params: &ArmParameters) -> Result<[f64; N_GROUPS]> {
     Ok(s)
 }
 
-/// `fixed` with the two flexion groups' Γmax at posture (q1, q4) from the
-/// posture regression, if the parameters have one, written to `out`.
-#[inline]
-pub fn posture_strengths(params: &ArmParameters, fixed: &[f64; N_GROUPS], q1: f64, q4: f64, out: &mut [f64; N_GROUPS]) -> Result<()> {
-    *out = *fixed;
+/// The two flexion groups' Γmax at posture (q1, q4) from the posture
+/// regression, if the parameters have one, written into `out`, which holds
+/// the others' ([`fixed_strengths`]); without a regression `out` is left as
+/// it is.
+#[inline(always)]
+pub fn posture_strengths(params: &ArmParameters, q1: f64, q4: f64, out: &mut [f64; N_GROUPS]) -> Result<()> {
     if let Some([shoulder, elbow]) = flexion_strengths(params, q1, q4)? {
         out[Group::ShoulderFlexion as usize] = shoulder;
         out[Group::ElbowFlexion as usize] = elbow;

@@ -147,7 +147,7 @@ impl ArmModel {
     /// posture outside the strength regression's domain) nothing changes.
     pub fn set_inputs(&mut self, inputs: ArmInputs) -> Result<()> {
         let inputs = inputs.checked()?;
-        loading::flexion_strengths(&self.params, inputs.get(Input::Q1), inputs.get(Input::Q4))?;
+        self.check_posture(inputs.get(Input::Q1), inputs.get(Input::Q4))?;
         if inputs != self.inputs {
             self.inputs = inputs;
             self.computed.mark_stale(Parts { torques: true, drivers: true });
@@ -167,7 +167,7 @@ impl ArmModel {
     pub fn check_input(&self, input: Input, value: f64) -> Result<()> {
         input.check(value)?;
         if let Some((q1, q4)) = self.posture_with(input, value) {
-            loading::flexion_strengths(&self.params, q1, q4)?;
+            self.check_posture(q1, q4)?;
         }
         Ok(())
     }
@@ -184,7 +184,7 @@ impl ArmModel {
     #[inline(always)]
     pub fn accepts_posture(&self, input: Input, value: f64) -> bool {
         match self.posture_with(input, value) {
-            Some((q1, q4)) => loading::flexion_strengths(&self.params, q1, q4).is_ok(),
+            Some((q1, q4)) => self.check_posture(q1, q4).is_ok(),
             None => true,
         }
     }
@@ -240,7 +240,7 @@ impl ArmModel {
     /// The posture (q1, q4) as a pair: in posture mode, the two flexion
     /// strengths there must be positive (a combination two inputs set
     /// together may break though neither does alone). Nothing changes.
-    #[inline]
+    #[inline(always)]
     pub fn check_posture(&self, q1: f64, q4: f64) -> Result<()> {
         loading::flexion_strengths(&self.params, q1, q4).map(|_| ())
     }
@@ -483,10 +483,7 @@ impl ArmModel {
 /// already), then the loads of the moments the load source gives.
 #[inline(always)]
 fn fill_loading(loading: &mut Loading, params: &ArmParameters, inputs: &ArmInputs, tau: &[f64; 5]) -> Result<()> {
-    if let Some([shoulder, elbow]) = loading::flexion_strengths(params, inputs.get(Input::Q1), inputs.get(Input::Q4))? {
-        loading.strengths[Group::ShoulderFlexion as usize] = shoulder;
-        loading.strengths[Group::ElbowFlexion as usize] = elbow;
-    }
+    loading::posture_strengths(params, inputs.get(Input::Q1), inputs.get(Input::Q4), &mut loading.strengths)?;
     match params.load_source {
         LoadSource::Arm => loading.fill(&moments_of_torques(tau)),
         LoadSource::External => loading.fill(inputs.moments()),
@@ -495,7 +492,7 @@ fn fill_loading(loading: &mut Loading, params: &ArmParameters, inputs: &ArmInput
 
 /// The indices of the set bits of `mask`, lowest first.
 #[inline(always)]
-fn set_bits(mut mask: u16) -> impl Iterator<Item = usize> {
+pub(super) fn set_bits(mut mask: u16) -> impl Iterator<Item = usize> {
     std::iter::from_fn(move || {
         (mask != 0).then(|| {
             let g = mask.trailing_zeros() as usize;

@@ -133,9 +133,8 @@ impl ArmParameters {
     /// Γmax of every group at posture (q1, q4) [rad]: mean + z·SD, the two
     /// flexion groups' from the posture regression if there is one.
     pub fn strengths(&self, q1: f64, q4: f64) -> Result<[f64; N_GROUPS]> {
-        let fixed = super::loading::fixed_strengths(self)?;
-        let mut out = fixed;
-        super::loading::posture_strengths(self, &fixed, q1, q4, &mut out)?;
+        let mut out = super::loading::fixed_strengths(self)?;
+        super::loading::posture_strengths(self, q1, q4, &mut out)?;
         Ok(out)
     }
 }

@@ -8,6 +8,7 @@
 //! last checked against ([`StepCache::maps`]): a step under the same ones
 //! uses them without checking each group again.
 
+use super::set_bits;
 use crate::muscle::fatigue::{Exertion, Rates, RecoveryMode, StepMap};
 use crate::muscle::groups::N_GROUPS;
 
@@ -80,23 +81,21 @@ impl StepCache {
 }
 
 impl Phase {
-    /// Brings the maps of the groups in `moving` to the step of `key`,
-    /// reusing each group's if its step size and load ratio are the same.
+    /// Brings the maps of the groups in `moving` to a step of `dt`, `resting`
+    /// or not, under the loading numbered `loading` and `inputs`, reusing
+    /// each group's if its step size and load ratio are the same.
     #[cold]
     #[inline(never)]
-    fn check(&mut self, dt: f64, resting: bool, loading: u64, moving: u16, key: &MapInputs) {
+    fn check(&mut self, dt: f64, resting: bool, loading: u64, moving: u16, inputs: &MapInputs) {
         if !(self.dt == dt && self.loading == loading) {
             (self.dt, self.loading, self.checked) = (dt, loading, 0);
         }
-        let mut rest = moving;
-        while rest != 0 {
-            let g = rest.trailing_zeros() as usize;
-            rest &= rest - 1;
-            let exertion = Exertion { load_ratio: key.load_ratios[g], resting };
+        for g in set_bits(moving) {
+            let exertion = Exertion { load_ratio: inputs.load_ratios[g], resting };
             let f = exertion.effective_ratio();
             let kept = &mut self.groups[g];
             if !(kept.dt() == dt && kept.f() == f) {
-                *kept = StepMap::new(&key.rates[g], key.mode, &exertion, dt);
+                *kept = StepMap::new(&inputs.rates[g], inputs.mode, &exertion, dt);
             }
         }
         self.checked |= moving;
