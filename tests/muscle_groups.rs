@@ -88,6 +88,13 @@ fn loads(inputs: ArmInputs) -> [f64; N_GROUPS] {
     m.instant().unwrap().loading.loads
 }
 
+/// Group `g` carries `expected` (1e-12 relative) and `opposite`, the other
+/// direction of its degree of freedom, nothing.
+fn assert_loads(l: &[f64; N_GROUPS], g: Group, opposite: Group, expected: f64) {
+    assert!(rel(l[g as usize], expected) < 1e-12, "{g:?}: {} vs {expected}", l[g as usize]);
+    assert_eq!(l[opposite as usize], 0.0, "{opposite:?}");
+}
+
 #[test]
 fn a_sideways_force_on_the_hanging_arm_loads_the_adductors_or_the_abductors() {
     let f = 20.0;
@@ -117,8 +124,7 @@ fn a_sideways_force_on_the_forward_forearm_loads_the_rotators() {
         (out, Group::ShoulderInternalRotation, Group::ShoulderExternalRotation),
         (across, Group::ShoulderExternalRotation, Group::ShoulderInternalRotation),
     ] {
-        assert!(rel(l[g as usize], expected) < 1e-12, "{g:?}: {} vs {expected}", l[g as usize]);
-        assert_eq!(l[opposite as usize], 0.0);
+        assert_loads(&l, g, opposite, expected);
         // The same force acts on the upper arm's length about the shoulder's
         // ab/adduction axis (x): out to the right the adductors hold it,
         // across the body the abductors. The forearm's weight loads the flexors.
@@ -141,8 +147,7 @@ fn turning_the_forearm_loads_the_pronators_or_the_supinators() {
         (pronating, Group::ForearmPronation, Group::ForearmSupination),
         (supinating, Group::ForearmSupination, Group::ForearmPronation),
     ] {
-        assert!(rel(l[g as usize], expected) < 1e-12, "{g:?}: {} vs {expected}", l[g as usize]);
-        assert_eq!(l[opposite as usize], 0.0);
+        assert_loads(&l, g, opposite, expected);
     }
 }
 
