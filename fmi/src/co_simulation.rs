@@ -26,14 +26,7 @@ impl<M: Model> Instance<M> {
                 self.w.last_status = Status::Ok;
                 Status::Ok
             }
-            Ok(StepEnd::Stopped { reached, end }) => {
-                self.w.state = State::StepFailed;
-                self.w.last_status = Status::Discard;
-                self.log.discard(format_args!(
-                    "fmi2DoStep: the model stopped at t = {reached:?} (step from {current_time:?} to {end:?}); the simulation is terminated"
-                ));
-                Status::Discard
-            }
+            Ok(StepEnd::Stopped { reached, end }) => self.step_stopped(current_time, reached, end),
             Err(status) => status,
         }
     }
@@ -51,23 +44,16 @@ impl<M: Model> Instance<M> {
         }
         // two comparisons: false for 0, negative, NaN and +∞
         if !(step > 0.0 && step <= f64::MAX) {
-            return Err(self
-                .fail(format_args!("{}: communicationStepSize = {step:?} must be positive and finite", self.fname(OP))));
+            return Err(self.bad_step(current_time, step));
         }
         let now = self.w.time;
         // `now` is finite, so NaN and ±∞ fail this comparison too
         if !((current_time - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
-            return Err(self.fail(format_args!(
-                "{}: currentCommunicationPoint = {current_time:?} is not the instance's time {now:?}",
-                self.fname(OP)
-            )));
+            return Err(self.bad_step(current_time, step));
         }
         let end = current_time + step;
         if !end.is_finite() {
-            return Err(self.fail(format_args!(
-                "{}: the step from {current_time:?} by {step:?} ends beyond the largest time representable",
-                self.fname(OP)
-            )));
+            return Err(self.bad_step(current_time, step));
         }
         match self.model.do_step(current_time, step, &self.log) {
             StepOutcome::Ok => {
@@ -82,15 +68,61 @@ impl<M: Model> Instance<M> {
                 self.w.terminated = true;
                 Ok(StepEnd::Stopped { reached, end })
             }
-            StepOutcome::Refused(msg) => Err(self.fail(format_args!(
-                "{}: step from t = {current_time:?} by {step:?} refused: {msg}; nothing was changed",
-                self.fname(OP)
-            ))),
-            StepOutcome::Error(msg) => {
-                self.w.state = State::Error;
-                self.w.last_status = Status::Error;
-                Err(self.fail(format_args!("{}: step from t = {current_time:?} by {step:?} failed: {msg}", self.fname(OP))))
-            }
+            StepOutcome::Refused(msg) => Err(self.step_refused(current_time, step, msg)),
+            StepOutcome::Error(msg) => Err(self.step_failed(current_time, step, msg)),
+        }
+    }
+
+    /// `fmi2DoStep`'s end when the model stopped the simulation at `reached`
+    /// in the step from `current_time` to `end`: `fmi2Discard`, and the
+    /// instance is in the state `stepFailed`.
+    #[cold]
+    #[inline(never)]
+    fn step_stopped(&mut self, current_time: f64, reached: f64, end: f64) -> Status {
+        self.w.state = State::StepFailed;
+        self.w.last_status = Status::Discard;
+        self.log.discard(format_args!(
+            "fmi2DoStep: the model stopped at t = {reached:?} (step from {current_time:?} to {end:?}); the simulation is terminated"
+        ));
+        Status::Discard
+    }
+
+    /// A step the model refused, changing nothing.
+    #[cold]
+    #[inline(never)]
+    fn step_refused(&self, current_time: f64, step: f64, msg: String) -> Status {
+        let op = self.fname(Op::DoStep);
+        self.fail(format_args!("{op}: step from t = {current_time:?} by {step:?} refused: {msg}; nothing was changed"))
+    }
+
+    /// A step the model failed: the instance is in the error state.
+    #[cold]
+    #[inline(never)]
+    fn step_failed(&mut self, current_time: f64, step: f64, msg: String) -> Status {
+        self.w.state = State::Error;
+        self.w.last_status = Status::Error;
+        let op = self.fname(Op::DoStep);
+        self.fail(format_args!("{op}: step from t = {current_time:?} by {step:?} failed: {msg}"))
+    }
+
+    /// The refusal of a step whose arguments the checks of [`Instance::step`]
+    /// refuse: a step size that is not positive and finite, a communication
+    /// point that is not the instance's time, or a step ending beyond the
+    /// largest time. Out of line, with the values passed by value, so that
+    /// the step's own path keeps none of them on the stack.
+    #[cold]
+    #[inline(never)]
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // the checks of `step`, NaN failing them
+    fn bad_step(&self, current_time: f64, step: f64) -> Status {
+        let (op, now) = (self.fname(Op::DoStep), self.w.time);
+        if !(step > 0.0 && step <= f64::MAX) {
+            self.fail(format_args!("{op}: communicationStepSize = {step:?} must be positive and finite"))
+        } else if !((current_time - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
+            self.fail(format_args!("{op}: currentCommunicationPoint = {current_time:?} is not the instance's time {now:?}"))
+        } else {
+            self.fail(format_args!(
+                "{op}: the step from {current_time:?} by {step:?} ends beyond the largest time representable"
+            ))
         }
     }
 

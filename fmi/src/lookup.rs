@@ -64,6 +64,11 @@ impl<V: Copy> Table<V> {
         }
     }
 
+    /// The sorted table's lookup, and a value reference beyond the dense
+    /// table's end. Cold: a model with compact references (the declarations
+    /// number them so) never comes here for a known variable, and the dense
+    /// lookup then falls through, with no jump, to its caller's next test.
+    #[cold]
     #[inline(never)]
     fn get_sparse(&self, vr: u32) -> Option<&VarInfo<V>> {
         let s = &self.sparse;

@@ -11,7 +11,11 @@
 //! `check_*` — before any is applied, so a refused call changes nothing. An
 //! element that needs no setting ([`Checked::PassOver`]: the model holds the
 //! value already, [`Model::holds_real`], or a discrete input is set in
-//! continuous-time mode to the value it has) is passed over.
+//! continuous-time mode to the value it has) is passed over. The Real call
+//! an importer makes every step (its inputs, all known, settable and in
+//! range, most of them unchanged) is checked and set in one pass
+//! ([`Instance::reals_at_once`]); any other takes the general path from its
+//! start, which reaches the same result and says what it refuses.
 //! `values` must be at least as long as `vrs`.
 //!
 //! The FMI 3.0 functions are the same code with the value references of FMI
@@ -131,26 +135,38 @@ macro_rules! get_values {
     }};
 }
 
-/// `fmi2Set*`: every element is checked before any is applied; a single-element
-/// fast path avoids the two loops. The checks return the model's handles of the
+/// `fmi2Set*`: every element is checked before any is applied. First the
+/// common call in one pass (`$fast`: [`Instance::reals_at_once`] for Reals,
+/// [`Instance::all_held`] for the others), else a single-element path
+/// without the two loops, else the batch (`$batch`). The checks return the model's handles of the
 /// variables, borrowed from the instance's table; they are applied without a
 /// second lookup (a batch keeps up to [`RESOLVED`] of them on the stack).
 macro_rules! set_values {
     ($self:ident, $op:expr, $check:ident::<$($g:tt),*>, $table:ident, ($off:expr, $kind:expr), $vrs:ident,
      $values:ident, $holds:expr, $apply:expr, $batch:ident) => {
         set_values!($self, $op, $check::<$($g),*>, $table, ($off, $kind), $vrs, $values, $holds, $apply, $batch,
-                    none_together)
+                    none_together, all_held)
+    };
+    (@fast all_held, $self:ident, $bit:ident, $table:ident, ($off:expr, $kind:expr), $vrs:ident, $values:ident,
+     $holds:expr) => {
+        $self.all_held::<_, { $off }, { $kind }>(&$self.vars.$table, $bit, $vrs, $values, $holds)
+    };
+    (@fast at_once, $self:ident, $bit:ident, $table:ident, ($off:expr, $kind:expr), $vrs:ident, $values:ident,
+     $holds:expr) => {
+        $self.reals_at_once($bit, $vrs, $values)
     };
     ($self:ident, $op:expr, $check:ident::<$($g:tt),*>, $table:ident, ($off:expr, $kind:expr), $vrs:ident,
-     $values:ident, $holds:expr, $apply:expr, $batch:ident, $together:ident) => {{
+     $values:ident, $holds:expr, $apply:expr, $batch:ident, $together:ident, $fast:ident) => {{
         let state = $self.w.state;
         if !$self.allowed_now($op) {
             return $self.wrong_state($op);
         }
         // non-zero in every state where fmi2Set* is allowed
         let bit = set_bit(state);
-        // an importer re-setting inputs that did not change: nothing to check or set
-        if $self.all_held::<_, { $off }, { $kind }>(&$self.vars.$table, bit, $vrs, $values, $holds) {
+        // the common call, checked and set in one pass (`at_once`: the
+        // elements held already or plainly accepted; `all_held`: all held
+        // already); any other takes the general path from its start
+        if set_values!(@fast $fast, $self, bit, $table, ($off, $kind), $vrs, $values, $holds) {
             return Status::Ok;
         }
         if let ([vr], [v, ..]) = ($vrs, $values) {
@@ -224,6 +240,18 @@ macro_rules! set_batch {
         }
         Status::Ok
     }};
+}
+
+/// The positions of the set bits of `mask`, lowest first.
+#[inline(always)]
+fn mask_bits(mut mask: u64) -> impl Iterator<Item = usize> + Clone {
+    std::iter::from_fn(move || {
+        (mask != 0).then(|| {
+            let i = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            i
+        })
+    })
 }
 
 /// How many resolved handles a batch `fmi2Set*` keeps on the stack.
@@ -502,6 +530,55 @@ impl<M: Model> Instance<M> {
             })
     }
 
+    /// `fmi2SetReal` as an importer calls it, in one pass: every element
+    /// known and settable in this state (`bit`), and either held by the model
+    /// already ([`Model::holds_real`]) or within its bounds and accepted by
+    /// [`Model::check_real`]; the ones to set accepted together
+    /// ([`Model::check_reals_together`]). Then those are set and the answer
+    /// is `true`. Anything else (a refusal, a discrete input in
+    /// continuous-time mode, more than 64 elements) changes nothing and
+    /// answers `false`: the general path then checks the call from its start
+    /// and reports what it refuses, as it would have without this one.
+    #[inline(always)]
+    fn reals_at_once(&mut self, bit: u8, vrs: &[u32], values: &[f64]) -> bool {
+        let Instance { model, vars, .. } = self;
+        let table = &vars.real;
+        if vrs.len() > 64 || values.len() < vrs.len() {
+            return false;
+        }
+        let values = &values[..vrs.len()];
+        // bit i: element i is to be set
+        let mut set = 0u64;
+        for i in 0..vrs.len() {
+            let (vr, v) = (vrs[i], values[i]);
+            let Some(info) = table.get(vr) else { return false };
+            if info.settable & bit == 0 {
+                return false;
+            }
+            if model.holds_real(&info.var, v) {
+                continue;
+            }
+            // one test: the bounds are finite, so NaN and ±∞ fail it too
+            if !(v >= info.lo && v <= info.hi) || model.check_real(&info.var, v).is_err() {
+                return false;
+            }
+            set |= 1 << i;
+        }
+        if set == 0 {
+            return true;
+        }
+        let to_set = move || {
+            mask_bits(set).filter_map(move |i| table.get(vrs[i]).map(|info| (i, &info.var, values[i])))
+        };
+        if model.check_reals_together(to_set()).is_err() {
+            return false;
+        }
+        for (_, var, v) in to_set() {
+            model.set_real(var, v);
+        }
+        true
+    }
+
     /// Every check of one element of `fmi2SetReal` (state `bit`, see `set_bit`).
     #[inline(always)]
     fn check_real_one<'v, const KIND: u8>(
@@ -611,7 +688,8 @@ impl<M: Model> Instance<M> {
             M::holds_real,
             M::set_real,
             set_real_batch,
-            real_together
+            real_together,
+            at_once
         )
     }
 
@@ -620,10 +698,10 @@ impl<M: Model> Instance<M> {
         self.set_real(vrs, values)
     }
 
-    /// Inlined into `fmi2SetReal`, unlike the Integer and Boolean batches: an
-    /// importer sets its Real inputs in batches, its few Integer and Boolean
-    /// inputs more often one at a time, whose path then keeps a small frame.
-    #[inline(always)]
+    /// Out of line, like the Integer and Boolean batches: the calls an
+    /// importer makes every step are taken by [`Instance::reals_at_once`],
+    /// inlined into `fmi2SetReal`, whose frame then holds only that.
+    #[inline(never)]
     fn set_real_batch<const KIND: u8>(&mut self, bit: u8, vrs: &[u32], values: &[f64]) -> Status {
         set_batch!(self, check_real_one::<KIND>, real, 0, bit, vrs, values, |m: &mut M, var, v| m.set_real(var, v), (
             Op::SetReal,

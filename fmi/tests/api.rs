@@ -435,6 +435,29 @@ fn batch_set_is_all_or_nothing() {
     }
 }
 
+/// Up to 64 Real elements are checked and set in one pass, a longer call by
+/// the general path: either way every element is set in call order (the last
+/// value of a value reference given twice is the one it keeps), and with one
+/// element refused, at the start or the end, none is.
+#[test]
+fn long_batches_set_all_in_order_or_nothing() {
+    for n in [1usize, 2, 63, 64, 65, 200] {
+        let f = reach(S::Done);
+        let vrs: Vec<u32> = (0..n).map(|i| if i % 2 == 0 { vr::U } else { vr::K }).collect();
+        let vals: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+        for bad in [0, n - 1] {
+            let mut refused = vals.clone();
+            refused[bad] = f64::NAN;
+            assert_refused(&f, "finite", || unsafe { fmi2SetReal(f.c, vrs.as_ptr(), n, refused.as_ptr()) });
+        }
+        assert_eq!((get_r(&f, vr::U), get_r(&f, vr::K)), (0.0, 1.0), "n = {n}");
+        assert_eq!(unsafe { fmi2SetReal(f.c, vrs.as_ptr(), n, vals.as_ptr()) }, Status::Ok);
+        let last = |parity: usize| (0..n).rev().find(|i| i % 2 == parity).map(|i| vals[i]);
+        assert_eq!(get_r(&f, vr::U), last(0).unwrap(), "n = {n}");
+        assert_eq!(get_r(&f, vr::K), last(1).unwrap_or(1.0), "n = {n}");
+    }
+}
+
 #[test]
 fn null_arrays_and_null_instance() {
     let f = reach(S::Done);

@@ -52,17 +52,26 @@ impl<M: Model> Instance<M> {
         step: f64,
         _no_set_fmu_state_prior: bool,
     ) -> (Status, DoStepResult) {
-        let mut r = DoStepResult { last_successful_time: self.w.last_successful_time, ..Default::default() };
-        if self.w.terminated && self.allowed_now(Op::DoStep) {
-            return (self.already_terminated(), r);
+        let at = |time| DoStepResult { last_successful_time: time, ..Default::default() };
+        if self.w.terminated {
+            return (self.terminated_step(), at(self.w.last_successful_time));
         }
         match self.step(current_time, step) {
-            Ok(StepEnd::Completed) => {
-                r.last_successful_time = self.w.time;
-                (Status::Ok, r)
-            }
+            Ok(StepEnd::Completed) => (Status::Ok, at(self.w.time)),
             Ok(StepEnd::Stopped { reached, end }) => (Status::Ok, self.stopped(current_time, reached, end)),
-            Err(status) => (status, r),
+            Err(status) => (status, at(self.w.last_successful_time)),
+        }
+    }
+
+    /// `fmi3DoStep` after the model ended the simulation: refused, as a step
+    /// in a state that allows none, or as one the simulation has ended for.
+    #[cold]
+    #[inline(never)]
+    fn terminated_step(&self) -> Status {
+        if self.allowed_now(Op::DoStep) {
+            self.already_terminated()
+        } else {
+            self.wrong_state(Op::DoStep)
         }
     }
 
