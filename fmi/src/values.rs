@@ -15,7 +15,10 @@
 //! an importer makes every step (its inputs, all known, settable and in
 //! range, most of them unchanged) is checked and set in one pass
 //! ([`Instance::reals_at_once`]); any other takes the general path from its
-//! start, which reaches the same result and says what it refuses.
+//! start, which reaches the same result and says what it refuses. A value
+//! reference given more than once in one call is checked each time and keeps
+//! the later value (the earlier elements are superseded, not set), as the
+//! elements set one call each in call order would leave it.
 //! `values` must be at least as long as `vrs`.
 //!
 //! The FMI 3.0 functions are the same code with the value references of FMI
@@ -77,34 +80,62 @@ pub(crate) enum Checked<'v, V> {
     PassOver,
 }
 
-/// The positions of a batch passed over beyond the first [`RESOLVED`] (whose
-/// handles are kept): a bit each below 64, a list (allocated only then) beyond.
+/// A set of positions in a call: a bit each, in a word below 64 and in a
+/// list of words (allocated only then) beyond.
 #[derive(Default)]
-struct PassedOver {
+struct Positions {
     low: u64,
-    high: Vec<usize>,
+    high: Vec<u64>,
 }
 
-impl PassedOver {
+impl Positions {
+    /// The positions of `vrs` whose value reference the call gives again
+    /// later: in call order, the later value is the one the variable keeps,
+    /// so these are checked and not set. Pairwise up to 64 elements, by
+    /// sorting beyond.
+    fn superseded(vrs: &[u32]) -> Positions {
+        let mut p = Positions::default();
+        if vrs.len() <= 64 {
+            for i in 0..vrs.len() {
+                if vrs[i + 1..].contains(&vrs[i]) {
+                    p.insert(i);
+                }
+            }
+        } else {
+            let mut order: Vec<(u32, usize)> = vrs.iter().copied().zip(0..).collect();
+            order.sort_unstable();
+            for w in order.windows(2) {
+                if w[0].0 == w[1].0 {
+                    p.insert(w[0].1);
+                }
+            }
+        }
+        p
+    }
     #[inline(always)]
     fn insert(&mut self, i: usize) {
         if i < 64 {
             self.low |= 1 << i;
         } else {
-            self.insert_high(i)
+            self.insert_high(i - 64)
         }
     }
     #[cold]
     #[inline(never)]
     fn insert_high(&mut self, i: usize) {
-        self.high.push(i);
+        let word = i / 64;
+        if self.high.len() <= word {
+            self.high.resize(word + 1, 0);
+        }
+        self.high[word] |= 1 << (i % 64);
     }
     #[inline(always)]
     fn contains(&self, i: usize) -> bool {
         if i < 64 {
             self.low >> i & 1 != 0
         } else {
-            !self.high.is_empty() && self.high.contains(&i)
+            let i = i - 64;
+            self.high.get(i / 64).is_some_and(|w| w >> (i % 64) & 1 != 0)
         }
     }
 }
@@ -138,9 +169,7 @@ macro_rules! get_values {
 /// `fmi2Set*`: every element is checked before any is applied. First the
 /// common call in one pass (`$fast`: [`Instance::reals_at_once`] for Reals,
 /// [`Instance::all_held`] for the others), else a single-element path
-/// without the two loops, else the batch (`$batch`). The checks return the model's handles of the
-/// variables, borrowed from the instance's table; they are applied without a
-/// second lookup (a batch keeps up to [`RESOLVED`] of them on the stack).
+/// without the loops, else the batch (`$batch`).
 macro_rules! set_values {
     ($self:ident, $op:expr, $check:ident::<$($g:tt),*>, $table:ident, ($off:expr, $kind:expr), $vrs:ident,
      $values:ident, $holds:expr, $apply:expr, $batch:ident) => {
@@ -196,66 +225,31 @@ macro_rules! set_batch {
      $apply:expr, ($op:expr, $together:ident)) => {{
         let (bit, apply, table) = ($bit, $apply, &$self.vars.$table);
         let (vrs, values) = ($vrs, &$values[..$vrs.len()]);
-        // the first `kept` elements' handles are kept for applying them
-        let kept = vrs.len().min(RESOLVED);
-        // `None`: an element passed over, nothing to apply
-        let mut resolved = [const { MaybeUninit::<Option<&M::Var>>::uninit() }; RESOLVED];
-        for (i, slot) in resolved[..kept].iter_mut().enumerate() {
-            match $self.$check::<$($g),*>(table, bit, vrs[i], values[i]) {
-                Ok(Checked::Set(var)) => slot.write(Some(var)),
-                Ok(Checked::PassOver) => slot.write(None),
-                Err(status) => return status,
-            };
-        }
-        let mut passed = PassedOver::default();
-        for i in kept..vrs.len() {
+        // the positions not set: superseded by a later element of the same
+        // value reference, or passed over (nothing to set)
+        let mut unset = Positions::superseded(vrs);
+        for i in 0..vrs.len() {
             match $self.$check::<$($g),*>(table, bit, vrs[i], values[i]) {
                 Ok(Checked::Set(_)) => {}
-                Ok(Checked::PassOver) => passed.insert(i),
+                Ok(Checked::PassOver) => unset.insert(i),
                 Err(status) => return status,
             }
         }
-        // SAFETY: the first loop wrote every one of the first `kept` (it returns on a refusal)
-        let first = resolved[..kept].iter().enumerate().filter_map(|(i, var)| unsafe { var.assume_init() }.map(|var| (i, var)));
-        let rest = (kept..vrs.len())
-            .filter(|&i| !passed.contains(i))
-            .filter_map(|i| table.get(vrs[i].wrapping_sub($off)).map(|info| (i, &info.var)));
-        let set = first.chain(rest).map(|(i, var)| (i, var, values[i]));
-        if let Err(status) = $self.$together($op, vrs, values, set) {
+        // every element was found in the table by its check
+        let to_set = || {
+            (0..vrs.len())
+                .filter(|&i| !unset.contains(i))
+                .filter_map(|i| table.get(vrs[i].wrapping_sub($off)).map(|info| (i, &info.var, values[i])))
+        };
+        if let Err(status) = $self.$together($op, vrs, values, to_set()) {
             return status;
         }
-        for (var, &v) in resolved[..kept].iter().zip(values) {
-            // SAFETY: the first loop wrote every one of the first `kept` (it returns on a refusal)
-            if let Some(var) = unsafe { var.assume_init() } {
-                apply(&mut $self.model, var, v);
-            }
-        }
-        for i in kept..vrs.len() {
-            if passed.contains(i) {
-                continue;
-            }
-            if let Some(info) = table.get(vrs[i].wrapping_sub($off)) {
-                apply(&mut $self.model, &info.var, values[i]);
-            }
+        for (_, var, v) in to_set() {
+            apply(&mut $self.model, var, v);
         }
         Status::Ok
     }};
 }
-
-/// The positions of the set bits of `mask`, lowest first.
-#[inline(always)]
-fn mask_bits(mut mask: u64) -> impl Iterator<Item = usize> + Clone {
-    std::iter::from_fn(move || {
-        (mask != 0).then(|| {
-            let i = mask.trailing_zeros() as usize;
-            mask &= mask - 1;
-            i
-        })
-    })
-}
-
-/// How many resolved handles a batch `fmi2Set*` keeps on the stack.
-const RESOLVED: usize = 16;
 
 impl<M: Model> Instance<M> {
     /// [`Model::check_reals_together`] of the Real values a call is about to
@@ -536,9 +530,12 @@ impl<M: Model> Instance<M> {
     /// [`Model::check_real`]; the ones to set accepted together
     /// ([`Model::check_reals_together`]). Then those are set and the answer
     /// is `true`. Anything else (a refusal, a discrete input in
-    /// continuous-time mode, more than 64 elements) changes nothing and
-    /// answers `false`: the general path then checks the call from its start
-    /// and reports what it refuses, as it would have without this one.
+    /// continuous-time mode, more than 64 elements, an element that may name
+    /// a variable an earlier element sets) changes nothing and answers
+    /// `false`: the general path then checks the call from its start and
+    /// reports what it refuses, as it would have without this one. The
+    /// elements held before the first one to set are passed over with no
+    /// more than the test of each (an importer's call at a constant input).
     #[inline(always)]
     fn reals_at_once(&mut self, bit: u8, vrs: &[u32], values: &[f64]) -> bool {
         let Instance { model, vars, .. } = self;
@@ -546,34 +543,56 @@ impl<M: Model> Instance<M> {
         if vrs.len() > 64 || values.len() < vrs.len() {
             return false;
         }
-        let values = &values[..vrs.len()];
-        // bit i: element i is to be set
-        let mut set = 0u64;
-        for i in 0..vrs.len() {
-            let (vr, v) = (vrs[i], values[i]);
-            let Some(info) = table.get(vr) else { return false };
-            if info.settable & bit == 0 {
+        let (n, values) = (vrs.len(), &values[..vrs.len()]);
+        // element i's entry, if it is known and settable in this state
+        let entry = |i: usize| table.get(vrs[i]).filter(|info| info.settable & bit != 0);
+        // one test of the bounds: they are finite, so NaN and ±∞ fail it too
+        let accepts =
+            |info: &VarInfo<M::Var>, v: f64| v >= info.lo && v <= info.hi && model.check_real(&info.var, v).is_ok();
+        // the elements held, up to the first one to set
+        let mut i = 0;
+        let first = loop {
+            if i == n {
+                return true;
+            }
+            let Some(info) = entry(i) else { return false };
+            if !model.holds_real(&info.var, values[i]) {
+                if !accepts(info, values[i]) {
+                    return false;
+                }
+                break info;
+            }
+            i += 1;
+        };
+        // the elements to set, in call order: position, entry, value (the
+        // first `count` written); `touched`: their value references modulo
+        // 64. An element with one of those (perhaps the same value reference
+        // again, whose later value is the one it keeps) takes the general
+        // path, which sets the call in order.
+        let mut to_set = [const { MaybeUninit::<(usize, &VarInfo<M::Var>, f64)>::uninit() }; 64];
+        to_set[0].write((i, first, values[i]));
+        let (mut count, mut touched) = (1, 1u64.rotate_left(vrs[i]));
+        for i in i + 1..n {
+            let Some(info) = entry(i) else { return false };
+            if touched >> (vrs[i] & 63) & 1 != 0 {
                 return false;
             }
+            let v = values[i];
             if model.holds_real(&info.var, v) {
                 continue;
             }
-            // one test: the bounds are finite, so NaN and ±∞ fail it too
-            if !(v >= info.lo && v <= info.hi) || model.check_real(&info.var, v).is_err() {
+            if !accepts(info, v) {
                 return false;
             }
-            set |= 1 << i;
+            to_set[count].write((i, info, v));
+            (count, touched) = (count + 1, touched | 1u64.rotate_left(vrs[i]));
         }
-        if set == 0 {
-            return true;
-        }
-        let to_set = move || {
-            mask_bits(set).filter_map(move |i| table.get(vrs[i]).map(|info| (i, &info.var, values[i])))
-        };
-        if model.check_reals_together(to_set()).is_err() {
+        // SAFETY: the first `count` were written
+        let to_set = to_set[..count].iter().map(|e| unsafe { e.assume_init() }).map(|(i, info, v)| (i, &info.var, v));
+        if model.check_reals_together(to_set.clone()).is_err() {
             return false;
         }
-        for (_, var, v) in to_set() {
+        for (_, var, v) in to_set {
             model.set_real(var, v);
         }
         true
@@ -834,16 +853,30 @@ impl<M: Model> Instance<M> {
 
 #[cfg(test)]
 mod tests {
-    use super::PassedOver;
+    use super::Positions;
 
     #[test]
-    fn the_passed_over_set_has_no_cap() {
-        let mut s = PassedOver::default();
-        for i in [0, 5, 63, 64, 65, 1000] {
+    fn a_set_of_positions_has_no_cap() {
+        let mut s = Positions::default();
+        let members = [0, 5, 63, 64, 65, 127, 128, 1000];
+        for i in members {
             s.insert(i);
         }
         for i in 0..1100 {
-            assert_eq!(s.contains(i), [0, 5, 63, 64, 65, 1000].contains(&i), "{i}");
+            assert_eq!(s.contains(i), members.contains(&i), "{i}");
+        }
+    }
+
+    #[test]
+    fn superseded_positions_are_those_whose_reference_comes_again() {
+        // the same answer pairwise (up to 64 elements) and by sorting (beyond)
+        for n in [0usize, 1, 7, 64, 65, 300] {
+            let vrs: Vec<u32> = (0..n as u32).map(|i| (i * 7919) % 50).collect();
+            let s = Positions::superseded(&vrs);
+            for i in 0..n + 70 {
+                let later = i < n && vrs[i + 1..].contains(&vrs[i]);
+                assert_eq!(s.contains(i), later, "n = {n}, i = {i}");
+            }
         }
     }
 }

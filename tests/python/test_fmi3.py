@@ -551,3 +551,24 @@ def test_fmi_sim_stops_at_exhaustion(tmp_path, model, model3, early):
     assert n == math.ceil(t_stop / 10.0) == len(res["time"]) - 1
     for name in ["time", *OUT]:
         assert got[name].tobytes() == res[name][:n].tobytes(), name
+
+
+def test_a_value_reference_given_twice_keeps_its_later_value_in_both_standards(pair, model):
+    """fmi3SetFloat64 and fmi3SetBoolean naming a variable twice in one call,
+    the later value the one it had before the call: both standards leave it at
+    the later value, and the two instances agree bit for bit."""
+    a, b = pair()
+    for inst in (a, b):
+        inst.initialize(paper_case(3.5, 0.0))
+    q2, q4 = a.get("q2"), a.get("q4")
+    vrs = [model.vr(n) for n in ("q2", "q4", "q2", "thrust", "q4")]
+    values = [0.25, -1.0, q2, 10.0, q4]
+    a.slave.setReal(vrs, values)
+    b.slave.setFloat64(vrs, values)
+    a.slave.setBoolean([model.vr("resting")] * 2, [True, False])
+    b.slave.setBoolean([2_000_000 + model.vr("resting")] * 2, [True, False])
+    for inst in (a, b):
+        assert (inst.get("q2"), inst.get("q4"), inst.get("thrust"), inst.get("resting")) == (q2, q4, 10.0, False)
+        inst.step(0.1)
+    names = fmi2_names(model)
+    assert_same(a.snapshot(), b.snapshot(), [n for n in names if n in b.snapshot()], "after the call and a step")

@@ -477,3 +477,58 @@ def test_every_end_of_a_range_gives_finite_outputs_or_an_error(model, make_insta
                 got = inst.slave.getReal([o.valueReference for o in outputs])
                 bad = [o.name for o, y in zip(outputs, got) if not math.isfinite(y)]
                 assert bad == [], f"{name} = {x!r}, mode {mode}, source {source}, after {h} s: {bad} not finite"
+
+
+# -- a value reference given more than once in one call -------------------------
+
+REAL_INPUTS = {"q1": (-1.0, 0.0), "q2": (-0.3, 0.3), "q3": (-0.3, 0.3), "q4": (-2.0, -0.5),
+               "q5": (-0.3, 0.3), "load_mass": (0.0, 10.0), "thrust": (0.0, 50.0)}
+
+
+@pytest.mark.parametrize("length", [2, 5, 9, 64, 65, 80])
+def test_a_value_reference_given_twice_keeps_its_later_value(make_instance, model, length):
+    """One fmi2SetReal that names an input more than once leaves it at the later
+    value: the state after the call is, bit for bit, the state after the same
+    elements set one call each in call order (a second instance), here and
+    after a step. Half of the values are the input's value before the call:
+    the case where a later element holds the value the input had, but not the
+    one an earlier element of the same call gave it."""
+    import random
+
+    rng = random.Random(length)
+    batch, oracle = make_instance("batch"), make_instance("oracle")
+    for inst in (batch, oracle):
+        inst.initialize(paper_case(3.5, 0.0))
+    for trial in range(40):
+        names = [rng.choice(list(REAL_INPUTS)) for _ in range(length)]
+        before = batch.get_many(REAL_INPUTS)
+        values = [before[n] if rng.random() < 0.5 else rng.uniform(*REAL_INPUTS[n]) for n in names]
+        batch.slave.setReal([model.vr(n) for n in names], values)
+        for n, x in zip(names, values):
+            oracle.slave.setReal([model.vr(n)], [x])
+        last = {n: x for n, x in zip(names, values)}
+        assert all(same_bits({n: batch.get(n)}, {n: x}) == [] for n, x in last.items()), trial
+        assert same_bits(batch.snapshot(), oracle.snapshot()) == [], trial
+        for inst in (batch, oracle):
+            inst.step(0.1)
+        assert same_bits(batch.snapshot(), oracle.snapshot()) == [], trial
+
+
+def test_a_boolean_given_twice_keeps_its_later_value(make_instance, model):
+    """fmi2SetBoolean of `resting` twice in one call: the later value."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0.0))
+    r = model.vr("resting")
+    for values in ([True, False], [True, True], [False, True, False], [True, False, True]):
+        before = inst.get("resting")
+        inst.slave.setBoolean([r] * len(values), values)
+        assert inst.get("resting") == values[-1], (before, values)
+
+
+def test_a_refused_element_refuses_the_call_though_a_later_one_replaces_it(make_instance, model):
+    """Every element is checked: q2 = NaN, then q2 at its value, is refused
+    (fmi2Error, one message naming q2) and changes nothing."""
+    inst = make_instance()
+    inst.initialize(paper_case(3.5, 0.0))
+    vr = model.vr("q2")
+    refused(inst, inst.slave.setReal, [vr, vr], [math.nan, inst.get("q2")], message="'q2'")
