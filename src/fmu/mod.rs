@@ -403,7 +403,7 @@ impl Model for ArmFmu {
         match var {
             // the only Boolean input is `resting`
             Access::Boolean(_) => true,
-            Access::Input(input) => !input.sets_strength() || self.settings.strength_mode != STRENGTH_POSTURE,
+            Access::Input(input) => !input.sets_strength() || !self.model.strengths_follow_posture(),
             Access::Real(_) | Access::Integer(_) => false,
         }
     }
