@@ -44,16 +44,16 @@ impl<M: Model> Instance<M> {
         }
         // two comparisons: false for 0, negative, NaN and +∞
         if !(step > 0.0 && step <= f64::MAX) {
-            return Err(self.bad_step(current_time, step));
+            return Err(self.bad_step_size(step));
         }
         let now = self.w.time;
         // `now` is finite, so NaN and ±∞ fail this comparison too
         if !((current_time - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
-            return Err(self.bad_step(current_time, step));
+            return Err(self.bad_time(current_time));
         }
         let end = current_time + step;
         if !end.is_finite() {
-            return Err(self.bad_step(current_time, step));
+            return Err(self.bad_end(current_time, step));
         }
         match self.model.do_step(current_time, step, &self.log) {
             StepOutcome::Ok => {
@@ -105,25 +105,32 @@ impl<M: Model> Instance<M> {
         self.fail(format_args!("{op}: step from t = {current_time:?} by {step:?} failed: {msg}"))
     }
 
-    /// The refusal of a step whose arguments the checks of [`Instance::step`]
-    /// refuse: a step size that is not positive and finite, a communication
-    /// point that is not the instance's time, or a step ending beyond the
-    /// largest time. Out of line, with the values passed by value, so that
-    /// the step's own path keeps none of them on the stack.
+    // The refusals of the arguments `Instance::step` checks: out of line,
+    // given the values by value, so that the step's own path keeps none of
+    // them on the stack.
+
+    /// A step size that is not positive and finite.
     #[cold]
     #[inline(never)]
-    #[allow(clippy::neg_cmp_op_on_partial_ord)] // the checks of `step`, NaN failing them
-    fn bad_step(&self, current_time: f64, step: f64) -> Status {
+    fn bad_step_size(&self, step: f64) -> Status {
+        let op = self.fname(Op::DoStep);
+        self.fail(format_args!("{op}: communicationStepSize = {step:?} must be positive and finite"))
+    }
+
+    /// A communication point that is not the instance's time.
+    #[cold]
+    #[inline(never)]
+    fn bad_time(&self, current_time: f64) -> Status {
         let (op, now) = (self.fname(Op::DoStep), self.w.time);
-        if !(step > 0.0 && step <= f64::MAX) {
-            self.fail(format_args!("{op}: communicationStepSize = {step:?} must be positive and finite"))
-        } else if !((current_time - now).abs() <= TIME_TOLERANCE * now.abs().max(1.0)) {
-            self.fail(format_args!("{op}: currentCommunicationPoint = {current_time:?} is not the instance's time {now:?}"))
-        } else {
-            self.fail(format_args!(
-                "{op}: the step from {current_time:?} by {step:?} ends beyond the largest time representable"
-            ))
-        }
+        self.fail(format_args!("{op}: currentCommunicationPoint = {current_time:?} is not the instance's time {now:?}"))
+    }
+
+    /// A step that ends beyond the largest time.
+    #[cold]
+    #[inline(never)]
+    fn bad_end(&self, current_time: f64, step: f64) -> Status {
+        let op = self.fname(Op::DoStep);
+        self.fail(format_args!("{op}: the step from {current_time:?} by {step:?} ends beyond the largest time representable"))
     }
 
     /// A step asked of a model that has ended the simulation (FMI 3.0: after

@@ -85,7 +85,9 @@ pub struct EventUpdate {
 /// * a batch `fmi2Set*` calls `check_*` for every element first, then (Real)
 ///   `check_reals_together` of those to be set, and `set_*` only if all were
 ///   accepted, so a refused call changes nothing; an element the model says it
-///   holds already (`holds_*`) gets neither;
+///   holds already (`holds_*`) gets neither, and an element whose value
+///   reference comes again later in the call is checked, not set (the later
+///   value is the one the variable keeps);
 /// * the independent variable (causality `independent`, the time) is answered by
 ///   the wrapper, never asked of the model (and never resolved);
 /// * `set_continuous_states` gets exactly one finite value per state, in the
